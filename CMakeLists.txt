@@ -1,0 +1,70 @@
+cmake_minimum_required(VERSION 3.22)
+project(mmbench VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# portable code generation only: results must match across machines of the same kind
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+# Debian packages only (scripts/setup.sh installs them)
+find_package(mujoco 2.2 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
+pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
+pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
+
+# version string with the git commit, baked in at configure time
+execute_process(COMMAND git rev-parse --short=12 HEAD
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE MMBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
+                ERROR_QUIET)
+if(NOT MMBENCH_GIT_COMMIT)
+  set(MMBENCH_GIT_COMMIT unknown)
+endif()
+configure_file(src/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h @ONLY)
+
+# the core library: every stage of the pipeline, linked by the executable and the tests
+add_library(mmbench_core
+  src/config/fields.cc
+  src/config/problems.cc
+  src/config/yaml_reader.cc
+  src/config/yaml_writer.cc
+  src/config/overrides.cc
+  src/scenario/load.cc
+  src/model/urdf_chain.cc
+  src/model/nominal_model.cc
+  src/model/coupling.cc
+  src/scene/scene.cc
+  src/sim/plant_io.cc
+  src/sim/base_command.cc
+  src/sim/episode.cc
+  src/sim/run_scenario.cc
+  src/record/timeseries.cc
+  src/record/output_dir.cc
+  controllers/joint_pd_hold.cc
+  controllers/registry.cc
+)
+target_include_directories(mmbench_core PUBLIC src ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(mmbench_core PUBLIC
+  mujoco::mujoco Eigen3::Eigen PkgConfig::KDL PkgConfig::URDFDOM PkgConfig::YAMLCPP)
+target_compile_definitions(mmbench_core PUBLIC
+  MMBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+add_executable(mmbench
+  src/cli/main.cc
+  src/cli/cmd_run.cc
+  src/cli/cmd_validate.cc
+)
+target_link_libraries(mmbench PRIVATE mmbench_core CLI11::CLI11)
+target_include_directories(mmbench PRIVATE src)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

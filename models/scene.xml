@@ -1,0 +1,152 @@
+<!--
+  mmbench's simulated truth: a UR5e on a MiR-100-sized base in front of a compliant wall.
+
+  Arm kinematics: Universal Robots' published DH parameters of the UR5e (d1 0.1625, a2 -0.425,
+  a3 -0.3922, d4 0.1333, d5 0.0997, d6 0.0996 m), laid out in the link frames of MuJoCo
+  Menagerie's universal_robots_ur5e so that its inertial parameters (set A of shared/FACTS.md:
+  masses, centres of mass, diagonal inertias, armature 0.1) apply unchanged. The offsets along the
+  parallel joint axes 2-4 (0.138, -0.131, 0.1263 m) add up to d4.
+  Joint friction from the paper's Gazebo code: Coulomb 2 N m, viscous 0.2 N m s/rad.
+  Torque-controlled: motor actuators with the UR5e's torque limits (150/28 N m).
+
+  Base: 80 kg box, 0.898 x 0.584 x 0.35 m, moving in x, y and yaw through velocity actuators of
+  finite gain, so the arm's reaction moves it. Its frame {b} lies on the floor under the centre of
+  the footprint; the arm is mounted on top, 0.35 m up.
+
+  Wall: a plate on a spring-damper slide joint along its normal (world y), so the wall's stiffness
+  (N/m) and damping (N s/m) are the joint's, set by the scenario at load time. Its contact face is
+  at y = 0.8 m when the spring is relaxed. The tool-wall contact itself is made stiff (explicit
+  pair: solref 0.002 1, solimp 0.95 0.99 0.001; at rest it yields about 1e-8 m under 10 N),
+  so the plate's spring carries the compliance. A harder impedance (solimp 0.99 0.999) makes
+  the contact chatter at 100 Hz against a 1e5 N/m wall; this one settles.
+
+  Names the code relies on: joints base_x, base_y, base_yaw, the six UR joints, wall_slide;
+  actuators base_x_vel, base_y_vel, base_yaw_vel, and one <joint>_motor per arm joint;
+  sites arm_mount, flange, tool_center; sensors flange_force, flange_torque, mount_force,
+  mount_torque; bodies mir_base, ur5e_base, tool, wall_plate; geoms tool_tip, wall_face.
+-->
+<mujoco model="mmbench_ur5e_mir100">
+  <compiler angle="radian" autolimits="true"/>
+  <option timestep="0.001" gravity="0 0 -9.81" integrator="Euler"/>
+  <size nconmax="100" njmax="300"/>
+
+  <visual>
+    <global offwidth="1920" offheight="1080"/>
+    <quality shadowsize="2048"/>
+  </visual>
+
+  <default>
+    <geom contype="0" conaffinity="0"/>
+    <default class="ur5e">
+      <joint axis="0 1 0" range="-6.28319 6.28319" armature="0.1" damping="0.2" frictionloss="2"/>
+      <default class="link">
+        <geom type="capsule" contype="1" conaffinity="0" rgba="0.82 0.82 0.82 1"/>
+      </default>
+    </default>
+  </default>
+
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" rgb1="0.25 0.27 0.3" rgb2="0.32 0.34 0.37"
+             width="512" height="512"/>
+    <material name="floor" texture="grid" texrepeat="8 8" reflectance="0.1"/>
+    <material name="mir" rgba="0.55 0.56 0.58 1"/>
+    <material name="urblue" rgba="0.49 0.678 0.8 1"/>
+    <material name="wall" rgba="0.93 0.9 0.82 1"/>
+  </asset>
+
+  <worldbody>
+    <light name="sun" pos="5 -4 6" dir="-0.5 0.6 -1" directional="true"/>
+    <geom name="floor" type="plane" size="40 10 0.1" pos="10 0 0" material="floor"/>
+
+    <body name="mir_base">
+      <joint name="base_x" type="slide" axis="1 0 0"/>
+      <joint name="base_y" type="slide" axis="0 1 0"/>
+      <joint name="base_yaw" type="hinge" axis="0 0 1"/>
+      <!-- 80 kg solid box: Ixx = m (b^2 + h^2)/12 etc. -->
+      <inertial pos="0 0 0.175" mass="80" diaginertia="3.090 6.193 7.650"/>
+      <geom name="mir_body" type="box" size="0.449 0.292 0.175" pos="0 0 0.175" material="mir"/>
+      <site name="base_frame" size="0.02"/>
+
+      <!-- the arm's mount; the mount F/T sensor measures what the base exerts on the arm -->
+      <body name="ur5e_base" pos="0 0 0.35" childclass="ur5e">
+        <inertial mass="4.0" pos="0 0 0" diaginertia="0.00443333156 0.00443333156 0.0072"/>
+        <geom name="base_link" class="link" type="cylinder" size="0.06 0.04" pos="0 0 0.04"
+              material="urblue"/>
+        <site name="arm_mount" size="0.01"/>
+        <body name="shoulder_link" pos="0 0 0.1625">
+          <inertial mass="3.7" pos="0 0 0" diaginertia="0.0102675 0.0102675 0.00666"/>
+          <joint name="shoulder_pan_joint" axis="0 0 1"/>
+          <geom class="link" size="0.06 0.06" pos="0 0 -0.04" material="urblue"/>
+          <body name="upper_arm_link" pos="0 0.138 0" quat="1 0 1 0">
+            <inertial mass="8.393" pos="0 0 0.2125" diaginertia="0.133886 0.133886 0.0151074"/>
+            <joint name="shoulder_lift_joint"/>
+            <geom class="link" size="0.05 0.2" pos="0 0 0.2"/>
+            <body name="forearm_link" pos="0 -0.131 0.425">
+              <inertial mass="2.275" pos="0 0 0.196" diaginertia="0.0311796 0.0311796 0.004095"/>
+              <joint name="elbow_joint" range="-3.1415 3.1415"/>
+              <geom class="link" size="0.038 0.19" pos="0 0 0.2"/>
+              <body name="wrist_1_link" pos="0 0 0.3922" quat="1 0 1 0">
+                <inertial mass="1.219" pos="0 0.127 0" diaginertia="0.0025599 0.0025599 0.0021942"/>
+                <joint name="wrist_1_joint"/>
+                <geom class="link" size="0.04 0.03" pos="0 0.05 0" quat="1 1 0 0" material="urblue"/>
+                <body name="wrist_2_link" pos="0 0.1263 0">
+                  <inertial mass="1.219" pos="0 0 0.1" diaginertia="0.0025599 0.0025599 0.0021942"/>
+                  <joint name="wrist_2_joint" axis="0 0 1"/>
+                  <geom class="link" size="0.04 0.03" pos="0 0 0.04" material="urblue"/>
+                  <body name="wrist_3_link" pos="0 0 0.0997">
+                    <inertial mass="0.1889" pos="0 0.0771683 0" quat="1 0 0 1"
+                              diaginertia="0.000132134 9.90863e-05 9.90863e-05"/>
+                    <joint name="wrist_3_joint"/>
+                    <geom class="link" size="0.04 0.01" pos="0 0.08 0" quat="1 1 0 0"/>
+                    <!-- the wiping tool behind the flange F/T sensor; z out of the flange -->
+                    <body name="tool" pos="0 0.0996 0" quat="-1 1 0 0">
+                      <inertial mass="0.1" pos="0 0 0.03" diaginertia="3.6e-5 3.6e-5 3.6e-5"/>
+                      <site name="flange" size="0.01"/>
+                      <site name="tool_center" pos="0 0 0.03" size="0.005"/>
+                      <geom name="tool_holder" type="cylinder" size="0.012 0.01" pos="0 0 0.01"
+                            rgba="0.2 0.2 0.2 1"/>
+                      <geom name="tool_tip" type="sphere" size="0.03" pos="0 0 0.03"
+                            rgba="0.9 0.35 0.2 1"/>
+                    </body>
+                  </body>
+                </body>
+              </body>
+            </body>
+          </body>
+        </body>
+      </body>
+    </body>
+
+    <!-- wall plate: face at y = 0.8 m, spring-damper along y set by the scenario -->
+    <body name="wall_plate" pos="10 0.81 1.0">
+      <joint name="wall_slide" type="slide" axis="0 1 0"/>
+      <inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/>
+      <geom name="wall_face" type="box" size="30 0.01 1.0" contype="0" conaffinity="1"
+            material="wall"/>
+    </body>
+  </worldbody>
+
+  <contact>
+    <pair name="tool_wall" geom1="tool_tip" geom2="wall_face" condim="3"
+          friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.95 0.99 0.001"/>
+  </contact>
+
+  <actuator>
+    <velocity name="base_x_vel" joint="base_x" kv="4000"/>
+    <velocity name="base_y_vel" joint="base_y" kv="4000"/>
+    <velocity name="base_yaw_vel" joint="base_yaw" kv="400"/>
+    <motor name="shoulder_pan_joint_motor" joint="shoulder_pan_joint" ctrlrange="-150 150"/>
+    <motor name="shoulder_lift_joint_motor" joint="shoulder_lift_joint" ctrlrange="-150 150"/>
+    <motor name="elbow_joint_motor" joint="elbow_joint" ctrlrange="-150 150"/>
+    <motor name="wrist_1_joint_motor" joint="wrist_1_joint" ctrlrange="-28 28"/>
+    <motor name="wrist_2_joint_motor" joint="wrist_2_joint" ctrlrange="-28 28"/>
+    <motor name="wrist_3_joint_motor" joint="wrist_3_joint" ctrlrange="-28 28"/>
+  </actuator>
+
+  <sensor>
+    <force name="flange_force" site="flange"/>
+    <torque name="flange_torque" site="flange"/>
+    <force name="mount_force" site="arm_mount"/>
+    <torque name="mount_torque" site="arm_mount"/>
+  </sensor>
+</mujoco>

@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs the Debian packages mmbench needs that are missing. Idempotent; silent when nothing
+# is missing. Runs as root, or through sudo when it is there.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config git
+  libmujoco-dev libqhull-dev       # MuJoCo 2.2.2 (its CMake config names qhull's headers)
+  libeigen3-dev liborocos-kdl-dev liburdfdom-dev
+  libyaml-cpp-dev libcli11-dev googletest libgtest-dev
+  libosmesa6-dev libassimp-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+((${#missing[@]} == 0)) && exit 0
+
+sudo=""
+[[ $(id -u) -ne 0 ]] && sudo=sudo
+echo "setup: installing ${missing[*]}" >&2
+$sudo apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null

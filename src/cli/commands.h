@@ -1,0 +1,14 @@
+// One subcommand per file: each registers its options on the app and runs when chosen.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace mmbench {
+
+// Exit codes shared by every subcommand.
+enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitDiverged = 3 };
+
+void SetupRunCommand(CLI::App& app);
+void SetupValidateCommand(CLI::App& app);
+
+}  // namespace mmbench

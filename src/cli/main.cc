@@ -1,0 +1,44 @@
+// mmbench: a MuJoCo benchmark of motion/force controllers for mobile manipulators.
+#include <mujoco/mujoco.h>
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "config/problems.h"
+#include "version.h"
+
+namespace {
+
+// MuJoCo reports instabilities through mjData's warning counters, which the episode checks;
+// its console messages would only interleave with the output
+void QuietWarning(const char*) {}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  mju_user_warning = QuietWarning;
+
+  CLI::App app{"mmbench: motion/force control of a mobile manipulator wiping a wall, in MuJoCo"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("mmbench ") + MMBENCH_VERSION + " (git " +
+                                        MMBENCH_GIT_COMMIT + ", MuJoCo " + mj_versionString() +
+                                        ")");
+  mmbench::SetupRunCommand(app);
+  mmbench::SetupValidateCommand(app);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {  // a subcommand's own exit code
+    return e.get_exit_code();
+  } catch (const CLI::ParseError& e) {  // --help, --version, or a usage error
+    return app.exit(e) == 0 ? mmbench::kExitOk : mmbench::kExitBadInput;
+  } catch (const mmbench::InputError& e) {
+    std::cerr << e.what();
+    return mmbench::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "mmbench: " << e.what() << '\n';
+    return mmbench::kExitFailure;
+  }
+  return mmbench::kExitOk;
+}

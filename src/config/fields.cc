@@ -1,0 +1,34 @@
+#include "config/fields.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "config/problems.h"
+
+namespace mmbench {
+
+std::string Check::Violation(double x) const {
+  std::ostringstream msg;
+  if (!std::isfinite(x)) return "must be a finite number";
+  if (min_exclusive ? !(x > min) : !(x >= min)) {
+    msg << "must be " << (min_exclusive ? "> " : ">= ") << min << ", got " << x;
+  } else if (!(x <= max)) {
+    msg << "must be <= " << max << ", got " << x;
+  }
+  return msg.str();
+}
+
+std::string Check::Violation(const std::string& s) const {
+  if (choices.empty()) return "";
+  for (const std::string& c : choices) {
+    if (c == s) return "";
+  }
+  std::string list;
+  for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+  std::string msg = "unknown value '" + s + "' (allowed: " + list + ")";
+  const std::string guess = ClosestMatch(s, choices);
+  if (!guess.empty()) msg += "; did you mean '" + guess + "'?";
+  return msg;
+}
+
+}  // namespace mmbench

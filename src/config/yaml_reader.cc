@@ -1,0 +1,107 @@
+#include "config/yaml_reader.h"
+
+namespace mmbench {
+
+Location ReadContext::Where(const std::string& key, const YAML::Node& node) const {
+  if (overridden.count(key)) return {"command line (--set " + key + ")", 0, 0};
+  const YAML::Mark mark = node.Mark();
+  if (mark.is_null()) return {file, 0, 0};
+  return {file, mark.line + 1, mark.column + 1};
+}
+
+YamlReader::YamlReader(const YAML::Node& map, ReadContext* ctx, std::string prefix)
+    : map_(map), ctx_(ctx), prefix_(std::move(prefix)) {}
+
+YAML::Node YamlReader::Child(const char* key) {
+  known_.emplace_back(key);
+  const YAML::Node& map = map_;  // const access: a missing key must not be inserted
+  const YAML::Node node = map[key];
+  if (node) ctx_->located[Path(key)] = ctx_->Where(Path(key), node);
+  return node;
+}
+
+void YamlReader::Finish() {
+  for (const auto& item : map_) {
+    const std::string key = item.first.Scalar();
+    bool found = false;
+    for (const std::string& k : known_) found = found || (k == key);
+    if (found) continue;
+    std::string msg = "unknown key";
+    const std::string guess = ClosestMatch(key, known_);
+    if (!guess.empty()) msg += "; did you mean '" + prefix_ + guess + "'?";
+    ctx_->problems.Add(ctx_->Where(prefix_ + key, item.first), prefix_ + key, msg);
+  }
+}
+
+namespace {
+
+std::string Describe(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsSequence()) return "a list";
+  if (node.IsMap()) return "a map";
+  return "nothing";
+}
+
+}  // namespace
+
+std::string YamlReader::Decode(const YAML::Node& node, double& value) {
+  if (node.IsScalar() && YAML::convert<double>::decode(node, value)) return "";
+  return "must be a number, got " + Describe(node);
+}
+
+std::string YamlReader::Decode(const YAML::Node& node, int& value) {
+  if (node.IsScalar() && YAML::convert<int>::decode(node, value)) return "";
+  return "must be an integer, got " + Describe(node);
+}
+
+std::string YamlReader::Decode(const YAML::Node& node, std::uint64_t& value) {
+  unsigned long long v = 0;
+  if (node.IsScalar() && node.Scalar().find('-') == std::string::npos &&
+      YAML::convert<unsigned long long>::decode(node, v)) {
+    value = v;
+    return "";
+  }
+  return "must be a non-negative integer, got " + Describe(node);
+}
+
+std::string YamlReader::Decode(const YAML::Node& node, bool& value) {
+  if (node.IsScalar() && YAML::convert<bool>::decode(node, value)) return "";
+  return "must be true or false, got " + Describe(node);
+}
+
+std::string YamlReader::Decode(const YAML::Node& node, std::string& value) {
+  if (node.IsScalar()) {
+    value = node.Scalar();
+    return "";
+  }
+  return "must be a string, got " + Describe(node);
+}
+
+std::string YamlReader::Decode(const YAML::Node& node, std::vector<double>& value) {
+  if (!node.IsSequence()) return "must be a list of numbers, got " + Describe(node);
+  value.clear();
+  for (size_t i = 0; i < node.size(); ++i) {
+    double x = 0.0;
+    if (!node[i].IsScalar() || !YAML::convert<double>::decode(node[i], x)) {
+      return "[" + std::to_string(i) + "] must be a number, got " + Describe(node[i]);
+    }
+    value.push_back(x);
+  }
+  return "";
+}
+
+YAML::Node ParseYaml(const std::string& text, const std::string& file) {
+  try {
+    YAML::Node root = YAML::Load(text);
+    if (root.IsNull()) return YAML::Node(YAML::NodeType::Map);
+    if (!root.IsMap()) {
+      throw InputError({file, root.Mark().line + 1, root.Mark().column + 1}, "",
+                       "the document must be a map of keys");
+    }
+    return root;
+  } catch (const YAML::ParserException& e) {
+    throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg);
+  }
+}
+
+}  // namespace mmbench

@@ -1,0 +1,107 @@
+// Reads a configuration struct from a YAML map, collecting every problem with its file, line and
+// key path; unknown keys are reported with the closest known key.
+#pragma once
+
+#include <yaml-cpp/yaml.h>
+
+#include <array>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "config/fields.h"
+#include "config/problems.h"
+
+namespace mmbench {
+
+// State shared by the readers of one document.
+struct ReadContext {
+  std::string file;                         // the document's name in messages
+  std::set<std::string> overridden;         // key paths set on the command line
+  std::map<std::string, Location> located;  // where each key that was present was read
+  Problems problems;
+
+  Location Where(const std::string& key, const YAML::Node& node) const;
+};
+
+class YamlReader {
+ public:
+  YamlReader(const YAML::Node& map, ReadContext* ctx, std::string prefix);
+
+  template <class T>
+  void Field(const char* key, T& value, const char* help, const Check& check = {}) {
+    (void)help;
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    const std::string path = Path(key);
+    std::string error = Decode(node, value);
+    if (error.empty()) error = Validate(value, check);
+    if (!error.empty()) ctx_->problems.Add(ctx_->Where(path, node), path, error);
+  }
+
+  template <class S>
+  void Section(const char* key, S& section, const char* help) {
+    (void)help;
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    const std::string path = Path(key);
+    if (!node.IsMap()) {
+      ctx_->problems.Add(ctx_->Where(path, node), path, "must be a map of keys");
+      return;
+    }
+    YamlReader sub(node, ctx_, path + ".");
+    section.Visit(sub);
+    sub.Finish();
+  }
+
+  // Reports the keys of the map that no Field or Section asked for.
+  void Finish();
+
+ private:
+  YAML::Node Child(const char* key);
+  std::string Path(const char* key) const { return prefix_ + key; }
+
+  static std::string Decode(const YAML::Node& node, double& value);
+  static std::string Decode(const YAML::Node& node, int& value);
+  static std::string Decode(const YAML::Node& node, std::uint64_t& value);
+  static std::string Decode(const YAML::Node& node, bool& value);
+  static std::string Decode(const YAML::Node& node, std::string& value);
+  static std::string Decode(const YAML::Node& node, std::vector<double>& value);
+  template <size_t N>
+  static std::string Decode(const YAML::Node& node, std::array<double, N>& value) {
+    std::vector<double> v;
+    std::string error = Decode(node, v);
+    if (!error.empty()) return error;
+    if (v.size() != N) {
+      return "must have " + std::to_string(N) + " values, got " + std::to_string(v.size());
+    }
+    std::copy(v.begin(), v.end(), value.begin());
+    return "";
+  }
+
+  static std::string Validate(double x, const Check& c) { return c.Violation(x); }
+  static std::string Validate(int x, const Check& c) { return c.Violation(double(x)); }
+  static std::string Validate(std::uint64_t, const Check&) { return ""; }
+  static std::string Validate(bool, const Check&) { return ""; }
+  static std::string Validate(const std::string& s, const Check& c) { return c.Violation(s); }
+  template <class Array>
+  static std::string Validate(const Array& xs, const Check& c) {
+    for (size_t i = 0; i < xs.size(); ++i) {
+      const std::string v = c.Violation(xs[i]);
+      if (!v.empty()) return "[" + std::to_string(i) + "] " + v;
+    }
+    return "";
+  }
+
+  YAML::Node map_;
+  ReadContext* ctx_;
+  std::string prefix_;
+  std::vector<std::string> known_;
+};
+
+// Parses `text` as a YAML document; a syntax error becomes an InputError at its line.
+YAML::Node ParseYaml(const std::string& text, const std::string& file);
+
+}  // namespace mmbench

@@ -1,0 +1,19 @@
+// Builds an Orocos KDL chain from a URDF description (parsed with urdfdom).
+#pragma once
+
+#include <kdl/chain.hpp>
+#include <string>
+
+namespace mmbench {
+
+// Returns the serial chain from link `root` to link `tip` of the URDF text `urdf_xml`.
+// Revolute, continuous, prismatic and fixed joints are supported; each segment carries its
+// child link's inertia. Throws InputError naming `source` and the offending link or joint.
+KDL::Chain ChainFromUrdf(const std::string& urdf_xml, const std::string& source,
+                         const std::string& root, const std::string& tip);
+
+// Reads the file at `path` and calls ChainFromUrdf; a missing file is an error naming it.
+KDL::Chain ChainFromUrdfFile(const std::string& path, const std::string& root,
+                             const std::string& tip);
+
+}  // namespace mmbench

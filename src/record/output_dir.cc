@@ -1,0 +1,43 @@
+#include "record/output_dir.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <system_error>
+
+namespace mmbench {
+
+namespace fs = std::filesystem;
+
+OutputDir::OutputDir(std::string path) : final_(std::move(path)) {
+  const fs::path target = fs::path(final_).lexically_normal();
+  staging_ = (target.parent_path() /
+              ("." + target.filename().string() + ".partial-" + std::to_string(getpid())))
+                 .string();
+  fs::create_directories(staging_);
+}
+
+OutputDir::~OutputDir() {
+  if (!committed_) {
+    std::error_code ignored;
+    fs::remove_all(staging_, ignored);
+  }
+}
+
+std::string OutputDir::File(const std::string& name) const {
+  return (fs::path(staging_) / name).string();
+}
+
+void OutputDir::Commit() {
+  if (!fs::exists(final_)) {
+    fs::rename(staging_, final_);
+  } else {
+    for (const fs::directory_entry& e : fs::directory_iterator(staging_)) {
+      fs::rename(e.path(), fs::path(final_) / e.path().filename());
+    }
+    fs::remove(staging_);
+  }
+  committed_ = true;
+}
+
+}  // namespace mmbench

@@ -1,0 +1,87 @@
+#include "record/timeseries.h"
+
+#include <charconv>
+#include <fstream>
+#include <stdexcept>
+
+#include "sim/plant_io.h"
+
+namespace mmbench {
+
+Timeseries::Timeseries() {
+  const auto add = [this](const std::string& prefix, std::initializer_list<const char*> names) {
+    for (const char* n : names) columns_.push_back(prefix + n);
+  };
+  add("", {"t"});
+  add("base_", {"x", "y", "yaw", "vx", "vy", "wz"});
+  for (const char* kind : {"q", "qd", "tau"}) {
+    for (int i = 1; i <= SceneIndex::kArmDof; ++i) columns_.push_back(kind + std::to_string(i));
+  }
+  add("tool_", {"x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz"});
+  add("flange_", {"fx", "fy", "fz", "tx", "ty", "tz"});
+  add("mount_", {"fx", "fy", "fz", "tx", "ty", "tz"});
+  add("wall_", {"displacement", "force"});
+}
+
+void Timeseries::Record(const Scene& scene, const WallConfig& wall, const mjData* d) {
+  const mjModel* m = scene.model();
+  const SceneIndex& x = scene.index();
+  const size_t start = data_.size();
+  data_.resize(start + columns_.size());
+  double* row = data_.data() + start;
+
+  *row++ = d->time;
+  const BaseState base = TrueBaseState(scene, d);
+  *row++ = base.X_IB.translation().x();
+  *row++ = base.X_IB.translation().y();
+  *row++ = d->qpos[x.base_qpos[2]];
+  *row++ = base.V_IB(0);
+  *row++ = base.V_IB(1);
+  *row++ = base.V_IB(5);
+  for (int i = 0; i < SceneIndex::kArmDof; ++i) *row++ = d->qpos[x.arm_qpos[i]];
+  for (int i = 0; i < SceneIndex::kArmDof; ++i) *row++ = d->qvel[x.arm_dof[i]];
+  for (int i = 0; i < SceneIndex::kArmDof; ++i) *row++ = d->ctrl[x.arm_actuator[i]];
+
+  // tool centre pose and twist in {I}; mj_objectVelocity gives [angular; linear]
+  for (int k = 0; k < 3; ++k) *row++ = d->site_xpos[3 * x.site_tool + k];
+  mjtNum quat[4];
+  mju_mat2Quat(quat, d->site_xmat + 9 * x.site_tool);
+  for (double qk : quat) *row++ = qk;
+  mjtNum twist[6];
+  mj_objectVelocity(m, d, mjOBJ_SITE, x.site_tool, twist, 0);
+  for (int k = 0; k < 3; ++k) *row++ = twist[3 + k];
+  for (int k = 0; k < 3; ++k) *row++ = twist[k];
+
+  for (int adr : {x.flange_force, x.flange_torque, x.mount_force, x.mount_torque}) {
+    for (int k = 0; k < 3; ++k) *row++ = d->sensordata[adr + k];
+  }
+  const double delta = d->qpos[x.wall_qpos];
+  *row++ = delta;
+  *row++ = wall.stiffness * delta + wall.damping * d->qvel[x.wall_dof];
+}
+
+size_t Timeseries::Column(const std::string& name) const {
+  for (size_t c = 0; c < columns_.size(); ++c) {
+    if (columns_[c] == name) return c;
+  }
+  throw std::out_of_range("timeseries has no column '" + name + "'");
+}
+
+void Timeseries::WriteCsv(const std::string& path) const {
+  std::ofstream out(path);
+  if (!out) throw std::runtime_error(path + ": cannot write");
+  for (size_t c = 0; c < columns_.size(); ++c) out << (c ? "," : "") << columns_[c];
+  out << '\n';
+  char buffer[32];
+  for (size_t r = 0; r < rows(); ++r) {
+    for (size_t c = 0; c < columns_.size(); ++c) {
+      if (c) out << ',';
+      const auto res = std::to_chars(buffer, buffer + sizeof(buffer), at(r, c));
+      out.write(buffer, res.ptr - buffer);
+    }
+    out << '\n';
+  }
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace mmbench

@@ -1,0 +1,35 @@
+// The recorder: one row per record period of the plant's true state, kept in memory and written
+// as CSV at the end of a run. Column meanings and frames: docs/timeseries.md.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <string>
+#include <vector>
+
+#include "scene/scene.h"
+
+namespace mmbench {
+
+class Timeseries {
+ public:
+  Timeseries();
+  // Appends the state of `d` after mj_step1 (positions and velocities of time d->time; wrenches
+  // of the previous physics step) with the wall parameters of `wall`.
+  void Record(const Scene& scene, const WallConfig& wall, const mjData* d);
+
+  const std::vector<std::string>& columns() const { return columns_; }
+  size_t rows() const { return columns_.empty() ? 0 : data_.size() / columns_.size(); }
+  // value of column `c` in row `r`
+  double at(size_t r, size_t c) const { return data_[r * columns_.size() + c]; }
+  // index of the named column; throws std::out_of_range for an unknown name
+  size_t Column(const std::string& name) const;
+
+  void WriteCsv(const std::string& path) const;
+
+ private:
+  std::vector<std::string> columns_;
+  std::vector<double> data_;
+};
+
+}  // namespace mmbench

@@ -1,0 +1,105 @@
+#include "scenario/load.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "config/overrides.h"
+#include "config/yaml_reader.h"
+#include "config/yaml_writer.h"
+#include "controllers/registry.h"
+
+namespace mmbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string ResolvePath(const std::string& value, const std::string& dir,
+                        const std::string& fallback) {
+  if (value.empty()) return fallback;
+  const fs::path p(value);
+  return p.is_absolute() ? p.string() : fs::absolute(fs::path(dir) / p).lexically_normal().string();
+}
+
+Location LocationOf(const ReadContext& ctx, const std::string& key) {
+  const auto it = ctx.located.find(key);
+  return it != ctx.located.end() ? it->second : Location{ctx.file, 0, 0};
+}
+
+// rules that involve more than one field
+void CheckCrossFields(const Scenario& s, ReadContext& ctx) {
+  const double ratio = s.control.period / s.physics.timestep;
+  if (std::abs(ratio - std::round(ratio)) > 1e-9 * ratio || std::round(ratio) < 1) {
+    ctx.problems.Add(LocationOf(ctx, "control.period"), "control.period",
+                     "must be a whole multiple of physics.timestep (" +
+                         FormatDouble(s.physics.timestep) + " s), got " +
+                         FormatDouble(s.control.period) + " s");
+  }
+  const double record_ratio = s.output.record_period / s.physics.timestep;
+  if (std::abs(record_ratio - std::round(record_ratio)) > 1e-9 * record_ratio ||
+      std::round(record_ratio) < 1) {
+    ctx.problems.Add(LocationOf(ctx, "output.record_period"), "output.record_period",
+                     "must be a whole multiple of physics.timestep");
+  }
+  // the wall plate's spring is integrated explicitly: keep its period well above the step
+  const double omega_dt = std::sqrt(s.wall.stiffness / s.wall.plate_mass) * s.physics.timestep;
+  if (omega_dt > 1.0) {
+    ctx.problems.Add(
+        LocationOf(ctx, "wall.plate_mass"), "wall.plate_mass",
+        "too light for wall.stiffness at this time step: sqrt(k/m)*dt = " + FormatDouble(omega_dt) +
+            " > 1; use a plate of at least " +
+            FormatDouble(s.wall.stiffness * s.physics.timestep * s.physics.timestep) + " kg");
+  }
+  const std::string controller_error =
+      Check::OneOf(ControllerIds()).Violation(s.control.controller);
+  if (!controller_error.empty()) {
+    ctx.problems.Add(LocationOf(ctx, "control.controller"), "control.controller", controller_error);
+  }
+  for (const auto& [key, path] : {std::pair{"robot.scene", s.robot.scene},
+                                  std::pair{"robot.nominal_urdf", s.robot.nominal_urdf}}) {
+    if (!fs::exists(path)) ctx.problems.Add(LocationOf(ctx, key), key, "no such file: " + path);
+  }
+}
+
+}  // namespace
+
+Scenario LoadScenarioText(const std::string& text, const std::string& file, const std::string& dir,
+                          const std::vector<std::string>& overrides) {
+  YAML::Node root = ParseYaml(text, file);
+  ReadContext ctx;
+  ctx.file = file;
+  ctx.overridden = ApplyOverrides(root, overrides);
+
+  Scenario s;
+  YamlReader reader(root, &ctx, "");
+  s.Visit(reader);
+  reader.Finish();
+  if (!ctx.problems.empty()) throw InputError(ctx.problems);
+
+  const std::string models = std::string(MMBENCH_SOURCE_DIR) + "/models/";
+  s.robot.scene = ResolvePath(s.robot.scene, dir, models + "scene.xml");
+  s.robot.nominal_urdf = ResolvePath(s.robot.nominal_urdf, dir, models + "ur5e_nominal.urdf");
+  CheckCrossFields(s, ctx);
+  if (!ctx.problems.empty()) throw InputError(ctx.problems);
+  return s;
+}
+
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw InputError({path, 0, 0}, "", "cannot open the scenario file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  const std::string dir = fs::path(path).parent_path().string();
+  return LoadScenarioText(text.str(), path, dir.empty() ? "." : dir, overrides);
+}
+
+std::string ResolvedYaml(const Scenario& scenario) {
+  return ToYaml(scenario, "mmbench resolved scenario: every value this run used");
+}
+
+int StepsPerControl(const Scenario& s) {
+  return static_cast<int>(std::lround(s.control.period / s.physics.timestep));
+}
+
+}  // namespace mmbench

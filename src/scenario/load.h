@@ -1,0 +1,26 @@
+// Scenario files in, validated Scenario out (or every problem at once, as an InputError).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "scenario/scenario.h"
+
+namespace mmbench {
+
+// Loads `path`, applies the "--set key=value" overrides, checks every field and the cross-field
+// rules, and resolves the model paths (relative to the scenario file; defaults: models/ of this
+// source tree). Throws InputError listing every problem.
+Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The same from text (the name `file` appears in messages; relative paths resolve from `dir`).
+Scenario LoadScenarioText(const std::string& text, const std::string& file, const std::string& dir,
+                          const std::vector<std::string>& overrides = {});
+
+// The scenario as YAML, every value written out with its unit.
+std::string ResolvedYaml(const Scenario& scenario);
+
+// Number of physics steps per control period.
+int StepsPerControl(const Scenario& s);
+
+}  // namespace mmbench

@@ -1,0 +1,138 @@
+#include "scene/scene.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "config/problems.h"
+
+namespace mmbench {
+
+const std::array<const char*, SceneIndex::kArmDof> kArmJointNames = {
+    "shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+    "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+
+namespace {
+
+class Resolver {
+ public:
+  Resolver(const mjModel* m, std::string file) : m_(m), file_(std::move(file)) {}
+  int operator()(mjtObj type, const std::string& name, const char* what) const {
+    const int id = mj_name2id(m_, type, name.c_str());
+    if (id < 0)
+      throw InputError({file_, 0, 0}, "",
+                       std::string("the scene has no ") + what + " named '" + name + "'");
+    return id;
+  }
+
+ private:
+  const mjModel* m_;
+  std::string file_;
+};
+
+}  // namespace
+
+Scene::Scene(const Scenario& s) {
+  char error[1024] = "";
+  model_ = mj_loadXML(s.robot.scene.c_str(), nullptr, error, sizeof(error));
+  if (!model_)
+    throw InputError({s.robot.scene, 0, 0}, "",
+                     std::string("MuJoCo cannot load the scene: ") + error);
+  try {
+    const Resolver id(model_, s.robot.scene);
+    SceneIndex& x = index_;
+    for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+      const int j = id(mjOBJ_JOINT, kArmJointNames[i], "joint");
+      x.arm_qpos[i] = model_->jnt_qposadr[j];
+      x.arm_dof[i] = model_->jnt_dofadr[j];
+      x.arm_actuator[i] = id(mjOBJ_ACTUATOR, std::string(kArmJointNames[i]) + "_motor", "actuator");
+    }
+    const std::array<const char*, 3> base_joints = {"base_x", "base_y", "base_yaw"};
+    for (int i = 0; i < 3; ++i) {
+      const int j = id(mjOBJ_JOINT, base_joints[i], "joint");
+      x.base_qpos[i] = model_->jnt_qposadr[j];
+      x.base_dof[i] = model_->jnt_dofadr[j];
+      x.base_actuator[i] = id(mjOBJ_ACTUATOR, std::string(base_joints[i]) + "_vel", "actuator");
+    }
+    const int wall = id(mjOBJ_JOINT, "wall_slide", "joint");
+    x.wall_qpos = model_->jnt_qposadr[wall];
+    x.wall_dof = model_->jnt_dofadr[wall];
+    x.site_flange = id(mjOBJ_SITE, "flange", "site");
+    x.site_tool = id(mjOBJ_SITE, "tool_center", "site");
+    x.site_mount = id(mjOBJ_SITE, "arm_mount", "site");
+    x.site_base = id(mjOBJ_SITE, "base_frame", "site");
+    x.body_tool = id(mjOBJ_BODY, "tool", "body");
+    x.body_arm_base = id(mjOBJ_BODY, "ur5e_base", "body");
+    x.body_wall = id(mjOBJ_BODY, "wall_plate", "body");
+    x.geom_tool = id(mjOBJ_GEOM, "tool_tip", "geom");
+    x.geom_wall = id(mjOBJ_GEOM, "wall_face", "geom");
+    const auto sensor = [&](const char* name) {
+      return model_->sensor_adr[id(mjOBJ_SENSOR, name, "sensor")];
+    };
+    x.flange_force = sensor("flange_force");
+    x.flange_torque = sensor("flange_torque");
+    x.mount_force = sensor("mount_force");
+    x.mount_torque = sensor("mount_torque");
+    const int pair = id(mjOBJ_PAIR, "tool_wall", "contact pair");
+
+    // the scenario's physical parameters
+    model_->opt.timestep = s.physics.timestep;
+    model_->jnt_stiffness[wall] = s.wall.stiffness;
+    model_->dof_damping[x.wall_dof] = s.wall.damping;
+    model_->qpos_spring[x.wall_qpos] = 0.0;
+    const double plate_scale = s.wall.plate_mass / model_->body_mass[x.body_wall];
+    model_->body_mass[x.body_wall] = s.wall.plate_mass;
+    for (int k = 0; k < 3; ++k) model_->body_inertia[3 * x.body_wall + k] *= plate_scale;
+    const double half_thickness = model_->geom_size[3 * x.geom_wall + 1];
+    model_->body_pos[3 * x.body_wall + 1] = s.wall.face_y + half_thickness;
+    model_->pair_friction[5 * pair + 0] = s.wall.friction;
+    model_->pair_friction[5 * pair + 1] = s.wall.friction;
+
+    // velocity actuators: force = kv (ctrl - qvel)
+    const std::array<double, 3> kv = {s.base.kv_linear, s.base.kv_linear, s.base.kv_yaw};
+    for (int i = 0; i < 3; ++i) {
+      model_->actuator_gainprm[mjNGAIN * x.base_actuator[i]] = kv[i];
+      model_->actuator_biasprm[mjNBIAS * x.base_actuator[i] + 2] = -kv[i];
+    }
+
+    // unmodelled payload: a point mass at the tool centre
+    if (s.robot.tool_extra_mass > 0.0) {
+      const int b = x.body_tool;
+      const double m0 = model_->body_mass[b];
+      const double m1 = m0 + s.robot.tool_extra_mass;
+      const mjtNum* site = model_->site_pos + 3 * x.site_tool;
+      for (int k = 0; k < 3; ++k) {
+        model_->body_ipos[3 * b + k] =
+            (m0 * model_->body_ipos[3 * b + k] + s.robot.tool_extra_mass * site[k]) / m1;
+      }
+      model_->body_mass[b] = m1;
+    }
+    // MuJoCo 2.2 has no mj_setConst: refresh the subtree masses that mj_comPos divides by (the
+    // constraint solver's invweight0 scaling keeps its compiled values)
+    for (int b = 0; b < model_->nbody; ++b) model_->body_subtreemass[b] = model_->body_mass[b];
+    for (int b = model_->nbody - 1; b > 0; --b) {
+      model_->body_subtreemass[model_->body_parentid[b]] += model_->body_subtreemass[b];
+    }
+
+    // mount pose of the arm on the base, from the compiled tree
+    const int a = x.body_arm_base;
+    X_BA_.translation() = Eigen::Vector3d(model_->body_pos[3 * a], model_->body_pos[3 * a + 1],
+                                          model_->body_pos[3 * a + 2]);
+    const mjtNum* qa = model_->body_quat + 4 * a;
+    X_BA_.linear() = Eigen::Quaterniond(qa[0], qa[1], qa[2], qa[3]).toRotationMatrix();
+  } catch (...) {
+    mj_deleteModel(model_);
+    throw;
+  }
+}
+
+Scene::~Scene() { mj_deleteModel(model_); }
+
+Eigen::VectorXd Scene::TorqueLimits() const {
+  Eigen::VectorXd limit(SceneIndex::kArmDof);
+  for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+    limit(i) = model_->actuator_ctrlrange[2 * index_.arm_actuator[i] + 1];
+  }
+  return limit;
+}
+
+}  // namespace mmbench

@@ -1,0 +1,54 @@
+// The simulated truth: the MJCF scene compiled once, with the scenario's physical parameters
+// (wall, base drives, payload, time step) written into the mjModel. Constant after loading, so
+// one Scene serves every worker of a batch, each with its own mjData.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <array>
+#include <memory>
+#include <string>
+
+#include "scenario/scenario.h"
+
+namespace mmbench {
+
+// Indices of the named elements the code uses, resolved once at load.
+struct SceneIndex {
+  static constexpr int kArmDof = 6;
+  std::array<int, kArmDof> arm_qpos{}, arm_dof{}, arm_actuator{};
+  std::array<int, 3> base_qpos{}, base_dof{}, base_actuator{};  // x, y, yaw
+  int wall_qpos = -1, wall_dof = -1;
+  int site_flange = -1, site_tool = -1, site_mount = -1, site_base = -1;
+  int body_tool = -1, body_arm_base = -1, body_wall = -1;
+  int geom_tool = -1, geom_wall = -1;
+  int flange_force = -1, flange_torque = -1, mount_force = -1, mount_torque = -1;  // sensor adr
+};
+
+class Scene {
+ public:
+  // Compiles the scenario's MJCF and applies its parameters. Throws InputError naming the file
+  // and MuJoCo's message, or the missing element.
+  explicit Scene(const Scenario& scenario);
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  const mjModel* model() const { return model_; }
+  const SceneIndex& index() const { return index_; }
+  // pose of the arm's mount frame {A} in the base frame {B}
+  const Eigen::Isometry3d& X_BA() const { return X_BA_; }
+  // actuator torque limits of the arm joints (N m)
+  Eigen::VectorXd TorqueLimits() const;
+
+ private:
+  mjModel* model_ = nullptr;
+  SceneIndex index_;
+  Eigen::Isometry3d X_BA_ = Eigen::Isometry3d::Identity();
+};
+
+// The arm joint names, in chain order, shared by the MJCF and the URDF.
+extern const std::array<const char*, SceneIndex::kArmDof> kArmJointNames;
+
+}  // namespace mmbench

@@ -1,0 +1,36 @@
+// The episode loop: physics at the scenario's time step, the controller every control period
+// with its torques held in between (zero-order hold), the base driven by its command, the
+// recorder at its period, and divergence detection.
+#pragma once
+
+#include <string>
+
+#include "controllers/controller.h"
+#include "model/nominal_model.h"
+#include "record/timeseries.h"
+#include "scene/scene.h"
+
+namespace mmbench {
+
+// How a run ended: "ok", or "diverged" at `time` for `reason`.
+struct RunStatus {
+  std::string state = "ok";
+  double time = 0.0;
+  std::string reason;
+  bool ok() const { return state == "ok"; }
+};
+
+struct EpisodeResult {
+  RunStatus status;
+  long physics_steps = 0;
+  long control_ticks = 0;
+  double wall_seconds = 0.0;     // CPU wall-clock time of the loop
+  double realtime_factor = 0.0;  // simulated seconds per wall-clock second
+};
+
+// Runs `scenario` on `scene` with `controller` (configured here against `nominal`); records
+// into `record` when given.
+EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const Scenario& scenario,
+                         Controller& controller, Timeseries* record);
+
+}  // namespace mmbench

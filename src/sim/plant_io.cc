@@ -1,0 +1,53 @@
+#include "sim/plant_io.h"
+
+namespace mmbench {
+
+BaseState TrueBaseState(const Scene& scene, const mjData* d) {
+  const SceneIndex& x = scene.index();
+  BaseState b;
+  const double yaw = d->qpos[x.base_qpos[2]];
+  b.X_IB.setIdentity();
+  b.X_IB.translation() << d->qpos[x.base_qpos[0]], d->qpos[x.base_qpos[1]], 0.0;
+  b.X_IB.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // the slide joints move along world axes and the hinge turns about world z
+  b.V_IB << d->qvel[x.base_dof[0]], d->qvel[x.base_dof[1]], 0.0, 0.0, 0.0, d->qvel[x.base_dof[2]];
+  return b;
+}
+
+PlantIo::PlantIo(const Scene& scene, const SensorConfig& noise, std::uint64_t seed)
+    : scene_(scene), noise_(noise), rng_(seed) {}
+
+double PlantIo::Noise(double sigma) { return sigma > 0.0 ? sigma * normal_(rng_) : 0.0; }
+
+void PlantIo::Measure(const mjData* d, MeasuredState& out) {
+  const SceneIndex& x = scene_.index();
+  out.t = d->time;
+  for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+    out.q(i) = d->qpos[x.arm_qpos[i]];
+    out.qd(i) = d->qvel[x.arm_dof[i]];
+  }
+  // odometry: planar pose and twist with independent Gaussian noise per sample
+  const double px = d->qpos[x.base_qpos[0]] + Noise(noise_.odom_position_noise);
+  const double py = d->qpos[x.base_qpos[1]] + Noise(noise_.odom_position_noise);
+  const double yaw = d->qpos[x.base_qpos[2]] + Noise(noise_.odom_yaw_noise);
+  out.base.X_IB.setIdentity();
+  out.base.X_IB.translation() << px, py, 0.0;
+  out.base.X_IB.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  out.base.V_IB << d->qvel[x.base_dof[0]] + Noise(noise_.odom_linear_noise),
+      d->qvel[x.base_dof[1]] + Noise(noise_.odom_linear_noise), 0.0, 0.0, 0.0,
+      d->qvel[x.base_dof[2]] + Noise(noise_.odom_angular_noise);
+  for (int k = 0; k < 3; ++k) {
+    out.F_S(k) = d->sensordata[x.flange_force + k] + Noise(noise_.ft_force_noise);
+    out.F_S(3 + k) = d->sensordata[x.flange_torque + k] + Noise(noise_.ft_torque_noise);
+  }
+}
+
+void PlantIo::ApplyTorques(const Eigen::VectorXd& tau, mjData* d) const {
+  for (int i = 0; i < SceneIndex::kArmDof; ++i) d->ctrl[scene_.index().arm_actuator[i]] = tau(i);
+}
+
+void PlantIo::CommandBase(const Eigen::Vector3d& velocity, mjData* d) const {
+  for (int i = 0; i < 3; ++i) d->ctrl[scene_.index().base_actuator[i]] = velocity(i);
+}
+
+}  // namespace mmbench

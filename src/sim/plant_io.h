@@ -1,0 +1,39 @@
+// The one adapter between MuJoCo and the controllers: it fills MeasuredState from mjData (with
+// the scenario's sensor noise) and writes joint torques and base velocity commands into ctrl.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <cstdint>
+#include <random>
+
+#include "controllers/controller.h"
+#include "scene/scene.h"
+
+namespace mmbench {
+
+// The base's true pose and twist in {I}, from its planar joints.
+BaseState TrueBaseState(const Scene& scene, const mjData* d);
+
+class PlantIo {
+ public:
+  PlantIo(const Scene& scene, const SensorConfig& noise, std::uint64_t seed);
+
+  // Joint angles and rates exactly (encoders); base odometry and flange F/T with noise.
+  // The F/T values are those of the last completed physics step.
+  void Measure(const mjData* d, MeasuredState& out);
+  // Joint torques into the arm's motors (clamped by MuJoCo's ctrlrange).
+  void ApplyTorques(const Eigen::VectorXd& tau, mjData* d) const;
+  // Planar base velocity (v_x, v_y, yaw rate) in {I} into the base's velocity drives.
+  void CommandBase(const Eigen::Vector3d& velocity, mjData* d) const;
+
+ private:
+  double Noise(double sigma);
+
+  const Scene& scene_;
+  SensorConfig noise_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+};
+
+}  // namespace mmbench

@@ -1,0 +1,23 @@
+#include "sim/run_scenario.h"
+
+#include "controllers/registry.h"
+#include "scene/scene.h"
+
+namespace mmbench {
+
+NominalModel MakeNominalModel(const Scenario& s) {
+  NominalModelOptions options;
+  options.mass_scale = s.nominal.mass_scale;
+  options.payload_mass = s.nominal.payload_mass;
+  options.armature.assign(s.nominal.armature.begin(), s.nominal.armature.end());
+  return NominalModel::FromUrdfFile(s.robot.nominal_urdf, options);
+}
+
+EpisodeResult RunScenario(const Scenario& s, Timeseries* record) {
+  const Scene scene(s);
+  const NominalModel nominal = MakeNominalModel(s);
+  const std::unique_ptr<Controller> controller = MakeController(s.control.controller, s);
+  return RunEpisode(scene, nominal, s, *controller, record);
+}
+
+}  // namespace mmbench

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+add_library(mmbench_test_support STATIC support/twin.cc)
+target_link_libraries(mmbench_test_support PUBLIC mmbench_core GTest::gtest)
+target_include_directories(mmbench_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# one executable per stage of the pipeline; tests/ mirrors src/ and controllers/
+function(mmbench_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE mmbench_test_support GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE MMBENCH_BINARY="$<TARGET_FILE:mmbench>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+mmbench_test(config_test scenario/config_test.cc)
+mmbench_test(model_test model/nominal_model_test.cc model/coupling_test.cc)
+mmbench_test(scene_test scene/wall_test.cc)
+mmbench_test(sim_test sim/hold_test.cc)
+mmbench_test(cli_test cli/cli_test.cc)
+
+# smoke tests of the binary itself
+add_test(NAME mmbench_help COMMAND mmbench --help)
+add_test(NAME mmbench_version COMMAND mmbench --version)
+set_tests_properties(mmbench_version PROPERTIES
+  PASS_REGULAR_EXPRESSION "mmbench [0-9.]+ \\(git ([0-9a-f]+|unknown), MuJoCo 2\\.2\\.2\\)")
+file(GLOB_RECURSE MMBENCH_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
+add_test(NAME mmbench_validate_scenarios COMMAND mmbench validate ${MMBENCH_SCENARIOS})

@@ -1,0 +1,95 @@
+// The binary end to end: exit codes, messages, and no output directory after a bad input.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Outcome Mmbench(const std::string& args) {
+  const std::string command = std::string(MMBENCH_BINARY) + " " + args + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) output.append(buffer, n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+fs::path TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("mmbench_cli_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void Write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+const std::string kHold = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/hold.yaml";
+
+TEST(CliTest, RunWritesTheTimeSeriesAndTheResolvedScenario) {
+  const fs::path dir = TempDir("run");
+  const Outcome r =
+      Mmbench("run " + kHold + " --out " + (dir / "out").string() + " --set duration=0.5");
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(dir / "out" / "timeseries.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out" / "scenario.resolved.yaml"));
+  std::ifstream resolved(dir / "out" / "scenario.resolved.yaml");
+  const std::string text((std::istreambuf_iterator<char>(resolved)),
+                         std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("duration: 0.5"), std::string::npos);
+  // the resolved copy is itself a valid scenario
+  EXPECT_EQ(Mmbench("validate " + (dir / "out" / "scenario.resolved.yaml").string()).code, 0);
+}
+
+TEST(CliTest, BadScenarioExitsTwoAndLeavesNoOutput) {
+  const fs::path dir = TempDir("bad");
+  Write(dir / "bad.yaml", "duration: 1\nwall:\n  stifness: 5\n");
+  const fs::path out = dir / "out";
+  const Outcome r = Mmbench("run " + (dir / "bad.yaml").string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(
+      r.output.find("bad.yaml:3:3: wall.stifness: unknown key; did you mean 'wall.stiffness'?"),
+      std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  for (const auto& e : fs::directory_iterator(dir)) EXPECT_EQ(e.path().filename(), "bad.yaml");
+}
+
+TEST(CliTest, MalformedModelNamesTheFileAndMujocosMessage) {
+  const fs::path dir = TempDir("model");
+  Write(dir / "broken.xml", "<mujoco><worldbody><body><geom type='sphere'/></body></worldbody>");
+  Write(dir / "s.yaml", "robot:\n  scene: broken.xml\n");
+  const Outcome r =
+      Mmbench("run " + (dir / "s.yaml").string() + " --out " + (dir / "out").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("broken.xml"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("MuJoCo cannot load the scene"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir / "out"));
+}
+
+TEST(CliTest, ValidateReportsEveryFile) {
+  const fs::path dir = TempDir("validate");
+  Write(dir / "bad.yaml", "seed: -3\n");
+  const Outcome r = Mmbench("validate " + kHold + " " + (dir / "bad.yaml").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("hold.yaml: ok"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml:1:7: seed:"), std::string::npos) << r.output;
+}
+
+TEST(CliTest, UsageErrorsExitTwo) {
+  EXPECT_EQ(Mmbench("run").code, 2);
+  EXPECT_EQ(Mmbench("frobnicate").code, 2);
+}
+
+}  // namespace

@@ -1,0 +1,192 @@
+// The nominal KDL model against MuJoCo: fed the plant's exact parameters (a URDF twin of the
+// MJCF), its M, C qd + G and J equal mj_fullM, mj_rne and mj_jacSite; with parameter set B its
+// kinematics still equal the plant's; C is the Christoffel Coriolis matrix and Jdot is dJ/dt.
+#include "model/nominal_model.h"
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <random>
+
+#include "model/urdf_chain.h"
+#include "scene/scene.h"
+#include "sim/plant_io.h"
+#include "support/twin.h"
+
+namespace mmbench {
+namespace {
+
+constexpr int kN = SceneIndex::kArmDof;
+
+class NominalModelTest : public ::testing::Test {
+ protected:
+  NominalModelTest()
+      : scenario_(testing::DefaultScenario()),
+        scene_(scenario_),
+        data_(mj_makeData(scene_.model())),
+        twin_(ChainFromUrdf(testing::TwinUrdf(scene_.model()), "twin", "base_link", "tool_center"),
+              testing::TwinOptions(scene_.model())),
+        set_b_(NominalModel::FromUrdfFile(scenario_.robot.nominal_urdf, {})) {}
+  ~NominalModelTest() override { mj_deleteData(data_); }
+
+  // a random arm state on a still base at a random pose; mj_forward done
+  void RandomState(Eigen::VectorXd& q, Eigen::VectorXd& qd) {
+    std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-2.0, 2.0), pos(-1.0, 1.0);
+    q.resize(kN);
+    qd.resize(kN);
+    const SceneIndex& x = scene_.index();
+    mj_resetData(scene_.model(), data_);
+    for (int i = 0; i < 3; ++i) data_->qpos[x.base_qpos[i]] = pos(rng_);
+    for (int i = 0; i < kN; ++i) {
+      q(i) = data_->qpos[x.arm_qpos[i]] = angle(rng_);
+      qd(i) = data_->qvel[x.arm_dof[i]] = rate(rng_);
+    }
+    mj_forward(scene_.model(), data_);
+  }
+
+  // Jacobian of the tool site in {A} from MuJoCo's world-frame one
+  Eigen::MatrixXd MujocoJacobianInA() {
+    const mjModel* m = scene_.model();
+    std::vector<mjtNum> jp(3 * m->nv), jr(3 * m->nv);
+    mj_jacSite(m, data_, jp.data(), jr.data(), scene_.index().site_tool);
+    const Eigen::Matrix3d R_IA = (TrueBaseState(scene_, data_).X_IB * scene_.X_BA()).linear();
+    Eigen::MatrixXd J(6, kN);
+    for (int i = 0; i < kN; ++i) {
+      const int c = scene_.index().arm_dof[i];
+      J.block<3, 1>(0, i) =
+          R_IA.transpose() * Eigen::Vector3d(jp[c], jp[m->nv + c], jp[2 * m->nv + c]);
+      J.block<3, 1>(3, i) =
+          R_IA.transpose() * Eigen::Vector3d(jr[c], jr[m->nv + c], jr[2 * m->nv + c]);
+    }
+    return J;
+  }
+
+  std::mt19937_64 rng_{20261214};
+  Scenario scenario_;
+  Scene scene_;
+  mjData* data_;
+  NominalModel twin_;
+  NominalModel set_b_;
+};
+
+TEST_F(NominalModelTest, TwinMatchesMujocoMassBiasAndJacobian) {
+  const mjModel* m = scene_.model();
+  const SceneIndex& x = scene_.index();
+  NominalDynamics dynamics(twin_);
+  NominalTerms terms;
+  terms.Resize(kN);
+  std::vector<mjtNum> full_m(m->nv * m->nv), bias(m->nv);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q, qd;
+    RandomState(q, qd);
+    dynamics.Compute(q, qd, terms);
+
+    mj_fullM(m, full_m.data(), data_->qM);
+    mj_rne(m, data_, 0, bias.data());
+    const Eigen::VectorXd kdl_bias = terms.C * qd + terms.G;
+    for (int i = 0; i < kN; ++i) {
+      for (int j = 0; j < kN; ++j) {
+        EXPECT_NEAR(terms.M(i, j), full_m[x.arm_dof[i] * m->nv + x.arm_dof[j]], 1e-8)
+            << "M(" << i << "," << j << ") trial " << trial;
+      }
+      EXPECT_NEAR(kdl_bias(i), bias[x.arm_dof[i]], 1e-8) << "bias " << i << " trial " << trial;
+    }
+    const Eigen::MatrixXd J = MujocoJacobianInA();
+    EXPECT_LT((terms.J - J).cwiseAbs().maxCoeff(), 1e-8) << "trial " << trial;
+  }
+}
+
+TEST_F(NominalModelTest, ParameterSetBSharesThePlantKinematicsButNotItsInertia) {
+  NominalDynamics dynamics(set_b_);
+  NominalTerms terms;
+  terms.Resize(kN);
+  const int site = scene_.index().site_tool;
+  double inertia_gap = 0.0;
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::VectorXd q, qd;
+    RandomState(q, qd);
+    dynamics.Compute(q, qd, terms);
+    const Eigen::Isometry3d X_IA = TrueBaseState(scene_, data_).X_IB * scene_.X_BA();
+    const Eigen::Isometry3d X_IT = X_IA * terms.X_AT;
+    Eigen::Matrix3d R_site;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) R_site(r, c) = data_->site_xmat[9 * site + 3 * r + c];
+    }
+    const Eigen::Vector3d p_site(data_->site_xpos + 3 * site);
+    EXPECT_LT((X_IT.translation() - p_site).norm(), 1e-9) << "trial " << trial;
+    EXPECT_LT((X_IT.linear() - R_site).cwiseAbs().maxCoeff(), 1e-9) << "trial " << trial;
+    EXPECT_LT((terms.J - MujocoJacobianInA()).cwiseAbs().maxCoeff(), 1e-9) << "trial " << trial;
+
+    const mjModel* m = scene_.model();
+    std::vector<mjtNum> full_m(m->nv * m->nv);
+    mj_fullM(m, full_m.data(), data_->qM);
+    const int d0 = scene_.index().arm_dof[0];
+    inertia_gap = std::max(inertia_gap, std::abs(terms.M(0, 0) - full_m[d0 * m->nv + d0]));
+  }
+  // the intended model error: set B is not set A
+  EXPECT_GT(inertia_gap, 0.05);
+}
+
+TEST_F(NominalModelTest, CoriolisMatrixIsChristoffelAndJdotIsTheDerivative) {
+  NominalDynamics dynamics(set_b_);
+  NominalTerms at, plus, minus;
+  for (NominalTerms* t : {&at, &plus, &minus}) t->Resize(kN);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 10; ++trial) {
+    Eigen::VectorXd q, qd;
+    RandomState(q, qd);
+    dynamics.Compute(q, qd, at);
+    dynamics.Compute(q + h * qd, qd, plus);
+    dynamics.Compute(q - h * qd, qd, minus);
+    const Eigen::MatrixXd M_dot = (plus.M - minus.M) / (2 * h);
+    const Eigen::MatrixXd J_dot = (plus.J - minus.J) / (2 * h);
+    // passivity: M_dot - 2 C is skew-symmetric
+    const Eigen::MatrixXd N = M_dot - 2.0 * at.C;
+    EXPECT_LT((N + N.transpose()).cwiseAbs().maxCoeff(), 1e-6) << "trial " << trial;
+    EXPECT_LT((at.Jdot - J_dot).cwiseAbs().maxCoeff(), 1e-6) << "trial " << trial;
+    // C is linear in qd
+    Eigen::VectorXd qd2 = 2.0 * qd;
+    NominalTerms doubled;
+    doubled.Resize(kN);
+    dynamics.Compute(q, qd2, doubled);
+    EXPECT_LT((doubled.C - 2.0 * at.C).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
+TEST_F(NominalModelTest, MismatchKnobsChangeTheModel) {
+  NominalModelOptions heavy;
+  heavy.payload_mass = 1.0;
+  heavy.mass_scale = 1.5;
+  const NominalModel scaled = NominalModel::FromUrdfFile(scenario_.robot.nominal_urdf, heavy);
+  NominalDynamics a(set_b_), b(scaled);
+  NominalTerms ta, tb;
+  ta.Resize(kN);
+  tb.Resize(kN);
+  Eigen::VectorXd q, qd;
+  RandomState(q, qd);
+  a.Compute(q, qd, ta);
+  b.Compute(q, qd, tb);
+  // gravity grows by the scale plus the payload's own weight torque J_v^T m g
+  const Eigen::Vector3d payload_weight(0.0, 0.0, -9.81);
+  const Eigen::VectorXd expected = 1.5 * ta.G - ta.J.topRows<3>().transpose() * payload_weight;
+  EXPECT_LT((tb.G - expected).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(UrdfChainTest, ErrorsNameTheFileAndTheLink) {
+  const std::string urdf =
+      "<robot name='r'><link name='a'/><link name='b'/>"
+      "<joint name='j' type='floating'><parent link='a'/><child link='b'/></joint></robot>";
+  try {
+    ChainFromUrdf(urdf, "r.urdf", "a", "b");
+    FAIL() << "a floating joint must be rejected";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("r.urdf"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("joint 'j'"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(ChainFromUrdf(urdf, "r.urdf", "a", "missing"), std::exception);
+  EXPECT_THROW(ChainFromUrdf("<robot", "broken.urdf", "a", "b"), std::exception);
+  EXPECT_THROW(ChainFromUrdfFile("/nonexistent/robot.urdf", "a", "b"), std::exception);
+}
+
+}  // namespace
+}  // namespace mmbench

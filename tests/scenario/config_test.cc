@@ -1,0 +1,111 @@
+// Scenario files: every kind of fault is reported with file, line and key; all faults at once;
+// defaults fill in; the resolved copy reads back to the same scenario.
+#include <gtest/gtest.h>
+
+#include "config/problems.h"
+#include "scenario/load.h"
+
+namespace mmbench {
+namespace {
+
+struct Fault {
+  const char* name;
+  const char* yaml;
+  const char* key;      // expected key path in the message
+  int line;             // expected line
+  const char* message;  // expected part of the message
+};
+
+class BadScenarioTest : public ::testing::TestWithParam<Fault> {};
+
+TEST_P(BadScenarioTest, ReportsFileLineAndKey) {
+  const Fault f = GetParam();
+  try {
+    LoadScenarioText(f.yaml, "bad.yaml", ".");
+    FAIL() << "accepted: " << f.yaml;
+  } catch (const InputError& e) {
+    ASSERT_EQ(e.problems().list().size(), 1u) << e.what();
+    const Problem& p = e.problems().list()[0];
+    EXPECT_EQ(p.where.file, "bad.yaml");
+    EXPECT_EQ(p.where.line, f.line) << e.what();
+    EXPECT_EQ(p.key, f.key) << e.what();
+    EXPECT_NE(p.message.find(f.message), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:" + std::to_string(f.line)), std::string::npos);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Faults, BadScenarioTest,
+    ::testing::Values(
+        Fault{"UnknownKey", "duration: 1\nwall:\n  stifness: 5\n", "wall.stifness", 3,
+              "did you mean 'wall.stiffness'?"},
+        Fault{"UnknownTopKey", "durration: 1\n", "durration", 1, "did you mean 'duration'?"},
+        Fault{"WrongType", "duration: long\n", "duration", 1, "must be a number, got 'long'"},
+        Fault{"WrongTypeSection", "wall: 5\n", "wall", 1, "must be a map"},
+        Fault{"WrongSize", "robot:\n  initial_q: [0, 1, 2]\n", "robot.initial_q", 2,
+              "must have 6 values, got 3"},
+        Fault{"WrongElement", "robot:\n  initial_q: [0, 1, x, 0, 0, 0]\n", "robot.initial_q", 2,
+              "[2] must be a number"},
+        Fault{"OutOfRange", "seed: 3\nwall:\n  stiffness: -10\n", "wall.stiffness", 3,
+              "must be >= 1, got -10"},
+        Fault{"ElementOutOfRange", "joint_pd:\n  kp: [1, 1, 1, 1, 1, -1]\n", "joint_pd.kp", 2,
+              "[5] must be >= 0"},
+        Fault{"NotAnInteger", "seed: 1.5\n", "seed", 1, "must be a non-negative integer"},
+        Fault{"UnknownController", "control:\n  controller: joint_pdd\n", "control.controller", 2,
+              "did you mean 'joint_pd'?"},
+        Fault{"PeriodNotMultiple", "control:\n  period: 0.0085\n", "control.period", 2,
+              "whole multiple"},
+        Fault{"MissingModel", "robot:\n  scene: nowhere.xml\n", "robot.scene", 2, "no such file"},
+        Fault{"Malformed", "wall:\n  stiffness: [1, 2\n", "", 3, "malformed YAML"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST(ScenarioTest, ReportsEveryProblemAtOnce) {
+  try {
+    LoadScenarioText("duration: -1\nwall:\n  frction: 0.1\n  damping: x\n", "many.yaml", ".");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.problems().list().size(), 3u) << e.what();
+  }
+}
+
+TEST(ScenarioTest, OverridesAreCheckedAndNamed) {
+  const Scenario s = LoadScenarioText("", "x.yaml", ".", {"wall.stiffness=2e4", "seed=9"});
+  EXPECT_EQ(s.wall.stiffness, 2e4);
+  EXPECT_EQ(s.seed, 9u);
+  try {
+    LoadScenarioText("", "x.yaml", ".", {"wall.stifness=2e4"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--set wall.stifness"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("did you mean 'wall.stiffness'"), std::string::npos);
+  }
+  EXPECT_THROW(LoadScenarioText("", "x.yaml", ".", {"no_equals_sign"}), InputError);
+}
+
+TEST(ScenarioTest, MissingFileIsNamed) {
+  try {
+    LoadScenario("/nonexistent/scenario.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scenario.yaml"), std::string::npos);
+  }
+}
+
+TEST(ScenarioTest, ResolvedCopyReadsBackIdentically) {
+  const Scenario a = LoadScenarioText("duration: 2.5\nwall:\n  stiffness: 12345.678\n", "a.yaml",
+                                      ".", {"joint_pd.kd=[1.1, 2.2, 3.3, 4.4, 5.5, 0.1]"});
+  const std::string text = ResolvedYaml(a);
+  const Scenario b = LoadScenarioText(text, "resolved.yaml", ".");
+  EXPECT_EQ(ResolvedYaml(b), text);
+  EXPECT_EQ(b.wall.stiffness, 12345.678);
+  EXPECT_EQ(b.joint_pd.kd[5], 0.1);
+  EXPECT_EQ(b.robot.scene, a.robot.scene);
+}
+
+TEST(ClosestMatchTest, SuggestsOnlyPlausibleNames) {
+  EXPECT_EQ(ClosestMatch("stifness", {"stiffness", "damping"}), "stiffness");
+  EXPECT_EQ(ClosestMatch("zzzzzz", {"stiffness", "damping"}), "");
+}
+
+}  // namespace
+}  // namespace mmbench

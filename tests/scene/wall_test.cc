@@ -1,0 +1,105 @@
+// The wall means what it says: the tool pushed into it with a known constant force settles at
+// penetration F/k, and the flange F/T sensor reads that force.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+
+#include "scene/scene.h"
+#include "support/twin.h"
+
+namespace mmbench {
+namespace {
+
+struct WallCase {
+  double stiffness;  // N/m
+  double damping;    // N s/m
+  double force;      // N
+};
+
+Eigen::Matrix3d SiteRotation(const mjData* d, int site) {
+  Eigen::Matrix3d R;
+  for (int r = 0; r < 3; ++r) {
+    for (int k = 0; k < 3; ++k) R(r, k) = d->site_xmat[9 * site + 3 * r + k];
+  }
+  return R;
+}
+
+class WallTest : public ::testing::TestWithParam<WallCase> {};
+
+TEST_P(WallTest, SettlesAtForceOverStiffnessAndTheSensorReadsTheForce) {
+  const WallCase c = GetParam();
+  const Scenario s = testing::DefaultScenario({"wall.stiffness=" + std::to_string(c.stiffness),
+                                               "wall.damping=" + std::to_string(c.damping)});
+  const Scene scene(s);
+  // a private copy: the test removes joint friction (it would hold part of the load) and pins
+  // the base with stiff springs, so that the only compliance along y is the wall's
+  mjModel* m = mj_copyModel(nullptr, scene.model());
+  const SceneIndex& x = scene.index();
+  for (int i = 0; i < 6; ++i) m->dof_frictionloss[x.arm_dof[i]] = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    m->jnt_stiffness[m->dof_jntid[x.base_dof[i]]] = 1e7;
+    m->dof_damping[x.base_dof[i]] = 1e5;
+  }
+  mjData* d = mj_makeData(m);
+  for (int i = 0; i < 6; ++i) d->qpos[x.arm_qpos[i]] = s.robot.initial_q[i];
+  mj_forward(m, d);
+  // move the base (and its spring reference) so that the sphere just touches the face
+  const double gap = s.wall.face_y - (d->site_xpos[3 * x.site_tool + 1] + 0.03);
+  d->qpos[x.base_qpos[1]] = gap;
+  m->qpos_spring[x.base_qpos[1]] = gap;
+  mj_forward(m, d);
+
+  // torques: the plant's own bias (exact gravity and Coriolis) plus J^T W, where the wrench W
+  // pushes along +y with the test's force and holds the other five axes with a stiff PD
+  const Eigen::Vector3d p0(d->site_xpos + 3 * x.site_tool);
+  const Eigen::Matrix3d R0 = SiteRotation(d, x.site_tool);
+  std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
+  for (int step = 0; step < 4000; ++step) {
+    mj_step1(m, d);
+    mj_jacSite(m, d, jacp.data(), jacr.data(), x.site_tool);
+    mjtNum twist[6];
+    mj_objectVelocity(m, d, mjOBJ_SITE, x.site_tool, twist, 0);
+    const Eigen::Vector3d e_p = p0 - Eigen::Vector3d(d->site_xpos + 3 * x.site_tool);
+    const Eigen::AngleAxisd e_r(R0 * SiteRotation(d, x.site_tool).transpose());
+    Eigen::Vector3d force = 2000.0 * e_p - 100.0 * Eigen::Vector3d(twist[3], twist[4], twist[5]);
+    force.y() = c.force;
+    const Eigen::Vector3d torque =
+        50.0 * e_r.angle() * e_r.axis() - 2.0 * Eigen::Vector3d(twist[0], twist[1], twist[2]);
+    for (int i = 0; i < 6; ++i) {
+      const int dof = x.arm_dof[i];
+      double tau = d->qfrc_bias[dof];
+      for (int k = 0; k < 3; ++k) {
+        tau += jacp[k * m->nv + dof] * force(k) + jacr[k * m->nv + dof] * torque(k);
+      }
+      d->ctrl[x.arm_actuator[i]] = tau;
+    }
+    mj_step2(m, d);
+  }
+  ASSERT_EQ(d->warning[mjWARN_BADQACC].number, 0);
+
+  const double penetration = d->qpos[x.wall_qpos];
+  EXPECT_NEAR(penetration, c.force / c.stiffness, 0.02 * c.force / c.stiffness);
+
+  // sensor: the force of the flange on the tool, in the site frame; the tool pushes the wall
+  // with that force less the tool's weight
+  const Eigen::Matrix3d R_IS = SiteRotation(d, x.site_flange);
+  const Eigen::Vector3d F_S(d->sensordata + x.flange_force);
+  const double tool_mass = m->body_mass[x.body_tool];
+  const Eigen::Vector3d on_wall = R_IS * F_S + tool_mass * Eigen::Vector3d(0, 0, -9.81);
+  EXPECT_NEAR(on_wall.y(), c.force, 0.02 * c.force);
+  EXPECT_NEAR(on_wall.x(), 0.0, 0.02 * c.force);  // no tangential load at rest
+  EXPECT_NEAR(on_wall.z(), 0.0, 0.02 * c.force);
+
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+
+INSTANTIATE_TEST_SUITE_P(Stiffness, WallTest,
+                         ::testing::Values(WallCase{1e3, 100.0, 10.0}, WallCase{1e5, 1000.0, 10.0}),
+                         [](const auto& info) {
+                           return "k" + std::to_string(static_cast<int>(info.param.stiffness));
+                         });
+
+}  // namespace
+}  // namespace mmbench

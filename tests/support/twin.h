@@ -1,0 +1,24 @@
+// Test support: the default scenario, and a URDF twin of the MJCF arm (its exact parameters),
+// so that KDL and MuJoCo can be compared term by term.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <string>
+
+#include "model/nominal_model.h"
+#include "scenario/scenario.h"
+
+namespace mmbench::testing {
+
+// The built-in defaults (models/ of this tree), with `overrides` ("key=value") applied.
+Scenario DefaultScenario(const std::vector<std::string>& overrides = {});
+
+// URDF text of the arm of `m`, from body ur5e_base (link base_link) to site tool_center (link
+// tool_center), with every MuJoCo body pose, joint axis and inertia copied exactly.
+std::string TwinUrdf(const mjModel* m);
+
+// Nominal model options matching the plant: armature from the MJCF.
+NominalModelOptions TwinOptions(const mjModel* m);
+
+}  // namespace mmbench::testing

@@ -14,10 +14,13 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 find_package(mujoco 2.2 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
 # version string with the git commit, baked in at configure time
 execute_process(COMMAND git rev-parse --short=12 HEAD
@@ -43,28 +46,62 @@ add_library(mmbench_core
   src/scene/scene.cc
   src/sim/plant_io.cc
   src/sim/base_command.cc
+  src/sim/task_reference.cc
+  src/sim/wall_contact.cc
   src/sim/episode.cc
   src/sim/run_scenario.cc
   src/record/timeseries.cc
   src/record/output_dir.cc
+  src/metrics/metrics.cc
+  src/batch/batch.cc
+  src/batch/ablation.cc
+  src/batch/table.cc
+  src/batch/claims.cc
   controllers/joint_pd_hold.cc
   controllers/registry.cc
+  controllers/task_impedance.cc
+  controllers/filters.cc
 )
 target_include_directories(mmbench_core PUBLIC src ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(mmbench_core PUBLIC
-  mujoco::mujoco Eigen3::Eigen PkgConfig::KDL PkgConfig::URDFDOM PkgConfig::YAMLCPP)
+  mujoco::mujoco Eigen3::Eigen PkgConfig::KDL PkgConfig::URDFDOM PkgConfig::YAMLCPP
+  nlohmann_json::nlohmann_json)
 target_compile_definitions(mmbench_core PUBLIC
   MMBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# off-screen rendering (OSMesa, no display or GPU): frames, video and composite of a run
+add_library(mmbench_render
+  src/render/offscreen_context.cc
+  src/render/frame_renderer.cc
+  src/render/png_writer.cc
+  src/render/overlay.cc
+  src/render/frame_capture.cc
+  src/render/composite.cc
+  src/render/video.cc
+  src/render/render_session.cc
+)
+target_link_libraries(mmbench_render
+  PUBLIC mmbench_core PkgConfig::OSMESA
+  PRIVATE PkgConfig::LIBPNG)
 
 add_executable(mmbench
   src/cli/main.cc
   src/cli/cmd_run.cc
+  src/cli/cmd_render.cc
+  src/cli/render_options.cc
   src/cli/cmd_validate.cc
+  src/cli/cmd_ablation.cc
+  src/cli/cmd_check_claims.cc
 )
-target_link_libraries(mmbench PRIVATE mmbench_core CLI11::CLI11)
+target_link_libraries(mmbench PRIVATE mmbench_core mmbench_render CLI11::CLI11)
 target_include_directories(mmbench PRIVATE src)
 
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# benchmarks: timings are measured here, never asserted in tests
+add_executable(controller_update benchmarks/controller_update.cc)
+target_link_libraries(controller_update PRIVATE mmbench_core)
+set_target_properties(controller_update PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/benchmarks)

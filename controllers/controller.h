@@ -44,6 +44,8 @@ struct ControllerContext {
   Eigen::VectorXd torque_limit;                            // actuator limits (N m)
   Eigen::VectorXd q_initial;                               // configuration at reset (rad)
   double period = 0.008;                                   // control period (s)
+  double tool_mass = 0.0;  // mass of the tool beyond the flange sensor, at the tool point (kg)
+  Eigen::Vector3d p_TS = Eigen::Vector3d::Zero();  // position of the sensor in the tool frame (m)
 };
 
 class Controller {

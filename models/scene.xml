@@ -6,24 +6,26 @@
   Menagerie's universal_robots_ur5e so that its inertial parameters (set A of shared/FACTS.md:
   masses, centres of mass, diagonal inertias, armature 0.1) apply unchanged. The offsets along the
   parallel joint axes 2-4 (0.138, -0.131, 0.1263 m) add up to d4.
-  Joint friction from the paper's Gazebo code: Coulomb 2 N m, viscous 0.2 N m s/rad.
+  Joint friction from the paper's Gazebo code: Coulomb 2 N m, viscous 0.2 N m s/rad (the
+  scenario's robot.joint_friction and robot.joint_damping replace them at load).
   Torque-controlled: motor actuators with the UR5e's torque limits (150/28 N m).
 
   Base: 80 kg box, 0.898 x 0.584 x 0.35 m, moving in x, y and yaw through velocity actuators of
   finite gain, so the arm's reaction moves it. Its frame {b} lies on the floor under the centre of
   the footprint; the arm is mounted on top, 0.35 m up.
 
-  Wall: a plate on a spring-damper slide joint along its normal (world y), so the wall's stiffness
-  (N/m) and damping (N s/m) are the joint's, set by the scenario at load time. Its contact face is
-  at y = 0.8 m when the spring is relaxed. The tool-wall contact itself is made stiff (explicit
-  pair: solref 0.002 1, solimp 0.95 0.99 0.001; at rest it yields about 1e-8 m under 10 N),
-  so the plate's spring carries the compliance. A harder impedance (solimp 0.99 0.999) makes
-  the contact chatter at 100 Hz against a 1e5 N/m wall; this one settles.
+  Wall: a static box whose face is the plane y = 0.8 m. The tool-wall contact is not MuJoCo's
+  soft contact (its solref acts at acceleration level, so its numbers are not N/m): mmbench applies
+  it itself every physics step as a force on the tool, normal force k x + b x_dot (x the sphere's
+  penetration, k and b the scenario's wall stiffness and damping, never pulling) and Coulomb
+  friction (src/sim/wall_contact.h). A plate on a spring-damper slide joint behind a stiff MuJoCo
+  contact was tried first: a plate light enough not to add its own resonance chatters on the
+  contact at the physics rate. The arm's links still collide with the box through MuJoCo.
 
-  Names the code relies on: joints base_x, base_y, base_yaw, the six UR joints, wall_slide;
+  Names the code relies on: joints base_x, base_y, base_yaw, the six UR joints;
   actuators base_x_vel, base_y_vel, base_yaw_vel, and one <joint>_motor per arm joint;
   sites arm_mount, flange, tool_center; sensors flange_force, flange_torque, mount_force,
-  mount_torque; bodies mir_base, ur5e_base, tool, wall_plate; geoms tool_tip, wall_face.
+  mount_torque; bodies mir_base, ur5e_base, tool; geoms tool_tip, wall_face.
 -->
 <mujoco model="mmbench_ur5e_mir100">
   <compiler angle="radian" autolimits="true"/>
@@ -66,6 +68,13 @@
       <inertial pos="0 0 0.175" mass="80" diaginertia="3.090 6.193 7.650"/>
       <geom name="mir_body" type="box" size="0.449 0.292 0.175" pos="0 0 0.175" material="mir"/>
       <site name="base_frame" size="0.02"/>
+      <!-- cameras that go with the robot (mmbench render --camera): a photo from ahead of it,
+           along the wall; a close-up aimed at the tool; a high view that follows the robot -->
+      <camera name="side" mode="track" pos="2.0 -1.2 1.4"
+              xyaxes="0.667 0.745 0 -0.223 0.200 0.954"/>
+      <camera name="tool_closeup" mode="targetbody" target="tool" pos="0.7 0.6 0.92"/>
+      <camera name="follow" mode="trackcom" pos="-0.9 -2.6 2.1"
+              xyaxes="0.911 -0.412 0 0.166 0.368 0.915"/>
 
       <!-- the arm's mount; the mount F/T sensor measures what the base exerts on the arm -->
       <body name="ur5e_base" pos="0 0 0.35" childclass="ur5e">
@@ -117,19 +126,10 @@
       </body>
     </body>
 
-    <!-- wall plate: face at y = 0.8 m, spring-damper along y set by the scenario -->
-    <body name="wall_plate" pos="10 0.81 1.0">
-      <joint name="wall_slide" type="slide" axis="0 1 0"/>
-      <inertial pos="0 0 0" mass="1" diaginertia="1 1 1"/>
-      <geom name="wall_face" type="box" size="30 0.01 1.0" contype="0" conaffinity="1"
-            material="wall"/>
-    </body>
+    <!-- the wall: face at y = 0.8 m (the scenario's wall.face_y), along the whole path in x -->
+    <geom name="wall_face" type="box" size="30 0.01 1.0" pos="10 0.81 1.0" contype="0"
+          conaffinity="1" material="wall"/>
   </worldbody>
-
-  <contact>
-    <pair name="tool_wall" geom1="tool_tip" geom2="wall_face" condim="3"
-          friction="0.2 0.2 0.005 0.0001 0.0001" solref="0.002 1" solimp="0.95 0.99 0.001"/>
-  </contact>
 
   <actuator>
     <velocity name="base_x_vel" joint="base_x" kv="4000"/>

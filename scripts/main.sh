@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
-# The main job on the built-in default: install, build, run scenarios/hold.yaml into out/hold.
+# The main job on the built-in default: install, build, run the paper's ablation (2 scenarios x
+# C1-C4 x 10 seeds) into out/ablation, print its table and check the paper's claims on it.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 ./scripts/build.sh
-./build/mmbench run scenarios/hold.yaml --out out/hold "$@"
+./build/mmbench ablation --out out/ablation "$@"
+./build/mmbench check-claims out/ablation ||
+  echo "Some of the paper's claims do not reproduce; results/paper/README.md says why."

@@ -7,8 +7,8 @@ packages=(
   build-essential cmake pkg-config git
   libmujoco-dev libqhull-dev       # MuJoCo 2.2.2 (its CMake config names qhull's headers)
   libeigen3-dev liborocos-kdl-dev liburdfdom-dev
-  libyaml-cpp-dev libcli11-dev googletest libgtest-dev
-  libosmesa6-dev libassimp-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev googletest libgtest-dev
+  libosmesa6-dev libpng-dev libassimp-dev
 )
 
 missing=()

@@ -1,8 +1,9 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(mmbench_test_support STATIC support/twin.cc)
+add_library(mmbench_test_support STATIC support/twin.cc support/cli.cc)
 target_link_libraries(mmbench_test_support PUBLIC mmbench_core GTest::gtest)
+target_compile_definitions(mmbench_test_support PRIVATE MMBENCH_BINARY="$<TARGET_FILE:mmbench>")
 target_include_directories(mmbench_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # one executable per stage of the pipeline; tests/ mirrors src/ and controllers/
@@ -18,6 +19,11 @@ mmbench_test(model_test model/nominal_model_test.cc model/coupling_test.cc)
 mmbench_test(scene_test scene/wall_test.cc)
 mmbench_test(sim_test sim/hold_test.cc)
 mmbench_test(cli_test cli/cli_test.cc)
+mmbench_test(batch_test batch/ablation_test.cc)
+mmbench_test(render_test render/render_test.cc render/render_cli_test.cc)
+target_link_libraries(render_test PRIVATE mmbench_render PkgConfig::LIBPNG)
+mmbench_test(controllers_test controllers/filters_test.cc controllers/task_impedance_test.cc
+             support/allocation_counter.cc)
 
 # smoke tests of the binary itself
 add_test(NAME mmbench_help COMMAND mmbench --help)

@@ -9,6 +9,9 @@ namespace mmbench {
 enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitDiverged = 3 };
 
 void SetupRunCommand(CLI::App& app);
+void SetupRenderCommand(CLI::App& app);
 void SetupValidateCommand(CLI::App& app);
+void SetupAblationCommand(CLI::App& app);
+void SetupCheckClaimsCommand(CLI::App& app);
 
 }  // namespace mmbench

@@ -25,7 +25,10 @@ int main(int argc, char** argv) {
                                         MMBENCH_GIT_COMMIT + ", MuJoCo " + mj_versionString() +
                                         ")");
   mmbench::SetupRunCommand(app);
+  mmbench::SetupRenderCommand(app);
   mmbench::SetupValidateCommand(app);
+  mmbench::SetupAblationCommand(app);
+  mmbench::SetupCheckClaimsCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -56,6 +56,30 @@ class YamlReader {
     sub.Finish();
   }
 
+  // A fixed-size list of sections, e.g. one transfer function per task axis.
+  template <class S, size_t N>
+  void SectionArray(const char* key, std::array<S, N>& sections, const char* help) {
+    (void)help;
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    const std::string path = Path(key);
+    if (!node.IsSequence() || node.size() != N) {
+      ctx_->problems.Add(ctx_->Where(path, node), path,
+                         "must be a list of " + std::to_string(N) + " maps");
+      return;
+    }
+    for (size_t i = 0; i < N; ++i) {
+      const std::string item = path + "[" + std::to_string(i) + "]";
+      if (!node[i].IsMap()) {
+        ctx_->problems.Add(ctx_->Where(item, node[i]), item, "must be a map of keys");
+        continue;
+      }
+      YamlReader sub(node[i], ctx_, item + ".");
+      sections[i].Visit(sub);
+      sub.Finish();
+    }
+  }
+
   // Reports the keys of the map that no Field or Section asked for.
   void Finish();
 

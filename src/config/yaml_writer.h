@@ -24,7 +24,7 @@ class YamlWriter {
   void Field(const char* key, const T& value, const char* help, const Check& = {}) {
     *out_ << YAML::Key << key << YAML::Value;
     Emit(value);
-    *out_ << YAML::Comment(help);
+    if (!in_flow_) *out_ << YAML::Comment(help);
   }
 
   template <class S>
@@ -32,6 +32,19 @@ class YamlWriter {
     *out_ << YAML::Key << key << YAML::Comment(help) << YAML::Value << YAML::BeginMap;
     section.Visit(*this);
     *out_ << YAML::EndMap;
+  }
+
+  template <class S, size_t N>
+  void SectionArray(const char* key, std::array<S, N>& sections, const char* help) {
+    *out_ << YAML::Key << key << YAML::Comment(help) << YAML::Value << YAML::BeginSeq;
+    in_flow_ = true;  // one line per section, without comments
+    for (S& s : sections) {
+      *out_ << YAML::Flow << YAML::BeginMap;
+      s.Visit(*this);
+      *out_ << YAML::EndMap;
+    }
+    in_flow_ = false;
+    *out_ << YAML::EndSeq;
   }
 
  private:
@@ -48,6 +61,7 @@ class YamlWriter {
   }
 
   YAML::Emitter* out_;
+  bool in_flow_ = false;
 };
 
 // The whole struct as a YAML document.

@@ -82,12 +82,13 @@ struct NominalDynamics::Scratch {
 
 NominalDynamics::NominalDynamics(const NominalModel& model)
     : model_(model),
+      chain_(model.chain()),
       dyn_(std::make_unique<KDL::ChainDynParam>(
-          model.chain(), KDL::Vector(model.options().gravity_A.x(), model.options().gravity_A.y(),
-                                     model.options().gravity_A.z()))),
-      fk_(std::make_unique<KDL::ChainFkSolverPos_recursive>(model.chain())),
-      jac_(std::make_unique<KDL::ChainJntToJacSolver>(model.chain())),
-      jacdot_(std::make_unique<KDL::ChainJntToJacDotSolver>(model.chain())),
+          chain_, KDL::Vector(model.options().gravity_A.x(), model.options().gravity_A.y(),
+                              model.options().gravity_A.z()))),
+      fk_(std::make_unique<KDL::ChainFkSolverPos_recursive>(chain_)),
+      jac_(std::make_unique<KDL::ChainJntToJacSolver>(chain_)),
+      jacdot_(std::make_unique<KDL::ChainJntToJacDotSolver>(chain_)),
       s_(std::make_unique<Scratch>(model.dof())) {
   jacdot_->setHybridRepresentation();
 }

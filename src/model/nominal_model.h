@@ -57,7 +57,8 @@ struct NominalTerms {
   void Resize(int n);
 };
 
-// Per-worker evaluator: KDL's solvers keep scratch buffers, so each thread owns one.
+// Per-worker evaluator: KDL's solvers keep scratch buffers and its joints cache their last pose
+// (mutable members), so each thread owns one, with its own copy of the chain.
 class NominalDynamics {
  public:
   explicit NominalDynamics(const NominalModel& model);
@@ -72,6 +73,7 @@ class NominalDynamics {
 
  private:
   const NominalModel& model_;
+  KDL::Chain chain_;  // this evaluator's copy: the solvers below refer to it
   std::unique_ptr<KDL::ChainDynParam> dyn_;
   std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk_;
   std::unique_ptr<KDL::ChainJntToJacSolver> jac_;

@@ -25,7 +25,9 @@ OutputDir::~OutputDir() {
 }
 
 std::string OutputDir::File(const std::string& name) const {
-  return (fs::path(staging_) / name).string();
+  const fs::path path = fs::path(staging_) / name;
+  fs::create_directories(path.parent_path());
+  return path.string();
 }
 
 void OutputDir::Commit() {
@@ -33,7 +35,9 @@ void OutputDir::Commit() {
     fs::rename(staging_, final_);
   } else {
     for (const fs::directory_entry& e : fs::directory_iterator(staging_)) {
-      fs::rename(e.path(), fs::path(final_) / e.path().filename());
+      const fs::path target = fs::path(final_) / e.path().filename();
+      if (fs::is_directory(target)) fs::remove_all(target);
+      fs::rename(e.path(), target);
     }
     fs::remove(staging_);
   }

@@ -13,9 +13,9 @@ class OutputDir {
   OutputDir(const OutputDir&) = delete;
   OutputDir& operator=(const OutputDir&) = delete;
 
-  // Path of `name` inside the staging directory.
+  // Path of `name` (which may hold folders, created here) inside the staging directory.
   std::string File(const std::string& name) const;
-  // Moves every staged file into the final directory (created if needed), replacing same names.
+  // Moves every staged entry into the final directory (created if needed), replacing same names.
   void Commit();
 
  private:

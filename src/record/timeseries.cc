@@ -1,5 +1,6 @@
 #include "record/timeseries.h"
 
+#include <algorithm>
 #include <charconv>
 #include <fstream>
 #include <stdexcept>
@@ -21,9 +22,11 @@ Timeseries::Timeseries() {
   add("flange_", {"fx", "fy", "fz", "tx", "ty", "tz"});
   add("mount_", {"fx", "fy", "fz", "tx", "ty", "tz"});
   add("wall_", {"displacement", "force"});
+  add("ref_", {"x", "y", "z", "qw", "qx", "qy", "qz", "fy", "kfy"});
 }
 
-void Timeseries::Record(const Scene& scene, const WallConfig& wall, const mjData* d) {
+void Timeseries::Record(const Scene& scene, const WallContactState& wall,
+                        const TaskReference& reference, const mjData* d) {
   const mjModel* m = scene.model();
   const SceneIndex& x = scene.index();
   const size_t start = data_.size();
@@ -55,9 +58,13 @@ void Timeseries::Record(const Scene& scene, const WallConfig& wall, const mjData
   for (int adr : {x.flange_force, x.flange_torque, x.mount_force, x.mount_torque}) {
     for (int k = 0; k < 3; ++k) *row++ = d->sensordata[adr + k];
   }
-  const double delta = d->qpos[x.wall_qpos];
-  *row++ = delta;
-  *row++ = wall.stiffness * delta + wall.damping * d->qvel[x.wall_dof];
+  *row++ = std::max(0.0, wall.penetration);
+  *row++ = wall.normal_force;
+  for (int k = 0; k < 3; ++k) *row++ = reference.p(k);
+  const Eigen::Quaterniond q_ref(reference.R);
+  for (double qk : {q_ref.w(), q_ref.x(), q_ref.y(), q_ref.z()}) *row++ = qk;
+  *row++ = reference.f(1);
+  *row++ = reference.K_f(1);
 }
 
 size_t Timeseries::Column(const std::string& name) const {

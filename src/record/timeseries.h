@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "controllers/controller.h"
 #include "scene/scene.h"
+#include "sim/wall_contact.h"
 
 namespace mmbench {
 
@@ -15,8 +17,9 @@ class Timeseries {
  public:
   Timeseries();
   // Appends the state of `d` after mj_step1 (positions and velocities of time d->time; wrenches
-  // of the previous physics step) with the wall parameters of `wall`.
-  void Record(const Scene& scene, const WallConfig& wall, const mjData* d);
+  // of the previous physics step), the wall contact of this step and the current reference.
+  void Record(const Scene& scene, const WallContactState& wall, const TaskReference& reference,
+              const mjData* d);
 
   const std::vector<std::string>& columns() const { return columns_; }
   size_t rows() const { return columns_.empty() ? 0 : data_.size() / columns_.size(); }

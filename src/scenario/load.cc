@@ -4,10 +4,12 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <tuple>
 
 #include "config/overrides.h"
 #include "config/yaml_reader.h"
 #include "config/yaml_writer.h"
+#include "controllers/filters.h"
 #include "controllers/registry.h"
 
 namespace mmbench {
@@ -42,14 +44,48 @@ void CheckCrossFields(const Scenario& s, ReadContext& ctx) {
     ctx.problems.Add(LocationOf(ctx, "output.record_period"), "output.record_period",
                      "must be a whole multiple of physics.timestep");
   }
-  // the wall plate's spring is integrated explicitly: keep its period well above the step
-  const double omega_dt = std::sqrt(s.wall.stiffness / s.wall.plate_mass) * s.physics.timestep;
-  if (omega_dt > 1.0) {
-    ctx.problems.Add(
-        LocationOf(ctx, "wall.plate_mass"), "wall.plate_mass",
-        "too light for wall.stiffness at this time step: sqrt(k/m)*dt = " + FormatDouble(omega_dt) +
-            " > 1; use a plate of at least " +
-            FormatDouble(s.wall.stiffness * s.physics.timestep * s.physics.timestep) + " kg");
+  const auto& band = s.base.motion.random_band;
+  if (!(band[0] < band[1])) {
+    ctx.problems.Add(LocationOf(ctx, "base.motion.random_band"), "base.motion.random_band",
+                     "needs lowest < highest frequency");
+  }
+  const TaskConfig& t = s.task;
+  if (!(t.approach_start <= t.contact_start && t.contact_start <= t.release_start &&
+        t.release_start <= t.release_end)) {
+    ctx.problems.Add(LocationOf(ctx, "task"), "task",
+                     "needs approach_start <= contact_start <= release_start <= release_end");
+  }
+  if (t.force_times.size() != t.force_levels.size()) {
+    ctx.problems.Add(LocationOf(ctx, "task.force_levels"), "task.force_levels",
+                     "needs one level per entry of task.force_times (" +
+                         std::to_string(t.force_times.size()) + "), got " +
+                         std::to_string(t.force_levels.size()));
+  }
+  for (size_t i = 1; i < t.force_times.size(); ++i) {
+    if (!(t.force_times[i - 1] < t.force_times[i])) {
+      ctx.problems.Add(LocationOf(ctx, "task.force_times"), "task.force_times",
+                       "must increase strictly");
+      break;
+    }
+  }
+  // every filter must discretize at the control period (proper, stable, well formed)
+  const TaskControlConfig& c = s.task_control;
+  const Discretization method = ParseDiscretization(c.discretization);
+  for (const auto& [name, tfs, times_s] :
+       {std::tuple{"G_f2", &c.G_f2, true}, std::tuple{"G_f1", &c.G_f1, true}}) {
+    for (size_t i = 0; i < tfs->size(); ++i) {
+      const std::string key = "task_control." + std::string(name) + "[" + std::to_string(i) + "]";
+      try {
+        const ContinuousTf tf{(*tfs)[i].num, (*tfs)[i].den};
+        DiscreteFilter::FromContinuous(tf, s.control.period, method);
+        if (times_s) DiscreteFilter::FromContinuous(TimesS(tf), s.control.period, method);
+      } catch (const std::invalid_argument& e) {
+        const Location where = ctx.located.count(key + ".den")
+                                   ? LocationOf(ctx, key + ".den")
+                                   : LocationOf(ctx, "task_control." + std::string(name));
+        ctx.problems.Add(where, key, e.what());
+      }
+    }
   }
   const std::string controller_error =
       Check::OneOf(ControllerIds()).Violation(s.control.controller);

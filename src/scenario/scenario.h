@@ -5,6 +5,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "config/fields.h"
 
@@ -39,7 +40,11 @@ struct RobotConfig {
   // start configuration (rad): inverse kinematics of the tool centre at (0.2, 0.4, 0.45) m in
   // the arm's mount frame, tool z along +y (shared/FACTS.md section 1)
   Vec6 initial_q{0.6051, -1.5177, 2.1652, 2.4940, -0.6051, 0.0};
-  double tool_extra_mass = 0.0;  // unmodelled payload added to the plant's tool (kg)
+  double tool_extra_mass = 0.0;     // payload on the plant's tool, beyond the F/T sensor (kg)
+  Vec6 joint_torque_disturbance{};  // constant torque on the arm joints, unknown to the controllers
+                                    // (N m)
+  double joint_friction = 2.0;      // Coulomb friction of every arm joint (N m), FACTS.md
+  double joint_damping = 0.2;       // viscous friction of every arm joint (N m s/rad), FACTS.md
 
   template <class V>
   void Visit(V& v) {
@@ -48,8 +53,16 @@ struct RobotConfig {
             "URDF of the nominal model; relative to the scenario file");
     v.Field("initial_q", initial_q, "initial arm joint angles (rad)", Check::Range(-6.3, 6.3));
     v.Field("tool_extra_mass", tool_extra_mass,
-            "payload added to the plant's tool, unknown to the controllers (kg)",
+            "payload added to the plant's tool beyond the F/T sensor; the controllers assume the "
+            "tool's own mass, so they read its weight as a contact force (kg)",
             Check::Range(0.0, 5.0));
+    v.Field("joint_torque_disturbance", joint_torque_disturbance,
+            "constant torque on the arm joints, unknown to the controllers (N m)",
+            Check::Range(-100.0, 100.0));
+    v.Field("joint_friction", joint_friction, "Coulomb friction of every arm joint (N m)",
+            Check::Range(0.0, 50.0));
+    v.Field("joint_damping", joint_damping, "viscous friction of every arm joint (N m s/rad)",
+            Check::Range(0.0, 50.0));
   }
 };
 
@@ -71,7 +84,10 @@ struct NominalConfig {
 
 // The base's commanded planar velocity in the world frame {I}: a forward drive along x that
 // starts at start_time and ramps at forward_accel, plus optional sinusoids of lateral position
-// and yaw (their derivatives are commanded).
+// and yaw (their derivatives are commanded), plus seeded band-limited random velocity changes
+// (a sum of sinusoids of random frequency within random_band and random phase, scaled to
+// random_rms, faded in over the first second). The band's lower edge keeps the base's
+// excursions bounded: a tone at f displaces it by its velocity amplitude over 2 pi f.
 struct BaseMotionConfig {
   double start_time = 10.0;        // s
   double forward_speed = 0.0;      // m/s
@@ -80,6 +96,9 @@ struct BaseMotionConfig {
   double lateral_period = 8.0;     // s
   double yaw_amplitude = 0.0;      // rad
   double yaw_period = 8.0;         // s
+  std::array<double, 3>
+      random_rms{};  // RMS of the random changes of v_x, v_y (m/s), yaw rate (rad/s)
+  std::array<double, 2> random_band{0.1, 0.5};  // frequencies of the random changes (Hz)
 
   template <class V>
   void Visit(V& v) {
@@ -95,12 +114,21 @@ struct BaseMotionConfig {
     v.Field("yaw_amplitude", yaw_amplitude, "amplitude of the yaw sinusoid (rad)",
             Check::Range(0.0, 0.5));
     v.Field("yaw_period", yaw_period, "period of the yaw sinusoid (s)", Check::Range(0.5, 1000.0));
+    v.Field("random_rms", random_rms,
+            "RMS of the random velocity changes: v_x, v_y (m/s), yaw rate (rad/s)",
+            Check::Range(0.0, 0.5));
+    v.Field("random_band", random_band, "lowest and highest frequency of the random changes (Hz)",
+            Check::Range(0.001, 10.0));
   }
 };
 
+// The base's drives track a velocity through actuators of finite gain, so the arm's reaction
+// moves the base; like a real base's path follower, the command also corrects the drift from
+// the commanded path: v = v_cmd + kp_position (p_cmd - p), p_cmd the integral of v_cmd.
 struct BaseConfig {
   double kv_linear = 4000.0;  // velocity-tracking gain of the x and y drives (N s/m)
   double kv_yaw = 400.0;      // velocity-tracking gain of the yaw drive (N m s/rad)
+  double kp_position = 1.0;   // path-following gain on the pose error (1/s)
   BaseMotionConfig motion;
 
   template <class V>
@@ -108,6 +136,9 @@ struct BaseConfig {
     v.Field("kv_linear", kv_linear, "velocity gain of the x/y drives (N s/m)",
             Check::Range(1.0, 1e5));
     v.Field("kv_yaw", kv_yaw, "velocity gain of the yaw drive (N m s/rad)", Check::Range(0.1, 1e4));
+    v.Field("kp_position", kp_position,
+            "path-following gain: velocity added per metre (radian) off the commanded path (1/s)",
+            Check::Range(0.0, 100.0));
     v.Section("motion", motion, "commanded base velocity");
   }
 };
@@ -116,8 +147,7 @@ struct WallConfig {
   double stiffness = 5000.0;  // spring of the wall along its normal (N/m)
   double damping = 50.0;      // damper of the wall along its normal (N s/m)
   double friction = 0.2;      // tool-wall Coulomb friction coefficient (-)
-  double face_y = 0.8;        // world y of the relaxed contact face (m)
-  double plate_mass = 1.0;    // mass of the moving wall plate (kg)
+  double face_y = 0.8;        // world y of the wall face (m)
 
   template <class V>
   void Visit(V& v) {
@@ -125,9 +155,7 @@ struct WallConfig {
             Check::Range(1.0, 1e7));
     v.Field("damping", damping, "wall damping along its normal (N s/m)", Check::Range(0.0, 1e5));
     v.Field("friction", friction, "tool-wall friction coefficient (-)", Check::Range(0.0, 2.0));
-    v.Field("face_y", face_y, "world y of the relaxed wall face (m)", Check::Range(0.3, 2.0));
-    v.Field("plate_mass", plate_mass, "mass of the wall plate on its spring (kg)",
-            Check::Range(0.01, 100.0));
+    v.Field("face_y", face_y, "world y of the wall face (m)", Check::Range(0.3, 2.0));
   }
 };
 
@@ -164,6 +192,128 @@ struct JointPdConfig {
   }
 };
 
+// The task-space reference of the wall-wiping timeline (shared/FACTS.md section 1), in {I}:
+// the tool starts at its start pose; from base.motion.start_time its x follows the base's
+// commanded forward motion; from approach_start it moves to the wall (quintic in y), arriving
+// at contact_start, when motion/force mode starts: K_f and the normal-force schedule switch on
+// and z wipes a sinusoid; from release_start K_f and the force ramp to zero and y returns to its
+// start (quintic), reached at release_end; full motion control after that.
+struct TaskConfig {
+  double approach_start = 15.0;  // s
+  double contact_start = 20.0;   // s
+  double release_start = 50.0;   // s
+  double release_end = 55.0;     // s
+  double contact_depth = 0.0;    // y reference in contact: tool surface at wall.face_y + this (m)
+  std::vector<double> force_times{20.0, 30.0, 40.0};  // start of each constant-force segment (s)
+  std::vector<double> force_levels{5.0, 10.0, 5.0};   // normal force on the wall per segment (N)
+  Vec6 K_f{0.0, 5.0, 0.0, 0.0, 0.0, 0.0};  // force gains in motion/force mode, {I} axes (-)
+  double wipe_center = 0.8;                // z of the wiping sinusoid (m)
+  double wipe_amplitude = 0.1;             // m
+  double wipe_period = 16.0;               // s
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("approach_start", approach_start, "the tool starts moving to the wall (s)",
+            Check::AtLeast(0.0));
+    v.Field("contact_start", contact_start, "motion/force mode starts, tool at the wall (s)",
+            Check::AtLeast(0.0));
+    v.Field("release_start", release_start, "force and K_f start ramping to zero (s)",
+            Check::AtLeast(0.0));
+    v.Field("release_end", release_end, "full motion control from here, tool back off the wall (s)",
+            Check::AtLeast(0.0));
+    v.Field("contact_depth", contact_depth,
+            "y reference in contact: tool surface this far beyond the relaxed wall face (m)",
+            Check::Range(-0.1, 0.1));
+    v.Field("force_times", force_times, "start of each constant-force segment (s)",
+            Check::AtLeast(0.0));
+    v.Field("force_levels", force_levels, "normal force on the wall in each segment (N)",
+            Check::Range(0.0, 100.0));
+    v.Field("K_f", K_f, "force gains in motion/force mode, per axis of {I} (-)",
+            Check::Range(0.0, 100.0));
+    v.Field("wipe_center", wipe_center, "z centre of the wiping sinusoid (m)",
+            Check::Range(0.0, 2.0));
+    v.Field("wipe_amplitude", wipe_amplitude, "amplitude of the wiping sinusoid in z (m)",
+            Check::Range(0.0, 0.5));
+    v.Field("wipe_period", wipe_period, "period of the wiping sinusoid (s)",
+            Check::Range(0.1, 1000.0));
+  }
+};
+
+// A continuous transfer function num(s)/den(s), coefficients in descending powers of s.
+struct TransferFunctionConfig {
+  std::vector<double> num;
+  std::vector<double> den;
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("num", num, "numerator coefficients, highest power of s first");
+    v.Field("den", den, "denominator coefficients, highest power of s first");
+  }
+};
+
+// Parameters of the task-space controllers C1-C4 (paper section 4.1 defaults).
+struct TaskControlConfig {
+  Vec6 K_d{200.0, 200.0, 200.0, 20.0, 20.0, 20.0};  // stiffness (N/m; N m/rad)
+  Vec6 D_d{2.0, 2.0, 2.0, 1.0, 1.0, 1.0};           // damping (N s/m; N m s/rad)
+  // the feedback UDE's low-pass per task axis: w/(s + w), w = 6, 6, 6, 3, 3, 3 rad/s
+  std::array<TransferFunctionConfig, 6> G_f2{{{{6.0}, {1.0, 6.0}},
+                                              {{6.0}, {1.0, 6.0}},
+                                              {{6.0}, {1.0, 6.0}},
+                                              {{3.0}, {1.0, 3.0}},
+                                              {{3.0}, {1.0, 3.0}},
+                                              {{3.0}, {1.0, 3.0}}}};
+  // the extended UDE's unit-DC-gain low-pass per axis: w_n = 6 rad/s, zeta = 0.707
+  std::array<TransferFunctionConfig, 6> G_f1{{{{36.0}, {1.0, 8.485, 36.0}},
+                                              {{36.0}, {1.0, 8.485, 36.0}},
+                                              {{36.0}, {1.0, 8.485, 36.0}},
+                                              {{36.0}, {1.0, 8.485, 36.0}},
+                                              {{36.0}, {1.0, 8.485, 36.0}},
+                                              {{36.0}, {1.0, 8.485, 36.0}}}};
+  // gain on the s G_f1 branch: 1 is the theory's filter, 3 the paper's printed 108 s/(...)
+  double G_f1_factor = 1.0;
+  std::string discretization = "tustin";  // tustin | zoh
+  double dls_threshold = 0.01;  // smallest singular value of J_hat where damping starts (-)
+  double dls_damping = 0.05;    // damping at a singular J_hat (-)
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("K_d", K_d, "task stiffness (N/m x3, N m/rad x3)", Check::Range(0.0, 1e6));
+    v.Field("D_d", D_d, "task damping (N s/m x3, N m s/rad x3)", Check::Range(0.0, 1e5));
+    v.SectionArray("G_f2", G_f2, "feedback UDE low-pass per task axis (C1-C3)");
+    v.SectionArray("G_f1", G_f1, "extended UDE unit-DC low-pass per task axis (C1)");
+    v.Field("G_f1_factor", G_f1_factor,
+            "gain on the s G_f1 branch: 1 = theory, 3 = the paper's printed filter (-)",
+            Check::Range(0.0, 10.0));
+    v.Field("discretization", discretization, "continuous-to-discrete method of every filter",
+            Check::OneOf({"tustin", "zoh"}));
+    v.Field("dls_threshold", dls_threshold,
+            "singular value of J_hat below which damped least squares starts (-)",
+            Check::Range(0.0, 1.0));
+    v.Field("dls_damping", dls_damping, "damping of the least squares at a singularity (-)",
+            Check::Range(0.0, 1.0));
+  }
+};
+
+// How a run is scored (docs/metrics.md).
+struct MetricsConfig {
+  double steady_fraction = 0.5;  // the steady part of each constant-force segment: its last half
+  double final_window = 5.0;     // steady-state motion error: mean over the run's last 5 s
+  double runaway_error = 0.5;    // a tool this far from its reference has diverged (m)
+
+  template <class V>
+  void Visit(V& v) {
+    v.Field("steady_fraction", steady_fraction,
+            "fraction at the end of each constant-force segment that counts as steady (-)",
+            Check::Range(0.01, 1.0));
+    v.Field("final_window", final_window,
+            "the steady-state motion error is the mean error over this last part of the run (s)",
+            Check::Range(0.01, 1000.0));
+    v.Field("runaway_error", runaway_error,
+            "a tool this far from its reference ends the run as diverged (m)",
+            Check::Range(0.01, 10.0));
+  }
+};
+
 struct OutputConfig {
   double record_period = 0.008;  // time between recorded rows (s)
 
@@ -187,6 +337,9 @@ struct Scenario {
   WallConfig wall;
   SensorConfig sensors;
   JointPdConfig joint_pd;
+  TaskConfig task;
+  TaskControlConfig task_control;
+  MetricsConfig metrics;
   OutputConfig output;
 
   template <class V>
@@ -203,6 +356,9 @@ struct Scenario {
     v.Section("wall", wall, "the compliant wall");
     v.Section("sensors", sensors, "measurement noise");
     v.Section("joint_pd", joint_pd, "joint PD hold (controller joint_pd)");
+    v.Section("task", task, "the task-space reference: the wall-wiping timeline");
+    v.Section("task_control", task_control, "the task-space controllers C1-C4");
+    v.Section("metrics", metrics, "how a run is scored");
     v.Section("output", output, "what a run records");
   }
 };

@@ -53,16 +53,12 @@ Scene::Scene(const Scenario& s) {
       x.base_dof[i] = model_->jnt_dofadr[j];
       x.base_actuator[i] = id(mjOBJ_ACTUATOR, std::string(base_joints[i]) + "_vel", "actuator");
     }
-    const int wall = id(mjOBJ_JOINT, "wall_slide", "joint");
-    x.wall_qpos = model_->jnt_qposadr[wall];
-    x.wall_dof = model_->jnt_dofadr[wall];
     x.site_flange = id(mjOBJ_SITE, "flange", "site");
     x.site_tool = id(mjOBJ_SITE, "tool_center", "site");
     x.site_mount = id(mjOBJ_SITE, "arm_mount", "site");
     x.site_base = id(mjOBJ_SITE, "base_frame", "site");
     x.body_tool = id(mjOBJ_BODY, "tool", "body");
     x.body_arm_base = id(mjOBJ_BODY, "ur5e_base", "body");
-    x.body_wall = id(mjOBJ_BODY, "wall_plate", "body");
     x.geom_tool = id(mjOBJ_GEOM, "tool_tip", "geom");
     x.geom_wall = id(mjOBJ_GEOM, "wall_face", "geom");
     const auto sensor = [&](const char* name) {
@@ -72,20 +68,16 @@ Scene::Scene(const Scenario& s) {
     x.flange_torque = sensor("flange_torque");
     x.mount_force = sensor("mount_force");
     x.mount_torque = sensor("mount_torque");
-    const int pair = id(mjOBJ_PAIR, "tool_wall", "contact pair");
 
     // the scenario's physical parameters
     model_->opt.timestep = s.physics.timestep;
-    model_->jnt_stiffness[wall] = s.wall.stiffness;
-    model_->dof_damping[x.wall_dof] = s.wall.damping;
-    model_->qpos_spring[x.wall_qpos] = 0.0;
-    const double plate_scale = s.wall.plate_mass / model_->body_mass[x.body_wall];
-    model_->body_mass[x.body_wall] = s.wall.plate_mass;
-    for (int k = 0; k < 3; ++k) model_->body_inertia[3 * x.body_wall + k] *= plate_scale;
     const double half_thickness = model_->geom_size[3 * x.geom_wall + 1];
-    model_->body_pos[3 * x.body_wall + 1] = s.wall.face_y + half_thickness;
-    model_->pair_friction[5 * pair + 0] = s.wall.friction;
-    model_->pair_friction[5 * pair + 1] = s.wall.friction;
+    model_->geom_pos[3 * x.geom_wall + 1] = s.wall.face_y + half_thickness;
+
+    for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+      model_->dof_frictionloss[x.arm_dof[i]] = s.robot.joint_friction;
+      model_->dof_damping[x.arm_dof[i]] = s.robot.joint_damping;
+    }
 
     // velocity actuators: force = kv (ctrl - qvel)
     const std::array<double, 3> kv = {s.base.kv_linear, s.base.kv_linear, s.base.kv_yaw};
@@ -95,6 +87,7 @@ Scene::Scene(const Scenario& s) {
     }
 
     // unmodelled payload: a point mass at the tool centre
+    tool_mass_ = model_->body_mass[x.body_tool];
     if (s.robot.tool_extra_mass > 0.0) {
       const int b = x.body_tool;
       const double m0 = model_->body_mass[b];
@@ -106,8 +99,12 @@ Scene::Scene(const Scenario& s) {
       }
       model_->body_mass[b] = m1;
     }
-    // MuJoCo 2.2 has no mj_setConst: refresh the subtree masses that mj_comPos divides by (the
-    // constraint solver's invweight0 scaling keeps its compiled values)
+    // MuJoCo 2.2 has no mj_setConst. It keeps the diagonal inertia of "simple" bodies as
+    // compile-time constants: clear those flags so that edited masses are used, and refresh the
+    // subtree masses that mj_comPos divides by (the constraint solver's invweight0 scaling keeps
+    // its compiled values)
+    for (int b = 0; b < model_->nbody; ++b) model_->body_simple[b] = 0;
+    for (int v = 0; v < model_->nv; ++v) model_->dof_simplenum[v] = 0;
     for (int b = 0; b < model_->nbody; ++b) model_->body_subtreemass[b] = model_->body_mass[b];
     for (int b = model_->nbody - 1; b > 0; --b) {
       model_->body_subtreemass[model_->body_parentid[b]] += model_->body_subtreemass[b];
@@ -133,6 +130,17 @@ Eigen::VectorXd Scene::TorqueLimits() const {
     limit(i) = model_->actuator_ctrlrange[2 * index_.arm_actuator[i] + 1];
   }
   return limit;
+}
+
+Eigen::Vector3d Scene::SensorPositionInTool() const {
+  const auto site = [&](int id) {
+    const mjtNum* q = model_->site_quat + 4 * id;
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+    X.translation() = Eigen::Vector3d(model_->site_pos + 3 * id);
+    return X;
+  };
+  return (site(index_.site_tool).inverse() * site(index_.site_flange)).translation();
 }
 
 }  // namespace mmbench

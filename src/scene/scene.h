@@ -1,6 +1,6 @@
 // The simulated truth: the MJCF scene compiled once, with the scenario's physical parameters
-// (wall, base drives, payload, time step) written into the mjModel. Constant after loading, so
-// one Scene serves every worker of a batch, each with its own mjData.
+// (wall position, base drives, payload, time step) written into the mjModel. Constant after
+// loading, so one Scene serves every worker of a batch, each with its own mjData.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -19,9 +19,8 @@ struct SceneIndex {
   static constexpr int kArmDof = 6;
   std::array<int, kArmDof> arm_qpos{}, arm_dof{}, arm_actuator{};
   std::array<int, 3> base_qpos{}, base_dof{}, base_actuator{};  // x, y, yaw
-  int wall_qpos = -1, wall_dof = -1;
   int site_flange = -1, site_tool = -1, site_mount = -1, site_base = -1;
-  int body_tool = -1, body_arm_base = -1, body_wall = -1;
+  int body_tool = -1, body_arm_base = -1;
   int geom_tool = -1, geom_wall = -1;
   int flange_force = -1, flange_torque = -1, mount_force = -1, mount_torque = -1;  // sensor adr
 };
@@ -41,11 +40,18 @@ class Scene {
   const Eigen::Isometry3d& X_BA() const { return X_BA_; }
   // actuator torque limits of the arm joints (N m)
   Eigen::VectorXd TorqueLimits() const;
+  // the tool's mass as specified (without the scenario's unmodelled extra payload) (kg)
+  double ToolMass() const { return tool_mass_; }
+  // position of the flange sensor in the tool frame {T} (m)
+  Eigen::Vector3d SensorPositionInTool() const;
+  // radius of the wiping sphere (m)
+  double ToolRadius() const { return model_->geom_size[3 * index_.geom_tool]; }
 
  private:
   mjModel* model_ = nullptr;
   SceneIndex index_;
   Eigen::Isometry3d X_BA_ = Eigen::Isometry3d::Identity();
+  double tool_mass_ = 0.0;
 };
 
 // The arm joint names, in chain order, shared by the MJCF and the URDF.

@@ -2,18 +2,68 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace mmbench {
 
-Eigen::Vector3d BaseVelocityCommand(const BaseMotionConfig& m, double t) {
+ForwardMotion ForwardDrive(const BaseMotionConfig& m, double t) {
+  const double tau = t - m.start_time;
+  if (tau <= 0.0 || m.forward_speed == 0.0) return {};
+  // ramp at forward_accel up to forward_speed, then cruise
+  const double sign = m.forward_speed > 0.0 ? 1.0 : -1.0;
+  const double speed = std::abs(m.forward_speed);
+  const double t_ramp = speed / m.forward_accel;
+  if (tau < t_ramp) {
+    return {sign * 0.5 * m.forward_accel * tau * tau, sign * m.forward_accel * tau,
+            sign * m.forward_accel};
+  }
+  return {sign * (0.5 * speed * t_ramp + speed * (tau - t_ramp)), sign * speed, 0.0};
+}
+
+BaseCommand::BaseCommand(const BaseMotionConfig& motion, std::uint64_t seed) : motion_(motion) {
+  // a stream of its own, so that the sensor noise of the same seed is independent of it;
+  // uniform numbers from the generator's bits, identical on every standard library
+  std::mt19937_64 rng(seed ^ 0x6261736573656564ULL);
+  const auto uniform = [&rng] { return static_cast<double>(rng() >> 11) * 0x1.0p-53; };
+  for (auto& axis : tones_) {
+    for (Tone& tone : axis) {
+      const double f =
+          motion.random_band[0] + (motion.random_band[1] - motion.random_band[0]) * uniform();
+      tone.omega = 2.0 * M_PI * f;
+      tone.phase = 2.0 * M_PI * uniform();
+    }
+  }
+}
+
+Eigen::Vector3d BaseCommand::Velocity(double t) const {
+  const BaseMotionConfig& m = motion_;
   const double tau = t - m.start_time;
   if (tau < 0.0) return Eigen::Vector3d::Zero();
-  const double ramp = std::min(std::abs(m.forward_speed), m.forward_accel * tau);
   const double w_lat = 2.0 * M_PI / m.lateral_period;
   const double w_yaw = 2.0 * M_PI / m.yaw_period;
   // derivatives of y = A sin(w tau) and yaw = B sin(w tau)
-  return {std::copysign(ramp, m.forward_speed), m.lateral_amplitude * w_lat * std::cos(w_lat * tau),
-          m.yaw_amplitude * w_yaw * std::cos(w_yaw * tau)};
+  Eigen::Vector3d v(ForwardDrive(m, t).v, m.lateral_amplitude * w_lat * std::cos(w_lat * tau),
+                    m.yaw_amplitude * w_yaw * std::cos(w_yaw * tau));
+  // random changes: N unit sinusoids have an RMS of sqrt(N/2)
+  const double fade = std::min(1.0, tau);
+  const double scale = fade * std::sqrt(2.0 / kRandomTones);
+  for (int axis = 0; axis < 3; ++axis) {
+    if (m.random_rms[axis] == 0.0) continue;
+    double sum = 0.0;
+    for (const Tone& tone : tones_[axis]) sum += std::sin(tone.omega * tau + tone.phase);
+    v(axis) += m.random_rms[axis] * scale * sum;
+  }
+  return v;
+}
+
+BaseDriver::BaseDriver(const BaseConfig& config, std::uint64_t seed)
+    : command_(config.motion, seed), kp_(config.kp_position) {}
+
+Eigen::Vector3d BaseDriver::Step(double t, double dt, const Eigen::Vector3d& pose) {
+  const Eigen::Vector3d v = command_.Velocity(t);
+  const Eigen::Vector3d drive = v + kp_ * (pose_command_ - pose);
+  pose_command_ += dt * v;
+  return drive;
 }
 
 }  // namespace mmbench

@@ -7,6 +7,8 @@
 #include "scenario/load.h"
 #include "sim/base_command.h"
 #include "sim/plant_io.h"
+#include "sim/task_reference.h"
+#include "sim/wall_contact.h"
 
 namespace mmbench {
 namespace {
@@ -15,8 +17,9 @@ struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
 
-// a reason when the state is no longer physical, else ""
-std::string Divergence(const mjModel* m, const mjData* d) {
+// a reason when the state is no longer physical or the tool has run away, else ""
+std::string Divergence(const mjModel* m, const mjData* d, const Scene& scene,
+                       const TaskReference& reference, double runaway) {
   if (d->warning[mjWARN_BADQACC].number > 0)
     return "MuJoCo: bad acceleration (unstable simulation)";
   for (int i = 0; i < m->nq; ++i) {
@@ -25,22 +28,16 @@ std::string Divergence(const mjModel* m, const mjData* d) {
   for (int i = 0; i < m->nv; ++i) {
     if (!std::isfinite(d->qvel[i])) return "non-finite velocity";
   }
+  const Eigen::Vector3d p(d->site_xpos + 3 * scene.index().site_tool);
+  if ((p - reference.p).norm() > runaway)
+    return "runaway: the tool is over metrics.runaway_error from its reference";
   return "";
 }
 
 }  // namespace
 
-EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const Scenario& s,
-                         Controller& controller, Timeseries* record) {
-  const mjModel* m = scene.model();
-  const SceneIndex& x = scene.index();
-  std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
-  mjData* d = data.get();
-
-  // initial state: arm at initial_q, base and wall at rest
-  for (int i = 0; i < SceneIndex::kArmDof; ++i) d->qpos[x.arm_qpos[i]] = s.robot.initial_q[i];
-  mj_forward(m, d);
-
+ControllerContext MakeControllerContext(const Scene& scene, const NominalModel& nominal,
+                                        const Scenario& s) {
   ControllerContext context;
   context.model = &nominal;
   context.X_BA = scene.X_BA();
@@ -48,20 +45,48 @@ EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const 
   context.q_initial =
       Eigen::Map<const Eigen::VectorXd>(s.robot.initial_q.data(), SceneIndex::kArmDof);
   context.period = s.control.period;
-  controller.Configure(context);
+  context.tool_mass = scene.ToolMass();
+  context.p_TS = scene.SensorPositionInTool();
+  return context;
+}
 
+EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const Scenario& s,
+                         Controller& controller, Timeseries* record, EpisodeObserver* observer,
+                         const ReferenceSource* reference_source) {
+  const mjModel* m = scene.model();
+  const SceneIndex& x = scene.index();
+  std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
+  mjData* d = data.get();
+
+  // initial state: arm at initial_q, base at rest; the unmodelled joint torques act throughout
+  for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+    d->qpos[x.arm_qpos[i]] = s.robot.initial_q[i];
+    d->qfrc_applied[x.arm_dof[i]] = s.robot.joint_torque_disturbance[i];
+  }
+  mj_forward(m, d);
+
+  controller.Configure(MakeControllerContext(scene, nominal, s));
+
+  WallContact wall(scene, s.wall);
+  BaseDriver base(s.base, s.seed);
   PlantIo io(scene, s.sensors, s.seed);
   MeasuredState measured;
   measured.Resize(SceneIndex::kArmDof);
   io.Measure(d, measured);
   controller.Reset(measured);
 
-  // until the task references exist, the reference is the initial tool pose
-  TaskReference reference;
-  for (int k = 0; k < 3; ++k) reference.p(k) = d->site_xpos[3 * x.site_tool + k];
+  // the task timeline starts from the initial tool pose
+  Eigen::Isometry3d X_IT0 = Eigen::Isometry3d::Identity();
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) reference.R(r, c) = d->site_xmat[9 * x.site_tool + 3 * r + c];
+    X_IT0.translation()(r) = d->site_xpos[3 * x.site_tool + r];
+    for (int c = 0; c < 3; ++c) X_IT0.linear()(r, c) = d->site_xmat[9 * x.site_tool + 3 * r + c];
   }
+  const double tool_radius = m->geom_size[3 * x.geom_tool];
+  const TaskReferenceGenerator timeline(s.task, s.base.motion, X_IT0,
+                                        s.wall.face_y - tool_radius + s.task.contact_depth);
+  const ReferenceSource& task = reference_source ? *reference_source : timeline;
+  TaskReference reference;
+  task.At(0.0, reference);
 
   const int control_every = StepsPerControl(s);
   const int record_every =
@@ -73,18 +98,23 @@ EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const 
   const auto start = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) {
     mj_step1(m, d);
+    wall.Apply(m, d);
     if (k % control_every == 0) {
+      task.At(d->time, reference);
       io.Measure(d, measured);
       controller.Update(measured, reference, tau);
       io.ApplyTorques(tau, d);
       ++result.control_ticks;
     }
-    io.CommandBase(BaseVelocityCommand(s.base.motion, d->time), d);
-    if (record && k % record_every == 0) record->Record(scene, s.wall, d);
+    const Eigen::Vector3d base_pose(d->qpos[x.base_qpos[0]], d->qpos[x.base_qpos[1]],
+                                    d->qpos[x.base_qpos[2]]);
+    io.CommandBase(base.Step(d->time, s.physics.timestep, base_pose), d);
+    if (record && k % record_every == 0) record->Record(scene, wall.state(), reference, d);
+    if (observer) observer->OnStep(d, reference);
     const double t = d->time;  // MuJoCo resets mjData when it finds a bad acceleration
     mj_step2(m, d);
     ++result.physics_steps;
-    const std::string reason = Divergence(m, d);
+    const std::string reason = Divergence(m, d, scene, reference, s.metrics.runaway_error);
     if (!reason.empty()) {
       result.status = {"diverged", t, reason};
       break;

@@ -1,6 +1,6 @@
-// The episode loop: physics at the scenario's time step, the controller every control period
-// with its torques held in between (zero-order hold), the base driven by its command, the
-// recorder at its period, and divergence detection.
+// The episode loop: physics at the scenario's time step with the wall contact applied at every
+// step, the controller every control period with its torques held in between (zero-order hold),
+// the base driven by its command, the recorder at its period, and divergence detection.
 #pragma once
 
 #include <string>
@@ -9,6 +9,7 @@
 #include "model/nominal_model.h"
 #include "record/timeseries.h"
 #include "scene/scene.h"
+#include "sim/task_reference.h"
 
 namespace mmbench {
 
@@ -28,9 +29,25 @@ struct EpisodeResult {
   double realtime_factor = 0.0;  // simulated seconds per wall-clock second
 };
 
+// Sees the plant after every physics step's position and velocity stages (time d->time), with
+// the reference of the latest control tick. It must not change the simulation.
+class EpisodeObserver {
+ public:
+  virtual ~EpisodeObserver() = default;
+  virtual void OnStep(const mjData* d, const TaskReference& reference) = 0;
+};
+
+// What a controller is configured against: the nominal model, the mount, the actuator limits,
+// the start configuration, the control period and the tool's mass and sensor position.
+ControllerContext MakeControllerContext(const Scene& scene, const NominalModel& nominal,
+                                        const Scenario& scenario);
+
 // Runs `scenario` on `scene` with `controller` (configured here against `nominal`); records
-// into `record` when given.
+// into `record` and reports to `observer` when given. The reference is the scenario's task
+// timeline unless `reference` is given.
 EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const Scenario& scenario,
-                         Controller& controller, Timeseries* record);
+                         Controller& controller, Timeseries* record,
+                         EpisodeObserver* observer = nullptr,
+                         const ReferenceSource* reference = nullptr);
 
 }  // namespace mmbench

@@ -13,11 +13,16 @@ NominalModel MakeNominalModel(const Scenario& s) {
   return NominalModel::FromUrdfFile(s.robot.nominal_urdf, options);
 }
 
-EpisodeResult RunScenario(const Scenario& s, Timeseries* record) {
+EpisodeResult RunScenario(const Scenario& s, Timeseries* record, EpisodeObserver* observer) {
   const Scene scene(s);
+  return RunScenario(scene, s, record, observer);
+}
+
+EpisodeResult RunScenario(const Scene& scene, const Scenario& s, Timeseries* record,
+                          EpisodeObserver* observer) {
   const NominalModel nominal = MakeNominalModel(s);
   const std::unique_ptr<Controller> controller = MakeController(s.control.controller, s);
-  return RunEpisode(scene, nominal, s, *controller, record);
+  return RunEpisode(scene, nominal, s, *controller, record, observer);
 }
 
 }  // namespace mmbench

@@ -11,7 +11,13 @@ namespace mmbench {
 // The nominal model that the scenario's controllers use.
 NominalModel MakeNominalModel(const Scenario& scenario);
 
-// Builds everything `scenario` names and runs it, recording into `record` when given.
-EpisodeResult RunScenario(const Scenario& scenario, Timeseries* record);
+// Builds everything `scenario` names and runs it, recording into `record` and reporting to
+// `observer` when given.
+EpisodeResult RunScenario(const Scenario& scenario, Timeseries* record,
+                          EpisodeObserver* observer = nullptr);
+
+// The same on a scene the caller built from `scenario`, for observers that need its model.
+EpisodeResult RunScenario(const Scene& scene, const Scenario& scenario, Timeseries* record,
+                          EpisodeObserver* observer = nullptr);
 
 }  // namespace mmbench

@@ -1,6 +1,7 @@
 // The binary end to end: exit codes, messages, and no output directory after a bad input.
+#include "support/cli.h"
+
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -10,35 +11,18 @@
 namespace {
 
 namespace fs = std::filesystem;
+using mmbench::testing::Outcome;
+using mmbench::testing::TempDir;
 
-struct Outcome {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-Outcome Mmbench(const std::string& args) {
-  const std::string command = std::string(MMBENCH_BINARY) + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  char buffer[4096];
-  while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) output.append(buffer, n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
-
-fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("mmbench_cli_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+Outcome Mmbench(const std::string& args) { return mmbench::testing::RunMmbench(args); }
 
 void Write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
 const std::string kHold = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/hold.yaml";
 
 TEST(CliTest, RunWritesTheTimeSeriesAndTheResolvedScenario) {
-  const fs::path dir = TempDir("run");
+  const TempDir temp("run");
+  const fs::path& dir = temp.path();
   const Outcome r =
       Mmbench("run " + kHold + " --out " + (dir / "out").string() + " --set duration=0.5");
   ASSERT_EQ(r.code, 0) << r.output;
@@ -53,7 +37,8 @@ TEST(CliTest, RunWritesTheTimeSeriesAndTheResolvedScenario) {
 }
 
 TEST(CliTest, BadScenarioExitsTwoAndLeavesNoOutput) {
-  const fs::path dir = TempDir("bad");
+  const TempDir temp("bad");
+  const fs::path& dir = temp.path();
   Write(dir / "bad.yaml", "duration: 1\nwall:\n  stifness: 5\n");
   const fs::path out = dir / "out";
   const Outcome r = Mmbench("run " + (dir / "bad.yaml").string() + " --out " + out.string());
@@ -67,7 +52,8 @@ TEST(CliTest, BadScenarioExitsTwoAndLeavesNoOutput) {
 }
 
 TEST(CliTest, MalformedModelNamesTheFileAndMujocosMessage) {
-  const fs::path dir = TempDir("model");
+  const TempDir temp("model");
+  const fs::path& dir = temp.path();
   Write(dir / "broken.xml", "<mujoco><worldbody><body><geom type='sphere'/></body></worldbody>");
   Write(dir / "s.yaml", "robot:\n  scene: broken.xml\n");
   const Outcome r =
@@ -79,7 +65,8 @@ TEST(CliTest, MalformedModelNamesTheFileAndMujocosMessage) {
 }
 
 TEST(CliTest, ValidateReportsEveryFile) {
-  const fs::path dir = TempDir("validate");
+  const TempDir temp("validate");
+  const fs::path& dir = temp.path();
   Write(dir / "bad.yaml", "seed: -3\n");
   const Outcome r = Mmbench("validate " + kHold + " " + (dir / "bad.yaml").string());
   EXPECT_EQ(r.code, 2);

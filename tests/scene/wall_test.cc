@@ -1,11 +1,12 @@
 // The wall means what it says: the tool pushed into it with a known constant force settles at
-// penetration F/k, and the flange F/T sensor reads that force.
+// penetration F/k, and the flange F/T sensor reads that force; sliding, friction is mu f_n.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
 
 #include "scene/scene.h"
+#include "sim/wall_contact.h"
 #include "support/twin.h"
 
 namespace mmbench {
@@ -32,8 +33,8 @@ TEST_P(WallTest, SettlesAtForceOverStiffnessAndTheSensorReadsTheForce) {
   const Scenario s = testing::DefaultScenario({"wall.stiffness=" + std::to_string(c.stiffness),
                                                "wall.damping=" + std::to_string(c.damping)});
   const Scene scene(s);
-  // a private copy: the test removes joint friction (it would hold part of the load) and pins
-  // the base with stiff springs, so that the only compliance along y is the wall's
+  // the scene's model with joint friction removed (it would hold part of the load) and the base
+  // pinned by stiff springs, so that the only compliance along y is the wall's
   mjModel* m = mj_copyModel(nullptr, scene.model());
   const SceneIndex& x = scene.index();
   for (int i = 0; i < 6; ++i) m->dof_frictionloss[x.arm_dof[i]] = 0.0;
@@ -41,11 +42,10 @@ TEST_P(WallTest, SettlesAtForceOverStiffnessAndTheSensorReadsTheForce) {
     m->jnt_stiffness[m->dof_jntid[x.base_dof[i]]] = 1e7;
     m->dof_damping[x.base_dof[i]] = 1e5;
   }
-  mjData* d = mj_makeData(m);
-  for (int i = 0; i < 6; ++i) d->qpos[x.arm_qpos[i]] = s.robot.initial_q[i];
-  mj_forward(m, d);
+  testing::DataPtr data = testing::StartState(m, scene, s);
+  mjData* d = data.get();
   // move the base (and its spring reference) so that the sphere just touches the face
-  const double gap = s.wall.face_y - (d->site_xpos[3 * x.site_tool + 1] + 0.03);
+  const double gap = s.wall.face_y - (d->site_xpos[3 * x.site_tool + 1] + scene.ToolRadius());
   d->qpos[x.base_qpos[1]] = gap;
   m->qpos_spring[x.base_qpos[1]] = gap;
   mj_forward(m, d);
@@ -55,8 +55,10 @@ TEST_P(WallTest, SettlesAtForceOverStiffnessAndTheSensorReadsTheForce) {
   const Eigen::Vector3d p0(d->site_xpos + 3 * x.site_tool);
   const Eigen::Matrix3d R0 = SiteRotation(d, x.site_tool);
   std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
+  WallContact wall(scene, s.wall);
   for (int step = 0; step < 4000; ++step) {
     mj_step1(m, d);
+    wall.Apply(m, d);
     mj_jacSite(m, d, jacp.data(), jacr.data(), x.site_tool);
     mjtNum twist[6];
     mj_objectVelocity(m, d, mjOBJ_SITE, x.site_tool, twist, 0);
@@ -78,8 +80,8 @@ TEST_P(WallTest, SettlesAtForceOverStiffnessAndTheSensorReadsTheForce) {
   }
   ASSERT_EQ(d->warning[mjWARN_BADQACC].number, 0);
 
-  const double penetration = d->qpos[x.wall_qpos];
-  EXPECT_NEAR(penetration, c.force / c.stiffness, 0.02 * c.force / c.stiffness);
+  EXPECT_NEAR(wall.state().penetration, c.force / c.stiffness, 0.02 * c.force / c.stiffness);
+  EXPECT_NEAR(wall.state().normal_force, c.force, 0.02 * c.force);
 
   // sensor: the force of the flange on the tool, in the site frame; the tool pushes the wall
   // with that force less the tool's weight
@@ -91,15 +93,56 @@ TEST_P(WallTest, SettlesAtForceOverStiffnessAndTheSensorReadsTheForce) {
   EXPECT_NEAR(on_wall.x(), 0.0, 0.02 * c.force);  // no tangential load at rest
   EXPECT_NEAR(on_wall.z(), 0.0, 0.02 * c.force);
 
-  mj_deleteData(d);
   mj_deleteModel(m);
 }
 
 INSTANTIATE_TEST_SUITE_P(Stiffness, WallTest,
-                         ::testing::Values(WallCase{1e3, 100.0, 10.0}, WallCase{1e5, 1000.0, 10.0}),
+                         ::testing::Values(WallCase{1e3, 100.0, 10.0}, WallCase{1e5, 1000.0, 10.0},
+                                           WallCase{1.8e6, 1470.0, 5.0}),
                          [](const auto& info) {
                            return "k" + std::to_string(static_cast<int>(info.param.stiffness));
                          });
+
+TEST(WallContactTest, SlidingFrictionIsMuTimesTheNormalForce) {
+  const Scenario s =
+      testing::DefaultScenario({"wall.stiffness=1e4", "wall.damping=0", "wall.friction=0.3"});
+  const Scene scene(s);
+  const mjModel* m = scene.model();
+  const SceneIndex& x = scene.index();
+  testing::DataPtr data = testing::StartState(m, scene, s);
+  mjData* d = data.get();
+  // push the base so the sphere is 2 mm into the wall, sliding along +x at 0.1 m/s
+  d->qpos[x.base_qpos[1]] =
+      s.wall.face_y - (d->site_xpos[3 * x.site_tool + 1] + scene.ToolRadius()) + 0.002;
+  d->qvel[x.base_dof[0]] = 0.1;
+  mj_step1(m, d);
+  WallContact wall(scene, s.wall);
+  const WallContactState& c = wall.Apply(m, d);
+  EXPECT_NEAR(c.penetration, 0.002, 1e-12);
+  EXPECT_NEAR(c.normal_force, 20.0, 1e-9);
+  EXPECT_NEAR(c.friction.x(), -0.3 * 20.0 * 0.1 / std::hypot(0.1, WallContact::kStickSpeed), 1e-9);
+  EXPECT_NEAR(c.friction.z(), 0.0, 1e-9);
+  // the wrench is applied to the tool body: pushing out of the wall
+  EXPECT_NEAR(d->xfrc_applied[6 * x.body_tool + 1], -20.0, 1e-9);
+}
+
+TEST(WallContactTest, NoForceApartAndNeverPulling) {
+  const Scenario s = testing::DefaultScenario({"wall.damping=1e4"});
+  const Scene scene(s);
+  const mjModel* m = scene.model();
+  const SceneIndex& x = scene.index();
+  testing::DataPtr data = testing::StartState(m, scene, s);
+  mjData* d = data.get();
+  WallContact wall(scene, s.wall);
+  mj_step1(m, d);
+  EXPECT_EQ(wall.Apply(m, d).normal_force, 0.0);  // 0.34 m off the wall
+  // in contact but leaving fast: the damper would pull, the wall does not
+  d->qpos[x.base_qpos[1]] =
+      s.wall.face_y - (d->site_xpos[3 * x.site_tool + 1] + scene.ToolRadius()) + 0.001;
+  d->qvel[x.base_dof[1]] = -1.0;
+  mj_step1(m, d);
+  EXPECT_EQ(wall.Apply(m, d).normal_force, 0.0);
+}
 
 }  // namespace
 }  // namespace mmbench

@@ -69,6 +69,15 @@ std::string TwinUrdf(const mjModel* m) {
   return u.str();
 }
 
+DataPtr StartState(const mjModel* m, const Scene& scene, const Scenario& scenario) {
+  DataPtr d(mj_makeData(m));
+  for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+    d->qpos[scene.index().arm_qpos[i]] = scenario.robot.initial_q[i];
+  }
+  mj_forward(m, d.get());
+  return d;
+}
+
 NominalModelOptions TwinOptions(const mjModel* m) {
   NominalModelOptions o;
   for (const char* joint : kArmJointNames) {

@@ -4,10 +4,12 @@
 
 #include <mujoco/mujoco.h>
 
+#include <memory>
 #include <string>
 
 #include "model/nominal_model.h"
 #include "scenario/scenario.h"
+#include "scene/scene.h"
 
 namespace mmbench::testing {
 
@@ -17,6 +19,14 @@ Scenario DefaultScenario(const std::vector<std::string>& overrides = {});
 // URDF text of the arm of `m`, from body ur5e_base (link base_link) to site tool_center (link
 // tool_center), with every MuJoCo body pose, joint axis and inertia copied exactly.
 std::string TwinUrdf(const mjModel* m);
+
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+// New data of `m` with the arm at the scenario's initial_q, base at the origin, mj_forward done.
+DataPtr StartState(const mjModel* m, const Scene& scene, const Scenario& scenario);
 
 // Nominal model options matching the plant: armature from the MJCF.
 NominalModelOptions TwinOptions(const mjModel* m);

@@ -1,0 +1,175 @@
+#include "controllers/task_impedance.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <stdexcept>
+
+namespace mmbench {
+namespace {
+
+Matrix6 BlockRotation(const Eigen::Matrix3d& R) {
+  Matrix6 B = Matrix6::Zero();
+  B.topLeftCorner<3, 3>() = R;
+  B.bottomRightCorner<3, 3>() = R;
+  return B;
+}
+
+Eigen::Matrix3d Skew(const Eigen::Vector3d& w) {
+  Eigen::Matrix3d S;
+  S << 0.0, -w.z(), w.y(), w.z(), 0.0, -w.x(), -w.y(), w.x(), 0.0;
+  return S;
+}
+
+std::array<ContinuousTf, 6> Tfs(const std::array<TransferFunctionConfig, 6>& config, bool times_s) {
+  std::array<ContinuousTf, 6> tfs;
+  for (int i = 0; i < 6; ++i) {
+    tfs[i] = {config[i].num, config[i].den};
+    if (times_s) tfs[i] = TimesS(tfs[i]);
+  }
+  return tfs;
+}
+
+FilterBank6 Bank(const std::array<TransferFunctionConfig, 6>& config, bool times_s, double period,
+                 Discretization method, const char* key) {
+  try {
+    return FilterBank6(Tfs(config, times_s), period, method);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(std::string("task_control.") + key + ": " + e.what());
+  }
+}
+
+}  // namespace
+
+TaskImpedanceController::TaskImpedanceController(const TaskControlConfig& config,
+                                                 TaskControllerVariant variant)
+    : config_(config), variant_(variant) {}
+
+void TaskImpedanceController::Configure(const ControllerContext& context) {
+  if (context.model->dof() != 6) {
+    throw std::invalid_argument("the task-space controllers need a 6-joint arm, the model has " +
+                                std::to_string(context.model->dof()));
+  }
+  context_ = context;
+  K_d_ = Eigen::Map<const Vector6>(config_.K_d.data());
+  D_d_ = Eigen::Map<const Vector6>(config_.D_d.data());
+  const Discretization method = ParseDiscretization(config_.discretization);
+  if (variant_.ude) {
+    s_gf2_ = Bank(config_.G_f2, true, context.period, method, "G_f2");
+    gf2_ = Bank(config_.G_f2, false, context.period, method, "G_f2");
+  }
+  if (variant_.extended_ude) {
+    s_gf1_ = Bank(config_.G_f1, true, context.period, method, "G_f1");
+    gf1_ = Bank(config_.G_f1, false, context.period, method, "G_f1");
+  }
+  dynamics_.emplace(*context.model);
+  terms_.Resize(6);
+  coupling_.Resize(6);
+}
+
+void TaskImpedanceController::Reset(const MeasuredState&) {
+  for (FilterBank6* bank : {&s_gf2_, &gf2_, &s_gf1_, &gf1_}) bank->Reset();
+  s_hat_.setZero();
+  mu_c_hat_.setZero();
+}
+
+void TaskImpedanceController::Invert(const Matrix6& J) {
+  const Eigen::JacobiSVD<Matrix6> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Vector6 sigma = svd.singularValues();
+  const double eps = config_.dls_threshold;
+  const double sigma_min = sigma(5);
+  const double lambda2 = sigma_min >= eps ? 0.0
+                                          : (1.0 - (sigma_min / eps) * (sigma_min / eps)) *
+                                                config_.dls_damping * config_.dls_damping;
+  const Vector6 inv = sigma.cwiseQuotient((sigma.cwiseAbs2().array() + lambda2).matrix());
+  jinv_.noalias() = svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
+}
+
+void TaskImpedanceController::Update(const MeasuredState& state, const TaskReference& ref,
+                                     Eigen::VectorXd& tau) noexcept {
+  dynamics_->Compute(state.q, state.qd, terms_);
+  const Eigen::Isometry3d X_IA = state.base.X_IB * context_.X_BA;
+  // fixed-size copies: products of fixed-size matrices never touch the heap
+  const Vector6 qd = state.qd;
+  const Matrix6 M_q = terms_.M, C_q = terms_.C, J_A = terms_.J, J_A_dot = terms_.Jdot;
+  const Vector6 G_q = terms_.G;
+
+  // the controller's frame F: {I} with the coupling model, else the arm's mount {A}
+  Matrix6 J, J_dot;
+  Eigen::Matrix3d R_FI, R_FT;
+  Eigen::Vector3d p_FT;
+  Vector6 x_dot;
+  if (variant_.coupling_model) {
+    ComputeCoupling(context_.X_BA, state.base, terms_, state.qd, coupling_);
+    const Eigen::Matrix3d R_IA = X_IA.linear();
+    const Matrix6 B = BlockRotation(R_IA);
+    const Matrix6 B_dot = BlockRotation(Skew(state.base.V_IB.tail<3>()) * R_IA);
+    J = B * J_A;
+    J_dot = B_dot * J_A + B * J_A_dot;
+    R_FI.setIdentity();
+    R_FT = coupling_.X_IT.linear();
+    p_FT = coupling_.X_IT.translation();
+    x_dot = coupling_.x_dot;
+  } else {
+    J = J_A;
+    J_dot = J_A_dot;
+    R_FI = X_IA.linear().transpose();
+    R_FT = terms_.X_AT.linear();
+    p_FT = terms_.X_AT.translation();
+    x_dot = J * qd;
+  }
+  const Matrix6 B_FI = BlockRotation(R_FI);
+
+  // nominal task-space model, eq. (dynamics2.5)
+  Invert(J);
+  M0_ = jinv_.transpose() * M_q * jinv_;
+  C0_ = jinv_.transpose() * (C_q - M_q * jinv_ * J_dot) * jinv_;
+  const Matrix6& M0 = M0_;
+  const Matrix6& C0 = C0_;
+  const Vector6 G0 = jinv_.transpose() * G_q;
+
+  // the reference in F
+  const Eigen::Vector3d p_d =
+      variant_.coupling_model ? ref.p : Eigen::Vector3d(R_FI * (ref.p - X_IA.translation()));
+  const Eigen::Matrix3d R_d = R_FI * ref.R;
+  const Vector6 xd_d = B_FI * ref.V;
+  const Vector6 xdd_d = B_FI * ref.A;
+
+  // pose and velocity errors; orientation: the rotation vector of R R_d^T
+  Vector6 e, e_dot;
+  e.head<3>() = p_FT - p_d;
+  const Eigen::AngleAxisd e_r(R_FT * R_d.transpose());
+  e.tail<3>() = e_r.angle() * e_r.axis();
+  e_dot = x_dot - xd_d;
+
+  // the environment's wrench on the tool, about the tool point, from the flange sensor: the
+  // flange wrench on the tool plus the tool's weight, balanced by the contact
+  const Eigen::Vector3d f_flange = R_FT * state.F_S.head<3>();
+  const Eigen::Vector3d t_flange =
+      R_FT * state.F_S.tail<3>() + (R_FT * context_.p_TS).cross(f_flange);
+  const Eigen::Vector3d weight = context_.tool_mass * (R_FI * Eigen::Vector3d(0.0, 0.0, -9.81));
+  Vector6 f_e;
+  f_e.head<3>() = -(f_flange + weight);
+  f_e.tail<3>() = -t_flange;
+  const Vector6 f_e_d = -(B_FI * ref.f);
+  const Matrix6 K_f = B_FI * ref.K_f.asDiagonal() * B_FI.transpose();
+
+  // impedance, feedforward, and the estimates
+  const Vector6 u =
+      M0 * xdd_d - (D_d_.cwiseProduct(e_dot) + K_d_.cwiseProduct(e) - K_f * (f_e - f_e_d));
+  Vector6 f_ff = C0 * xd_d + G0 - f_e;
+  if (variant_.extended_ude) {
+    const Vector6 v = x_dot - J * qd;  // eta_dot + d
+    mu_c_hat_ = config_.G_f1_factor * s_gf1_.Step(M0 * v) + gf1_.Step(C0 * v);
+    f_ff -= mu_c_hat_;
+  }
+  const Vector6 f = f_ff + u - s_hat_;
+
+  // joint torques within the limits, and the feedback force that was really applied
+  tau = (J.transpose() * f).cwiseMax(-context_.torque_limit).cwiseMin(context_.torque_limit);
+  if (variant_.ude) {
+    const Vector6 f_fb = jinv_.transpose() * tau - f_ff;
+    s_hat_ = s_gf2_.Step(M0 * x_dot) - gf2_.Step(f_fb);
+  }
+}
+
+}  // namespace mmbench

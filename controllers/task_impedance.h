@@ -1,0 +1,72 @@
+// The four task-space controllers of the paper's ablation, each one change away from the next.
+// In the controller's frame F, with e = x - x_d, e_f = f_e - f_e,d and the nominal task-space
+// model M0 = J^-T Mq J^-1, C0 = J^-T (Cq - Mq J^-1 Jdot) J^-1, G0 = J^-T Gq (eq. dynamics2.5):
+//
+//   u   = M0 xdd_d - (D_d e_dot + K_d e - K_f e_f)                   impedance, eq.
+//   (impedancemodel) C4: f = u + C0 xd_d + G0 - f_e                                   F = {A},
+//   x_dot = J qd C3: f = u - s_hat + C0 xd_d + G0 - f_e                           + UDE, eqs.
+//   (muuhat), (f_UDE)
+//       s_hat(k) = [G_f2](M0 xdd - f_fb)(k-1) = [s G_f2](M0 x_dot)(k-1) - [G_f2](f_fb)(k-1)
+//   C2: as C3 with F = {I} and x_dot = eta_dot + J_hat qd + d          eqs. (kine7), (dynamics3)
+//   C1: as C2 minus mu_c_hat = c [s G_f1](M0 v) + [G_f1](C0 v),        eq. (f_ff)
+//       v = eta_dot + d, c = G_f1_factor
+//   tau = J_hat^T f, clipped to the actuator limits.
+//
+// f_fb is the feedback part f - (C0 xd_d + G0 - f_e [- mu_c_hat]) as applied after the torque
+// limits, so the UDE does not wind up. docs/controllers.md gives every term and its equation.
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "controllers/controller.h"
+#include "controllers/filters.h"
+#include "scenario/scenario.h"
+
+namespace mmbench {
+
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+// Which of the paper's ingredients a controller has.
+struct TaskControllerVariant {
+  bool ude = false;             // C3, C2, C1: the feedback UDE G_f2
+  bool coupling_model = false;  // C2, C1: errors in {I}, eq. (kine7), the base's rotation in J_hat
+  bool extended_ude = false;    // C1: the coupling predicted from the base twist, feedforward
+};
+
+class TaskImpedanceController final : public Controller {
+ public:
+  TaskImpedanceController(const TaskControlConfig& config, TaskControllerVariant variant);
+
+  void Configure(const ControllerContext& context) override;
+  void Reset(const MeasuredState& state) override;
+  void Update(const MeasuredState& state, const TaskReference& reference,
+              Eigen::VectorXd& tau) noexcept override;
+
+  // the estimates of the last update, in the controller's frame: the feedback UDE's lumped
+  // uncertainty s_hat (zero without UDE) and the predicted coupling mu_c_hat (zero but for C1)
+  const Vector6& uncertainty_estimate() const { return s_hat_; }
+  const Vector6& coupling_estimate() const { return mu_c_hat_; }
+  // the nominal task-space inertia and Coriolis matrices of the last update, in its frame
+  const Matrix6& task_inertia() const { return M0_; }
+  const Matrix6& task_coriolis() const { return C0_; }
+
+ private:
+  // damped least-squares inverse of J_hat into jinv_
+  void Invert(const Matrix6& J);
+
+  TaskControlConfig config_;
+  TaskControllerVariant variant_;
+  ControllerContext context_;
+  std::optional<NominalDynamics> dynamics_;
+  NominalTerms terms_;
+  CouplingTerms coupling_;
+  Vector6 K_d_, D_d_;
+  FilterBank6 s_gf2_, gf2_, s_gf1_, gf1_;
+  Matrix6 jinv_, M0_, C0_;
+  Vector6 s_hat_ = Vector6::Zero();
+  Vector6 mu_c_hat_ = Vector6::Zero();
+};
+
+}  // namespace mmbench

@@ -1,0 +1,133 @@
+#include "batch/ablation.h"
+
+#include <algorithm>
+#include <fstream>
+#include <thread>
+
+#include "batch/batch.h"
+#include "batch/table.h"
+#include "config/problems.h"
+#include "record/output_dir.h"
+#include "scenario/load.h"
+#include "version.h"
+
+namespace mmbench {
+namespace {
+
+// C4, C3, C2, C1 first (the paper's rows), then the others in the order given
+std::vector<std::string> TableOrder(const std::vector<std::string>& ids) {
+  std::vector<std::string> order;
+  for (const char* paper : {"C4", "C3", "C2", "C1"}) {
+    if (std::find(ids.begin(), ids.end(), paper) != ids.end()) order.emplace_back(paper);
+  }
+  for (const std::string& id : ids) {
+    if (std::find(order.begin(), order.end(), id) == order.end()) order.push_back(id);
+  }
+  return order;
+}
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace
+
+std::vector<std::string> PaperScenarios() {
+  const std::string dir = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/";
+  return {dir + "low_dynamic.yaml", dir + "high_dynamic.yaml"};
+}
+
+Ablation RunAblation(const AblationOptions& o) {
+  if (o.seeds < 1) throw InputError({"command line (--seeds)", 0, 0}, "", "needs at least 1 seed");
+  if (o.timeseries != "none" && o.timeseries != "first" && o.timeseries != "all") {
+    throw InputError({"command line (--timeseries)", 0, 0}, "", "must be none, first or all");
+  }
+  const std::vector<std::string> files =
+      o.scenario_files.empty() ? PaperScenarios() : o.scenario_files;
+
+  // every scenario and every controller id is checked before anything runs
+  std::vector<Scenario> scenarios;
+  for (const std::string& f : files) scenarios.push_back(LoadScenario(f, o.overrides));
+  Ablation a;
+  for (const Scenario& s : scenarios) {
+    if (std::find(a.scenarios.begin(), a.scenarios.end(), s.name) != a.scenarios.end()) {
+      throw InputError({"command line", 0, 0}, "", "two scenarios are named '" + s.name + "'");
+    }
+    a.scenarios.push_back(s.name);
+  }
+  a.controllers = TableOrder(o.controllers);
+  std::vector<RunSpec> specs;
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    for (const std::string& id : a.controllers) {
+      for (int seed = 1; seed <= o.seeds; ++seed) {
+        std::vector<std::string> overrides = o.overrides;
+        overrides.push_back("control.controller=" + id);
+        overrides.push_back("seed=" + std::to_string(seed));
+        RunSpec spec;
+        spec.scene = static_cast<int>(i);
+        spec.scenario = LoadScenario(files[i], overrides);
+        spec.dir = "runs/" + a.scenarios[i] + "/" + id + "/seed_" + std::to_string(seed);
+        spec.keep_timeseries = o.timeseries == "all" || (o.timeseries == "first" && seed == 1);
+        specs.push_back(std::move(spec));
+        a.runs.push_back({a.scenarios[i], id, static_cast<std::uint64_t>(seed), {}, 0.0});
+      }
+    }
+  }
+
+  a.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  OutputDir out(o.out);
+  const auto start = std::chrono::steady_clock::now();
+  const std::vector<RunOutcome> outcomes =
+      RunBatch(scenarios, specs, a.jobs, out, StderrProgress("ablation"));
+  a.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (size_t i = 0; i < outcomes.size(); ++i) {
+    a.runs[i].metrics = outcomes[i].metrics;
+    a.runs[i].wall_seconds = outcomes[i].wall_seconds;
+  }
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    WriteText(out.File("scenarios/" + a.scenarios[i] + ".resolved.yaml"),
+              ResolvedYaml(scenarios[i]));
+  }
+  WriteText(out.File("summary.json"), SummaryJson(a).dump(1) + "\n");
+  WriteText(out.File("table.md"), TableMarkdown(a));
+  WriteText(out.File("table.csv"), TableCsv(a));
+  WriteText(out.File("table.tex"), TableLatex(a));
+  out.Commit();
+  return a;
+}
+
+nlohmann::json SummaryJson(const Ablation& a) {
+  nlohmann::json runs = nlohmann::json::array();
+  for (const AblationRun& r : a.runs) {
+    runs.push_back({{"scenario", r.scenario},
+                    {"controller", r.controller},
+                    {"seed", r.seed},
+                    {"metrics", ToJson(r.metrics)}});
+  }
+  return {{"mmbench", std::string(MMBENCH_VERSION) + " (git " + MMBENCH_GIT_COMMIT + ")"},
+          {"scenarios", a.scenarios},
+          {"controllers", a.controllers},
+          {"runs", runs}};
+}
+
+Ablation ReadSummary(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError({path, 0, 0}, "", "cannot open (is this an ablation's output?)");
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    Ablation a;
+    a.scenarios = j.at("scenarios").get<std::vector<std::string>>();
+    a.controllers = j.at("controllers").get<std::vector<std::string>>();
+    for (const auto& r : j.at("runs")) {
+      a.runs.push_back({r.at("scenario"), r.at("controller"), r.at("seed"),
+                        MetricsFromJson(r.at("metrics")), 0.0});
+    }
+    return a;
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError({path, 0, 0}, "", std::string("not an mmbench summary: ") + e.what());
+  }
+}
+
+}  // namespace mmbench

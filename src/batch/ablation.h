@@ -1,0 +1,51 @@
+// The paper's ablation: scenarios x controllers x seeds, run in parallel, with a summary of every
+// run that the tables and the claim checks read.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "metrics/metrics.h"
+
+namespace mmbench {
+
+struct AblationOptions {
+  std::vector<std::string> scenario_files;  // empty: the paper's two (scenarios/paper/)
+  std::vector<std::string> controllers{"C1", "C2", "C3", "C4"};
+  int seeds = 10;                      // seeds 1..seeds
+  int jobs = 0;                        // threads; 0: every core
+  std::string out;                     // output directory
+  std::string timeseries = "first";    // per-run time series kept: none | first (seed 1) | all
+  std::vector<std::string> overrides;  // --set key=value, applied to every scenario
+};
+
+struct AblationRun {
+  std::string scenario;  // the scenario's name
+  std::string controller;
+  std::uint64_t seed = 0;
+  RunMetrics metrics;
+  double wall_seconds = 0.0;
+};
+
+struct Ablation {
+  std::vector<std::string> scenarios;    // names, in the order given
+  std::vector<std::string> controllers;  // in table order: C4, C3, C2, C1, then any others
+  std::vector<AblationRun> runs;
+  double wall_seconds = 0.0;  // the whole batch
+  int jobs = 1;
+};
+
+// The paper's scenario files in this source tree.
+std::vector<std::string> PaperScenarios();
+
+// Runs the ablation and writes, under options.out: runs/<scenario>/<controller>/seed_<n>/,
+// summary.json, table.md, table.csv and table.tex. The directory appears when complete.
+Ablation RunAblation(const AblationOptions& options);
+
+nlohmann::json SummaryJson(const Ablation& ablation);
+// Reads a summary.json; throws InputError naming the file when it is not one.
+Ablation ReadSummary(const std::string& path);
+
+}  // namespace mmbench

@@ -1,0 +1,27 @@
+// The paper's claims about its ablation table, checked on an ablation's output.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "batch/ablation.h"
+
+namespace mmbench {
+
+struct Claim {
+  std::string id;    // (a) .. (d)
+  std::string text;  // the claim
+  bool pass = false;
+  std::string evidence;  // the numbers behind the verdict
+};
+
+// (a) C1, C2 and C3 improve RMSE and MAE over C4 in both scenarios;
+// (b) C1, C2 and C3 cut |SSE| by more than 80 % against C4 in both scenarios;
+// (c) high-dynamic: C1 has the lowest RMSE, MAE and |SSE|, and RMSE is ordered C1 < C2 < C3 < C4;
+// (d) from low- to high-dynamic, C1's RMSE degrades least (relative increase).
+// |SSE| is the mean over the seeds of each run's |SSE|. Needs scenarios named low_dynamic and
+// high_dynamic and controllers C1-C4; a claim whose data is missing, or a cell with a diverged
+// run, fails with the reason.
+std::vector<Claim> CheckClaims(const Ablation& ablation);
+
+}  // namespace mmbench

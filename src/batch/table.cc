@@ -1,0 +1,178 @@
+#include "batch/table.h"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+#include <vector>
+
+namespace mmbench {
+namespace {
+
+const std::vector<std::string> kMetrics = {"rmse", "mae", "sse"};
+const std::vector<std::string> kCsvMetrics = {"rmse", "mae", "sse", "sse_abs"};
+const std::vector<std::string> kHeadings = {"RMSE", "MAE", "SSE"};
+
+double Value(const RunMetrics& m, const std::string& metric) {
+  if (metric == "rmse") return m.force_rmse;
+  if (metric == "mae") return m.force_mae;
+  if (metric == "sse_abs") return std::abs(m.force_sse);
+  return m.force_sse;
+}
+
+// two-sided 95 % quantile of Student's t for dof degrees of freedom
+double T975(int dof) {
+  static const double t[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                             2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                             2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  return dof < 1 ? 0.0 : dof <= 30 ? t[dof - 1] : 1.960;
+}
+
+std::string Fixed(double x, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, x);
+  return buffer;
+}
+
+std::string Baseline(const Ablation& a) {
+  return a.controllers.empty() ? "" : a.controllers.front();
+}
+
+// "1.234 (38.4%)" or "1.234" for the baseline; diverged runs marked
+std::string MeanCell(const Ablation& a, const std::string& scenario, const std::string& id,
+                     const std::string& metric) {
+  const CellStats c = Cell(a, scenario, id, metric);
+  std::string text = c.ok ? Fixed(c.mean, 3) : "-";
+  const std::string base = Baseline(a);
+  if (c.ok && id != base) {
+    const CellStats b = Cell(a, scenario, base, metric);
+    if (b.ok) text += " (" + Fixed(Improvement(c.mean, b.mean), 1) + "%)";
+  }
+  if (c.diverged) text += " [" + std::to_string(c.diverged) + " diverged]";
+  return text;
+}
+
+}  // namespace
+
+CellStats Cell(const Ablation& a, const std::string& scenario, const std::string& controller,
+               const std::string& metric) {
+  std::vector<double> values;
+  CellStats c;
+  for (const AblationRun& r : a.runs) {
+    if (r.scenario != scenario || r.controller != controller) continue;
+    if (!r.metrics.status.ok()) {
+      ++c.diverged;
+      continue;
+    }
+    values.push_back(Value(r.metrics, metric));
+  }
+  c.ok = static_cast<int>(values.size());
+  if (values.empty()) return c;
+  for (double v : values) c.mean += v / c.ok;
+  if (c.ok > 1) {
+    double ss = 0.0;
+    for (double v : values) ss += (v - c.mean) * (v - c.mean);
+    c.std = std::sqrt(ss / (c.ok - 1));
+    c.ci95 = T975(c.ok - 1) * c.std / std::sqrt(c.ok);
+  }
+  return c;
+}
+
+double Improvement(double value, double baseline) {
+  return 100.0 * (std::abs(baseline) - std::abs(value)) / std::abs(baseline);
+}
+
+std::string TableMarkdown(const Ablation& a) {
+  std::ostringstream md;
+  const auto header = [&] {
+    md << "| Controller |";
+    for (const std::string& s : a.scenarios) {
+      for (const std::string& h : kHeadings) md << ' ' << s << ' ' << h << " |";
+    }
+    md << "\n|---|";
+    for (size_t i = 0; i < a.scenarios.size() * kMetrics.size(); ++i) md << "---|";
+    md << '\n';
+  };
+  md << "Force tracking of the normal force on the wall (N): mean over the seeds, improvement "
+        "over "
+     << Baseline(a)
+     << " in brackets, on magnitudes. SSE: signed mean error in the "
+        "steady part of each constant-force segment, averaged with its sign over the seeds (the "
+        "claims use the mean of |SSE|, in table.csv as sse_abs).\n\n";
+  header();
+  for (const std::string& id : a.controllers) {
+    md << "| " << id << " |";
+    for (const std::string& s : a.scenarios) {
+      for (const std::string& m : kMetrics) md << ' ' << MeanCell(a, s, id, m) << " |";
+    }
+    md << '\n';
+  }
+  md << "\nThe same: mean +- standard deviation [95 % confidence interval] over the runs that "
+        "ended ok (n).\n\n";
+  header();
+  for (const std::string& id : a.controllers) {
+    md << "| " << id << " |";
+    for (const std::string& s : a.scenarios) {
+      for (const std::string& m : kMetrics) {
+        const CellStats c = Cell(a, s, id, m);
+        md << ' ' << Fixed(c.mean, 3) << " +- " << Fixed(c.std, 3) << " ["
+           << Fixed(c.mean - c.ci95, 3) << ", " << Fixed(c.mean + c.ci95, 3) << "] (n=" << c.ok
+           << ") |";
+      }
+    }
+    md << '\n';
+  }
+  // runs that did not end ok are listed, never averaged
+  bool any = false;
+  for (const AblationRun& r : a.runs) {
+    if (r.metrics.status.ok()) continue;
+    if (!any) md << "\nDiverged runs (left out of the means):\n\n";
+    any = true;
+    md << "- " << r.scenario << ' ' << r.controller << " seed " << r.seed
+       << ": at t = " << Fixed(r.metrics.status.time, 3) << " s, " << r.metrics.status.reason
+       << '\n';
+  }
+  return md.str();
+}
+
+std::string TableCsv(const Ablation& a) {
+  std::ostringstream csv;
+  csv << "scenario,controller,metric,mean,std,ci95,n_ok,n_diverged,improvement_pct\n";
+  for (const std::string& s : a.scenarios) {
+    for (const std::string& id : a.controllers) {
+      for (const std::string& m : kCsvMetrics) {
+        const CellStats c = Cell(a, s, id, m);
+        const CellStats b = Cell(a, s, Baseline(a), m);
+        csv << s << ',' << id << ',' << m << ',' << c.mean << ',' << c.std << ',' << c.ci95 << ','
+            << c.ok << ',' << c.diverged << ','
+            << (b.ok && c.ok ? Improvement(c.mean, b.mean) : 0.0) << '\n';
+      }
+    }
+  }
+  return csv.str();
+}
+
+std::string TableLatex(const Ablation& a) {
+  std::ostringstream tex;
+  tex << "\\begin{tabular}{c" << std::string(3 * a.scenarios.size(), 'c') << "}\n\\toprule\n";
+  for (const std::string& s : a.scenarios) tex << " & \\multicolumn{3}{c}{" << s << '}';
+  tex << " \\\\\nController";
+  for (size_t i = 0; i < a.scenarios.size(); ++i) tex << " & RMSE & MAE & SSE";
+  tex << " \\\\\n\\midrule\n";
+  for (const std::string& id : a.controllers) {
+    tex << id;
+    for (const std::string& s : a.scenarios) {
+      for (const std::string& m : kMetrics) {
+        std::string cell = MeanCell(a, s, id, m);
+        for (size_t p = cell.find('%'); p != std::string::npos; p = cell.find('%', p + 2)) {
+          cell.insert(p, "\\");
+        }
+        tex << " & " << cell;
+      }
+    }
+    tex << " \\\\\n";
+  }
+  tex << "\\bottomrule\n\\end{tabular}\n";
+  return tex.str();
+}
+
+}  // namespace mmbench

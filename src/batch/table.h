@@ -1,0 +1,30 @@
+// The ablation's tables in the paper's layout: rows C4, C3, C2, C1; per scenario the force
+// tracking RMSE, MAE and SSE, mean over the seeds, with the improvement over C4 in brackets; and
+// the same with mean +- std and 95 % confidence intervals. Diverged runs are left out of every
+// mean and counted in the table.
+#pragma once
+
+#include <string>
+
+#include "batch/ablation.h"
+
+namespace mmbench {
+
+// Statistics of one metric over one cell's runs that ended ok.
+struct CellStats {
+  int ok = 0, diverged = 0;
+  double mean = 0.0, std = 0.0, ci95 = 0.0;  // ci95: half-width of the 95 % interval (Student t)
+};
+
+// metric: "rmse", "mae", "sse" (signed) or "sse_abs" (|SSE| per run) of the normal force
+CellStats Cell(const Ablation& a, const std::string& scenario, const std::string& controller,
+               const std::string& metric);
+
+// The improvement of `value` over `baseline` in percent of |baseline|, on magnitudes.
+double Improvement(double value, double baseline);
+
+std::string TableMarkdown(const Ablation& a);
+std::string TableCsv(const Ablation& a);
+std::string TableLatex(const Ablation& a);
+
+}  // namespace mmbench

@@ -1,0 +1,44 @@
+// mmbench ablation [SCENARIO...] [--controllers C1,C2,C3,C4] [--seeds N] [--jobs J] [--out DIR]
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "batch/ablation.h"
+#include "cli/commands.h"
+
+namespace mmbench {
+
+void SetupAblationCommand(CLI::App& app) {
+  auto o = std::make_shared<AblationOptions>();
+  o->out = "out/ablation";
+  CLI::App* cmd = app.add_subcommand(
+      "ablation",
+      "run scenarios x controllers x seeds in parallel and tabulate the force tracking");
+  cmd->add_option("scenarios", o->scenario_files,
+                  "scenario files (default: scenarios/paper/low_dynamic.yaml, high_dynamic.yaml)");
+  cmd->add_option("--controllers", o->controllers, "controller ids, comma separated")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--seeds", o->seeds, "seeds 1..N per scenario and controller")
+      ->capture_default_str();
+  cmd->add_option("--jobs", o->jobs, "threads (default: every core)");
+  cmd->add_option("--out", o->out, "output directory (appears when complete)")
+      ->capture_default_str();
+  cmd->add_option("--timeseries", o->timeseries, "per-run time series kept: none, first, all")
+      ->capture_default_str();
+  cmd->add_option("--set", o->overrides, "override a value of every scenario, key.path=value");
+  cmd->callback([o] {
+    const Ablation a = RunAblation(*o);
+    std::ifstream table(o->out + "/table.md");
+    std::cout << table.rdbuf() << '\n';
+    double run_seconds = 0.0, simulated = 0.0;
+    for (const AblationRun& r : a.runs) run_seconds += r.wall_seconds;
+    for (const AblationRun& r : a.runs) simulated += r.metrics.realtime_factor * r.wall_seconds;
+    std::cerr << "ablation: " << a.runs.size() << " runs in " << a.wall_seconds << " s on "
+              << a.jobs << " threads; mean real-time factor per run " << simulated / run_seconds
+              << "; wrote " << o->out << '\n';
+  });
+}
+
+}  // namespace mmbench

@@ -1,0 +1,32 @@
+// What run and render share: a run of one scenario, with its command-line overrides, written
+// into an output directory, and rendered when asked (render is run with rendering on).
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli/render_options.h"
+
+namespace mmbench {
+
+struct RunOptions {
+  std::string scenario;               // scenario file
+  std::string out;                    // output directory
+  std::optional<std::uint64_t> seed;  // overrides the scenario's seed
+  std::string controller;             // overrides the scenario's controller id
+  std::vector<std::string> sets;      // overrides "key.path=value"
+  RenderOptions render;               // frames, video and composite
+};
+
+// Registers SCENARIO, --out, --seed, --controller and --set on `cmd`, storing into `o`.
+void AddRunOptions(CLI::App* cmd, RunOptions& o);
+
+// Runs the scenario and writes timeseries.csv, metrics.json, scenario.resolved.yaml and, when
+// rendering, frames/, video.mp4 and composite.png into the output directory, which appears only
+// then. Throws CLI::RuntimeError(kExitDiverged) after writing them when the run diverged.
+void Run(const RunOptions& o);
+
+}  // namespace mmbench

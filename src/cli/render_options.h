@@ -1,0 +1,42 @@
+// The render options that run (with --render) and render share: --fps, --size, --camera,
+// --from, --to, --composite; their checks against the scene and the scenario.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "record/output_dir.h"
+#include "render/render_session.h"
+#include "scenario/scenario.h"
+#include "scene/scene.h"
+
+namespace mmbench {
+
+// The render options as given on the command line, before ResolveRenderOptions checks them.
+struct RenderOptions {
+  bool enabled = false;           // run: --render; render: always
+  double fps = 30.0;              // frames per simulated second
+  std::string size = "1280x720";  // WIDTHxHEIGHT in pixels
+  std::string camera = "side";    // a camera of the scene
+  std::optional<double> from;     // time of the first frame (s); default 0
+  std::optional<double> to;       // end of the frames (s); default the scenario's duration
+  std::vector<double> composite;  // instants of composite.png (s)
+};
+
+// Registers the options on `cmd`, storing into `o`; with `enable`, each needs that flag.
+void AddRenderOptions(CLI::App* cmd, RenderOptions& o, CLI::Option* enable = nullptr);
+
+// The settings of `o` for a run of `scenario` on `scene`. Every fault is reported at once in one
+// InputError, each naming its option.
+RenderSettings ResolveRenderOptions(const RenderOptions& o, const Scene& scene,
+                                    const Scenario& scenario);
+
+// The rendering of a run into `out` when `o` enables it, else nullptr. Throws InputError for bad
+// options.
+std::unique_ptr<RenderSession> MakeRenderSession(const RenderOptions& o, const Scene& scene,
+                                                 const Scenario& scenario, const OutputDir& out);
+
+}  // namespace mmbench

@@ -1,0 +1,155 @@
+// The ablation: identical numbers whatever the number of threads; the committed reduced
+// reference is reproduced; tables and claims follow from the runs, diverged runs left out.
+#include "batch/ablation.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "batch/claims.h"
+#include "batch/table.h"
+
+namespace mmbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string TempDir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("mmbench_ablation_test_" + name);
+  fs::remove_all(dir);
+  return dir.string();
+}
+
+// every run's scores, less the real-time factor (a wall-clock measurement)
+nlohmann::json Runs(const std::string& dir) {
+  std::ifstream in(dir + "/summary.json");
+  nlohmann::json runs = nlohmann::json::parse(in).at("runs");
+  for (auto& r : runs) r["metrics"].erase("realtime_factor");
+  return runs;
+}
+
+TEST(AblationTest, TheSameNumbersWhateverTheNumberOfThreads) {
+  AblationOptions o;
+  o.controllers = {"C1", "C4"};
+  o.seeds = 2;
+  o.timeseries = "none";
+  o.overrides = {"duration=24"};
+  o.jobs = 1;
+  o.out = TempDir("jobs1");
+  RunAblation(o);
+  const nlohmann::json one = Runs(o.out);
+  o.jobs = 3;
+  o.out = TempDir("jobs3");
+  RunAblation(o);
+  EXPECT_EQ(one, Runs(o.out));
+}
+
+// A change that moves these numbers must update results/paper/reduced in the same commit, and
+// say why. The tolerance only absorbs floating-point differences between machines.
+TEST(AblationTest, ReproducesTheCommittedReducedReference) {
+  const std::string reference = std::string(MMBENCH_SOURCE_DIR) + "/results/paper/reduced";
+  AblationOptions o;
+  o.seeds = 3;
+  o.timeseries = "none";
+  o.jobs = 2;
+  o.out = TempDir("reduced");
+  RunAblation(o);
+  const nlohmann::json expected = Runs(reference), actual = Runs(o.out);
+  ASSERT_EQ(expected.size(), actual.size());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    const std::string run = expected[i]["scenario"].get<std::string>() + " " +
+                            expected[i]["controller"].get<std::string>() + " seed " +
+                            std::to_string(expected[i]["seed"].get<int>());
+    EXPECT_EQ(expected[i]["metrics"]["status"], actual[i]["metrics"]["status"]) << run;
+    for (const char* metric : {"rmse", "mae", "sse", "peak"}) {
+      const double e = expected[i]["metrics"]["force"][metric],
+                   a = actual[i]["metrics"]["force"][metric];
+      EXPECT_NEAR(a, e, 1e-9 + 1e-9 * std::abs(e)) << run << ' ' << metric;
+    }
+    for (int k = 0; k < 3; ++k) {
+      const double e = expected[i]["metrics"]["motion"]["final_rmse_xyz"][k];
+      const double a = actual[i]["metrics"]["motion"]["final_rmse_xyz"][k];
+      EXPECT_NEAR(a, e, 1e-9 + 1e-9 * std::abs(e)) << run << " final_rmse " << k;
+    }
+  }
+}
+
+// a hand-made ablation: one scenario pair, four controllers, known numbers
+Ablation Synthetic(double c1_high_rmse, bool diverge_c2) {
+  Ablation a;
+  a.scenarios = {"low_dynamic", "high_dynamic"};
+  a.controllers = {"C4", "C3", "C2", "C1"};
+  const auto add = [&a](const char* s, const char* c, int seed, double rmse, double mae, double sse,
+                        bool ok = true) {
+    AblationRun r{s, c, static_cast<std::uint64_t>(seed), {}, 0.0};
+    r.metrics.force_rmse = rmse;
+    r.metrics.force_mae = mae;
+    r.metrics.force_sse = sse;
+    if (!ok) r.metrics.status = {"diverged", 31.5, "non-finite position"};
+    a.runs.push_back(r);
+  };
+  for (int seed = 1; seed <= 2; ++seed) {
+    const double jitter = seed == 1 ? -0.01 : 0.01;
+    add("low_dynamic", "C4", seed, 2.76 + jitter, 2.50, 2.50);
+    add("low_dynamic", "C3", seed, 1.70 + jitter, 1.34, 0.05);
+    add("low_dynamic", "C2", seed, 1.67 + jitter, 1.30, 0.06);
+    add("low_dynamic", "C1", seed, 1.69 + jitter, 1.33, 0.05);
+    add("high_dynamic", "C4", seed, 2.80 + jitter, 2.30, 2.13);
+    add("high_dynamic", "C3", seed, 2.08 + jitter, 1.67, 0.24);
+    add("high_dynamic", "C2", seed, 2.00 + jitter, 1.60, 0.23, !(diverge_c2 && seed == 2));
+    add("high_dynamic", "C1", seed, c1_high_rmse + jitter, 1.42, -0.15);
+  }
+  return a;
+}
+
+TEST(TableTest, MeansImprovementsAndStatistics) {
+  const Ablation a = Synthetic(1.77, false);
+  const CellStats c = Cell(a, "low_dynamic", "C3", "rmse");
+  EXPECT_EQ(c.ok, 2);
+  EXPECT_NEAR(c.mean, 1.70, 1e-12);
+  EXPECT_NEAR(c.std, 0.01 * std::sqrt(2.0), 1e-12);
+  EXPECT_NEAR(c.ci95, 12.706 * c.std / std::sqrt(2.0), 1e-9);
+  EXPECT_NEAR(Improvement(1.70, 2.76), 38.4, 0.05);  // the paper's own bracket
+  const std::string md = TableMarkdown(a);
+  EXPECT_NE(md.find("| C3 | 1.700 (38.4%) | 1.340 (46.4%) | 0.050 (98.0%) |"), std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| C4 | 2.760 | 2.500 | 2.500 |"), std::string::npos) << md;
+}
+
+TEST(TableTest, DivergedRunsAreCountedNotAveraged) {
+  const Ablation a = Synthetic(1.77, true);
+  const CellStats c = Cell(a, "high_dynamic", "C2", "rmse");
+  EXPECT_EQ(c.ok, 1);
+  EXPECT_EQ(c.diverged, 1);
+  EXPECT_NEAR(c.mean, 1.99, 1e-12);
+  const std::string md = TableMarkdown(a);
+  EXPECT_NE(md.find("[1 diverged]"), std::string::npos) << md;
+  EXPECT_NE(md.find("high_dynamic C2 seed 2: at t = 31.500 s, non-finite position"),
+            std::string::npos);
+}
+
+TEST(ClaimsTest, ThePapersOwnTableAndEachClaimFailing) {
+  // the paper's Table sim_table passes (a)-(c); (d) fails on its own numbers: C4's RMSE grows
+  // least (2.76 -> 2.80, +1.4 %; C1: 1.69 -> 1.77, +4.7 %)
+  const std::vector<Claim> paper = CheckClaims(Synthetic(1.77, false));
+  ASSERT_EQ(paper.size(), 4u);
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(paper[i].pass) << paper[i].id << paper[i].evidence;
+  EXPECT_FALSE(paper[3].pass);
+  EXPECT_NE(paper[3].evidence.find("C4 2.760 -> 2.800 (1.449%)"), std::string::npos)
+      << paper[3].evidence;
+  // C1 no longer best in high-dynamic: (c) and (d) fail, (a) and (b) still hold
+  const std::vector<Claim> worse = CheckClaims(Synthetic(2.05, false));
+  EXPECT_TRUE(worse[0].pass);
+  EXPECT_TRUE(worse[1].pass);
+  EXPECT_FALSE(worse[2].pass);
+  EXPECT_FALSE(worse[3].pass);
+  // a diverged cell is never a pass
+  const std::vector<Claim> diverged = CheckClaims(Synthetic(1.77, true));
+  EXPECT_FALSE(diverged[0].pass);
+  EXPECT_NE(diverged[0].evidence.find("diverged"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace mmbench

@@ -1,0 +1,31 @@
+// Test support: the mmbench binary as a subprocess, and temporary directories.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace mmbench::testing {
+
+struct Outcome {
+  int code;            // exit status (-1 when it did not exit normally)
+  std::string output;  // stdout and stderr
+};
+
+// Runs the built mmbench with `args`, after the environment assignments `env` when given.
+Outcome RunMmbench(const std::string& args, const std::string& env = "");
+
+// A fresh temporary directory of this process (created empty unless `create` is false),
+// removed with this object.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& name, bool create = true);
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace mmbench::testing

@@ -8,7 +8,8 @@
   parallel joint axes 2-4 (0.138, -0.131, 0.1263 m) add up to d4.
   Joint friction from the paper's Gazebo code: Coulomb 2 N m, viscous 0.2 N m s/rad (the
   scenario's robot.joint_friction and robot.joint_damping replace them at load).
-  Torque-controlled: motor actuators with the UR5e's torque limits (150/28 N m).
+  Torque-controlled: motor actuators with the UR5e's torque limits (150/28 N m; the scenario's
+  robot.torque_limits replace them at load).
 
   Base: 80 kg box, 0.898 x 0.584 x 0.35 m, moving in x, y and yaw through velocity actuators of
   finite gain, so the arm's reaction moves it. Its frame {b} lies on the floor under the centre of

@@ -32,3 +32,16 @@ set_tests_properties(mmbench_version PROPERTIES
   PASS_REGULAR_EXPRESSION "mmbench [0-9.]+ \\(git ([0-9a-f]+|unknown), MuJoCo 2\\.2\\.2\\)")
 file(GLOB_RECURSE MMBENCH_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
 add_test(NAME mmbench_validate_scenarios COMMAND mmbench validate ${MMBENCH_SCENARIOS})
+
+# the figures of an ablation (scripts/plot_ablation.py); skipped without matplotlib. Debian's
+# interpreter first: it is the one that scripts/setup.sh gives matplotlib
+if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND)
+  add_test(NAME plot_ablation
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_ablation_test.sh
+                   $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
+  set_tests_properties(plot_ablation PROPERTIES SKIP_RETURN_CODE 77)
+endif()

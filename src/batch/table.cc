@@ -121,6 +121,38 @@ std::string TableMarkdown(const Ablation& a) {
     }
     md << '\n';
   }
+  // motion tracking in the final full-motion phase, and the steady-state error
+  md << "\nMotion tracking in full motion control (after task.release_end): position RMSE per axis "
+        "(mm), orientation RMSE (mrad), and the steady-state position error (mm, mean over the "
+        "last metrics.final_window); mean over the runs that ended ok.\n\n| Controller |";
+  for (const std::string& s : a.scenarios) md << ' ' << s << " x, y, z | rotation | steady |";
+  md << "\n|---|";
+  for (size_t i = 0; i < a.scenarios.size(); ++i) md << "---|---|---|";
+  md << '\n';
+  for (const std::string& id : a.controllers) {
+    md << "| " << id << " |";
+    for (const std::string& s : a.scenarios) {
+      Vec3 xyz{};
+      double rotation = 0.0, steady = 0.0;
+      int n = 0;
+      for (const AblationRun& r : a.runs) {
+        if (r.scenario != s || r.controller != id || !r.metrics.status.ok()) continue;
+        for (int k = 0; k < 3; ++k) xyz[k] += r.metrics.final_rmse[k];
+        rotation += r.metrics.final_rmse_rotation;
+        steady += r.metrics.steady_error_norm;
+        ++n;
+      }
+      if (n == 0) {
+        md << " - | - | - |";
+        continue;
+      }
+      md << ' ' << Fixed(1e3 * xyz[0] / n, 1) << ", " << Fixed(1e3 * xyz[1] / n, 1) << ", "
+         << Fixed(1e3 * xyz[2] / n, 1) << " | " << Fixed(1e3 * rotation / n, 1) << " | "
+         << Fixed(1e3 * steady / n, 1) << " |";
+    }
+    md << '\n';
+  }
+
   // runs that did not end ok are listed, never averaged
   bool any = false;
   for (const AblationRun& r : a.runs) {

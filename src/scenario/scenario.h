@@ -43,8 +43,9 @@ struct RobotConfig {
   double tool_extra_mass = 0.0;     // payload on the plant's tool, beyond the F/T sensor (kg)
   Vec6 joint_torque_disturbance{};  // constant torque on the arm joints, unknown to the controllers
                                     // (N m)
-  double joint_friction = 2.0;      // Coulomb friction of every arm joint (N m), FACTS.md
-  double joint_damping = 0.2;       // viscous friction of every arm joint (N m s/rad), FACTS.md
+  Vec6 torque_limits{150.0, 150.0, 150.0, 28.0, 28.0, 28.0};  // actuator limits (N m), UR5e
+  double joint_friction = 2.0;  // Coulomb friction of every arm joint (N m), FACTS.md
+  double joint_damping = 0.2;   // viscous friction of every arm joint (N m s/rad), FACTS.md
 
   template <class V>
   void Visit(V& v) {
@@ -59,6 +60,8 @@ struct RobotConfig {
     v.Field("joint_torque_disturbance", joint_torque_disturbance,
             "constant torque on the arm joints, unknown to the controllers (N m)",
             Check::Range(-100.0, 100.0));
+    v.Field("torque_limits", torque_limits, "torque limit of each arm actuator (N m)",
+            Check::Range(0.01, 1000.0));
     v.Field("joint_friction", joint_friction, "Coulomb friction of every arm joint (N m)",
             Check::Range(0.0, 50.0));
     v.Field("joint_damping", joint_damping, "viscous friction of every arm joint (N m s/rad)",
@@ -194,10 +197,11 @@ struct JointPdConfig {
 
 // The task-space reference of the wall-wiping timeline (shared/FACTS.md section 1), in {I}:
 // the tool starts at its start pose; from base.motion.start_time its x follows the base's
-// commanded forward motion; from approach_start it moves to the wall (quintic in y), arriving
-// at contact_start, when motion/force mode starts: K_f and the normal-force schedule switch on
-// and z wipes a sinusoid; from release_start K_f and the force ramp to zero and y returns to its
-// start (quintic), reached at release_end; full motion control after that.
+// commanded forward motion; from approach_start it moves to the wall (quintic in y), arriving at
+// contact_start, when motion/force mode starts: K_f and the normal-force schedule switch on (each
+// change of the desired force a ramp of force_ramp) and z wipes a sinusoid; from
+// release_start K_f and the force ramp to zero and y returns to its start (quintic), reached at
+// release_end; full motion control after that.
 struct TaskConfig {
   double approach_start = 15.0;  // s
   double contact_start = 20.0;   // s
@@ -206,6 +210,7 @@ struct TaskConfig {
   double contact_depth = 0.0;    // y reference in contact: tool surface at wall.face_y + this (m)
   std::vector<double> force_times{20.0, 30.0, 40.0};  // start of each constant-force segment (s)
   std::vector<double> force_levels{5.0, 10.0, 5.0};   // normal force on the wall per segment (N)
+  double force_ramp = 0.0;  // each change of the desired force is a linear ramp this long (s)
   Vec6 K_f{0.0, 5.0, 0.0, 0.0, 0.0, 0.0};  // force gains in motion/force mode, {I} axes (-)
   double wipe_center = 0.8;                // z of the wiping sinusoid (m)
   double wipe_amplitude = 0.1;             // m
@@ -227,6 +232,9 @@ struct TaskConfig {
     v.Field("force_times", force_times, "start of each constant-force segment (s)",
             Check::AtLeast(0.0));
     v.Field("force_levels", force_levels, "normal force on the wall in each segment (N)",
+            Check::Range(0.0, 100.0));
+    v.Field("force_ramp", force_ramp,
+            "each change of the desired force ramps linearly over this time; 0: steps (s)",
             Check::Range(0.0, 100.0));
     v.Field("K_f", K_f, "force gains in motion/force mode, per axis of {I} (-)",
             Check::Range(0.0, 100.0));

@@ -75,6 +75,8 @@ Scene::Scene(const Scenario& s) {
     model_->geom_pos[3 * x.geom_wall + 1] = s.wall.face_y + half_thickness;
 
     for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+      model_->actuator_ctrlrange[2 * x.arm_actuator[i]] = -s.robot.torque_limits[i];
+      model_->actuator_ctrlrange[2 * x.arm_actuator[i] + 1] = s.robot.torque_limits[i];
       model_->dof_frictionloss[x.arm_dof[i]] = s.robot.joint_friction;
       model_->dof_damping[x.arm_dof[i]] = s.robot.joint_damping;
     }

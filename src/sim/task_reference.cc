@@ -71,9 +71,14 @@ void TaskReferenceGenerator::At(double t, TaskReference& out) const {
 
   // motion/force mode: the force schedule and K_f, faded out over the release
   if (t >= k.contact_start && t < k.release_end) {
+    // each segment's level, reached from the previous one over force_ramp
     double level = 0.0;
     for (size_t i = 0; i < k.force_times.size(); ++i) {
-      if (t >= k.force_times[i]) level = k.force_levels[i];
+      if (t < k.force_times[i]) break;
+      const double before = i > 0 ? k.force_levels[i - 1] : 0.0;
+      const double u =
+          k.force_ramp > 0.0 ? std::min(1.0, (t - k.force_times[i]) / k.force_ramp) : 1.0;
+      level = before + u * (k.force_levels[i] - before);
     }
     const double fade = Fade(t, k.release_start, k.release_end);
     out.f(1) = fade * level;  // along +y, into the wall

@@ -14,6 +14,7 @@ robot:  # the simulated robot
   initial_q: [0.6051, -1.5177, 2.1652, 2.494, -0.6051, 0]  # initial arm joint angles (rad)
   tool_extra_mass: 0  # payload added to the plant's tool beyond the F/T sensor; the controllers assume the tool's own mass, so they read its weight as a contact force (kg)
   joint_torque_disturbance: [0, 0, 0, 0, 0, 0]  # constant torque on the arm joints, unknown to the controllers (N m)
+  torque_limits: [150, 150, 150, 28, 28, 28]  # torque limit of each arm actuator (N m)
   joint_friction: 2  # Coulomb friction of every arm joint (N m)
   joint_damping: 0.2  # viscous friction of every arm joint (N m s/rad)
 nominal:  # the controllers' nominal model
@@ -57,6 +58,7 @@ task:  # the task-space reference: the wall-wiping timeline
   contact_depth: 0  # y reference in contact: tool surface this far beyond the relaxed wall face (m)
   force_times: [20, 30, 40]  # start of each constant-force segment (s)
   force_levels: [5, 10, 5]  # normal force on the wall in each segment (N)
+  force_ramp: 0  # each change of the desired force ramps linearly over this time; 0: steps (s)
   K_f: [0, 5, 0, 0, 0, 0]  # force gains in motion/force mode, per axis of {I} (-)
   wipe_center: 0.8  # z centre of the wiping sinusoid (m)
   wipe_amplitude: 0.1  # amplitude of the wiping sinusoid in z (m)

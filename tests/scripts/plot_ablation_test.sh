@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Smoke test of scripts/plot_ablation.py on a tiny ablation: every figure is written as a
+# non-empty PNG and SVG, a missing time series skips only the time-series figures, and a
+# directory without summary.json is an error.
+#
+#   plot_ablation_test.sh BUILD_DIR SOURCE_DIR [PYTHON]
+#
+# BUILD_DIR holds mmbench; PYTHON defaults to python3. Exits 77 (ctest: skipped) when PYTHON
+# cannot import matplotlib and numpy.
+set -euo pipefail
+
+build_dir=$1
+source_dir=$2
+python=${3:-python3}
+script=$source_dir/scripts/plot_ablation.py
+
+fail() {
+  echo "plot_ablation_test: FAIL: $*" >&2
+  exit 1
+}
+
+if ! "$python" -c "import matplotlib, numpy" 2>/dev/null; then
+  echo "plot_ablation_test: SKIP: $python cannot import matplotlib and numpy" >&2
+  exit 77
+fi
+
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+
+# a tiny ablation: both paper scenarios, two controllers, one seed, up to the first contact
+(cd "$source_dir" && "$build_dir/mmbench" ablation --seeds 1 --controllers C1,C4 \
+  --set duration=24 --out "$tmp/ablation" >/dev/null 2>&1) || fail "mmbench ablation failed"
+
+# every figure, in both formats, non-empty, with the file's magic
+"$python" "$script" "$tmp/ablation" --out "$tmp/figures" || fail "plot_ablation.py failed"
+check_figures() {
+  local dir=$1
+  shift
+  for stem in "$@"; do
+    local png=$dir/$stem.png svg=$dir/$stem.svg
+    [[ -s $png ]] || fail "$png missing or empty"
+    [[ $(head -c 8 "$png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] ||
+      fail "$png is not a PNG"
+    [[ -s $svg ]] || fail "$svg missing or empty"
+    grep -q "<svg" "$svg" || fail "$svg is not an SVG"
+  done
+}
+time_series_figures=()
+for scenario in low_dynamic high_dynamic; do
+  time_series_figures+=("force_$scenario" "motion_$scenario" "base_$scenario")
+done
+check_figures "$tmp/figures" "${time_series_figures[@]}" degradation rmse_by_seed
+
+# without time series: the summary figures only, and a note
+rm "$tmp"/ablation/runs/*/*/seed_1/timeseries.csv
+"$python" "$script" "$tmp/ablation" --out "$tmp/summary_only" --format png \
+  2>"$tmp/stderr" || fail "plot_ablation.py failed without time series"
+grep -q "no time series" "$tmp/stderr" || fail "no note about the missing time series"
+[[ -s $tmp/summary_only/degradation.png && -s $tmp/summary_only/rmse_by_seed.png ]] ||
+  fail "summary figures missing without time series"
+[[ ! -e $tmp/summary_only/force_low_dynamic.png ]] || fail "a force figure without time series"
+
+# a directory that is not an ablation's output
+if "$python" "$script" "$tmp/no_such_dir" 2>/dev/null; then
+  fail "a missing directory exits 0"
+fi
+
+echo "plot_ablation_test: ok"

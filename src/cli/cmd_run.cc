@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "cli/commands.h"
+#include "controllers/registry.h"
 #include "metrics/metrics.h"
 #include "record/output_dir.h"
 #include "record/timeseries.h"
@@ -59,7 +60,9 @@ void AddRunOptions(CLI::App* cmd, RunOptions& o) {
   cmd->add_option("--out", o.out, "output directory (created when the run is complete)")
       ->required();
   cmd->add_option("--seed", o.seed, "override the scenario's seed");
-  cmd->add_option("--controller", o.controller, "override the scenario's controller id");
+  std::string ids;
+  for (const std::string& id : ControllerIds()) ids += (ids.empty() ? "" : ", ") + id;
+  cmd->add_option("--controller", o.controller, "override the scenario's controller: " + ids);
   cmd->add_option("--set", o.sets, "override a scenario value, key.path=value (repeatable)");
 }
 

@@ -81,9 +81,8 @@ EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const 
     X_IT0.translation()(r) = d->site_xpos[3 * x.site_tool + r];
     for (int c = 0; c < 3; ++c) X_IT0.linear()(r, c) = d->site_xmat[9 * x.site_tool + 3 * r + c];
   }
-  const double tool_radius = m->geom_size[3 * x.geom_tool];
   const TaskReferenceGenerator timeline(s.task, s.base.motion, X_IT0,
-                                        s.wall.face_y - tool_radius + s.task.contact_depth);
+                                        s.wall.face_y - scene.ToolRadius() + s.task.contact_depth);
   const ReferenceSource& task = reference_source ? *reference_source : timeline;
   TaskReference reference;
   task.At(0.0, reference);

@@ -57,6 +57,7 @@ add_library(mmbench_core
   src/batch/ablation.cc
   src/batch/table.cc
   src/batch/claims.cc
+  src/studies/coupling_validation.cc
   controllers/joint_pd_hold.cc
   controllers/registry.cc
   controllers/task_impedance.cc
@@ -92,6 +93,7 @@ add_executable(mmbench
   src/cli/cmd_validate.cc
   src/cli/cmd_ablation.cc
   src/cli/cmd_check_claims.cc
+  src/cli/cmd_coupling.cc
 )
 target_link_libraries(mmbench PRIVATE mmbench_core mmbench_render CLI11::CLI11)
 target_include_directories(mmbench PRIVATE src)

@@ -20,6 +20,7 @@ mmbench_test(scene_test scene/wall_test.cc)
 mmbench_test(sim_test sim/hold_test.cc)
 mmbench_test(cli_test cli/cli_test.cc)
 mmbench_test(batch_test batch/ablation_test.cc)
+mmbench_test(coupling_test studies/coupling_validation_test.cc)
 mmbench_test(render_test render/render_test.cc render/render_cli_test.cc)
 target_link_libraries(render_test PRIVATE mmbench_render PkgConfig::LIBPNG)
 mmbench_test(controllers_test controllers/filters_test.cc controllers/task_impedance_test.cc

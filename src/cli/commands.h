@@ -13,5 +13,7 @@ void SetupRenderCommand(CLI::App& app);
 void SetupValidateCommand(CLI::App& app);
 void SetupAblationCommand(CLI::App& app);
 void SetupCheckClaimsCommand(CLI::App& app);
+// mmbench coupling: the validation of the dynamic-coupling model (src/studies/).
+void SetupCouplingCommand(CLI::App& app);
 
 }  // namespace mmbench

@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   mmbench::SetupValidateCommand(app);
   mmbench::SetupAblationCommand(app);
   mmbench::SetupCheckClaimsCommand(app);
+  mmbench::SetupCouplingCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -200,8 +200,9 @@ struct JointPdConfig {
 // commanded forward motion; from approach_start it moves to the wall (quintic in y), arriving at
 // contact_start, when motion/force mode starts: K_f and the normal-force schedule switch on (each
 // change of the desired force a ramp of force_ramp) and z wipes a sinusoid; from
-// release_start K_f and the force ramp to zero and y returns to its start (quintic), reached at
-// release_end; full motion control after that.
+// release_start K_f and the force ramp to zero, reached at release_end; full motion control
+// after that, y returning to its start (quintic) over as long as the release took (FACTS.md 1:
+// "after 55 s, y off the wall").
 struct TaskConfig {
   double approach_start = 15.0;  // s
   double contact_start = 20.0;   // s
@@ -224,8 +225,8 @@ struct TaskConfig {
             Check::AtLeast(0.0));
     v.Field("release_start", release_start, "force and K_f start ramping to zero (s)",
             Check::AtLeast(0.0));
-    v.Field("release_end", release_end, "full motion control from here, tool back off the wall (s)",
-            Check::AtLeast(0.0));
+    v.Field("release_end", release_end,
+            "full motion control from here; the tool then backs off (s)", Check::AtLeast(0.0));
     v.Field("contact_depth", contact_depth,
             "y reference in contact: tool surface this far beyond the relaxed wall face (m)",
             Check::Range(-0.1, 0.1));

@@ -51,7 +51,8 @@ void TaskReferenceGenerator::At(double t, TaskReference& out) const {
 
   // y: to the wall and back
   const Blend in = Quintic(t, k.approach_start, k.contact_start);
-  const Blend back = Quintic(t, k.release_start, k.release_end);
+  // back off the wall once in full motion control, taking as long as the release did
+  const Blend back = Quintic(t, k.release_end, 2.0 * k.release_end - k.release_start);
   const double span = y_contact_ - p0.y();
   out.p.y() = p0.y() + span * (in.s - back.s);
   out.V(1) = span * (in.ds - back.ds);

@@ -54,7 +54,7 @@ task:  # the task-space reference: the wall-wiping timeline
   approach_start: 15  # the tool starts moving to the wall (s)
   contact_start: 20  # motion/force mode starts, tool at the wall (s)
   release_start: 50  # force and K_f start ramping to zero (s)
-  release_end: 55  # full motion control from here, tool back off the wall (s)
+  release_end: 55  # full motion control from here; the tool then backs off (s)
   contact_depth: 0  # y reference in contact: tool surface this far beyond the relaxed wall face (m)
   force_times: [20, 30, 40]  # start of each constant-force segment (s)
   force_levels: [5, 10, 5]  # normal force on the wall in each segment (N)

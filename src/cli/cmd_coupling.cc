@@ -1,0 +1,170 @@
+// mmbench coupling [SCENARIO] [--out DIR] [--seed N] [--set key=value ...]
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+#include "record/output_dir.h"
+#include "scenario/load.h"
+#include "sim/run_scenario.h"
+#include "studies/coupling_validation.h"
+
+namespace mmbench {
+namespace {
+
+struct CouplingOptions {
+  std::string scenario =
+      std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/coupling_validation.yaml";
+  std::string out = "out/coupling";
+  std::optional<std::uint64_t> seed;
+  std::vector<std::string> sets;
+};
+
+constexpr const char* kAxes[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
+
+// the second window starts this long after the base, past its start transient (s)
+constexpr double kSettle = 1.0;
+
+void WriteText(const std::string& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+std::string Csv(const std::vector<CouplingSample>& samples) {
+  // one row per control tick: measured, predicted (s G_f1), exact-acceleration wrenches
+  std::ostringstream s;
+  s << "t";
+  for (const char* kind : {"measured", "predicted", "exact"}) {
+    for (const char* a : kAxes) s << ',' << kind << '_' << a;
+  }
+  s << '\n';
+  char buf[32];
+  for (const CouplingSample& c : samples) {
+    std::snprintf(buf, sizeof buf, "%.3f", c.t);
+    s << buf;
+    for (const Vector6* v : {&c.measured, &c.predicted, &c.exact}) {
+      for (int i = 0; i < 6; ++i) {
+        std::snprintf(buf, sizeof buf, ",%.5g", (*v)(i));
+        s << buf;
+      }
+    }
+    s << '\n';
+  }
+  return s.str();
+}
+
+nlohmann::json PerAxis(const Vector6& v) {
+  nlohmann::json j;
+  for (int i = 0; i < 6; ++i) j[kAxes[i]] = v(i);
+  return j;
+}
+
+nlohmann::json WindowJson(const CouplingErrors& e) {
+  nlohmann::json j;
+  j["window_s"] = {e.from, e.to};
+  j["samples"] = e.samples;
+  j["rms_measured"] = PerAxis(e.rms_measured);
+  j["predicted_sGf1"] = {{"rmse", PerAxis(e.predicted.rmse)}, {"mae", PerAxis(e.predicted.mae)}};
+  j["exact_acceleration"] = {{"rmse", PerAxis(e.exact.rmse)}, {"mae", PerAxis(e.exact.mae)}};
+  return j;
+}
+
+nlohmann::json Json(const CouplingStudy& study, const CouplingErrors& settled,
+                    const Scenario& scenario) {
+  nlohmann::json j = WindowJson(study.errors);
+  j["scenario"] = scenario.name;
+  j["seed"] = scenario.seed;
+  j["status"] = study.result.status.state;
+  j["units"] = "N for fx fy fz, N m for tx ty tz (about the mount origin), in {I}";
+  j["after_start_transient"] = WindowJson(settled);
+  j["paper"] = {{"text", "RMSE and MAE ... 2.71, 3.38, and 6.77, 8.19 for x and y directions"},
+                {"numbers", {2.71, 3.38, 6.77, 8.19}}};
+  return j;
+}
+
+void Table(const CouplingErrors& e, std::ostringstream& s) {
+  s << "Over t = " << e.from << "-" << e.to << " s (" << e.samples << " control ticks):\n\n"
+    << "| axis | RMS measured (N) | RMSE, s G_f1 (N) | MAE, s G_f1 (N) | RMSE, exact acc. (N) "
+       "| MAE, exact acc. (N) |\n|---|---|---|---|---|---|\n";
+  for (int i = 0; i < 3; ++i) {
+    s << "| " << kAxes[i] << " | " << e.rms_measured(i) << " | " << e.predicted.rmse(i) << " | "
+      << e.predicted.mae(i) << " | " << e.exact.rmse(i) << " | " << e.exact.mae(i) << " |\n";
+  }
+  s << "\nTorques about the mount origin (N m): RMSE s G_f1 / exact";
+  for (int i = 3; i < 6; ++i) {
+    s << (i == 3 ? " " : ", ") << kAxes[i] << " " << e.predicted.rmse(i) << " / "
+      << e.exact.rmse(i);
+  }
+  s << ".\n\n";
+}
+
+std::string Markdown(const CouplingStudy& study, const CouplingErrors& settled,
+                     const Scenario& scenario) {
+  std::ostringstream s;
+  s.precision(3);
+  s << "# Coupling-model validation: " << scenario.name << " (seed " << scenario.seed << ")\n\n"
+    << "Mount force beyond the arm's weight, measured vs predicted, in {I}, from the base's start "
+       "to the end, then from "
+    << kSettle << " s after its start (past the 2 m/s^2 start).\n\n";
+  Table(study.errors, s);
+  Table(settled, s);
+  s << "The paper (section 4.2): \"RMSE and MAE ... 2.71, 3.38, and 6.77, 8.19 for x and y "
+       "directions\". These four numbers cannot all be RMSE/MAE pairs: read as (RMSE, MAE) per "
+       "axis, x = (2.71, 3.38) would have an MAE above its RMSE, which is impossible "
+       "(shared/FACTS.md section 4); read as RMSE (x, y) = (2.71, 3.38) and MAE (x, y) = "
+       "(6.77, 8.19) the same holds. Only the orders of magnitude compare.\n\n"
+       "Prediction: nominal model (parameter set B) at the measured q, the arm moving rigidly "
+       "with the base, base accelerations from the odometry's twist through s G_f1, G_f1 = "
+       "36/(s^2 + 8.485 s + 36), discretized at the control period ("
+    << scenario.task_control.discretization
+    << "); the exact column uses MuJoCo's base qacc instead.\n";
+  return s.str();
+}
+
+void RunCoupling(const CouplingOptions& o) {
+  // the scenario, its scene and the controllers' nominal model
+  std::vector<std::string> overrides = o.sets;
+  if (o.seed) overrides.push_back("seed=" + std::to_string(*o.seed));
+  const Scenario scenario = LoadScenario(o.scenario, overrides);
+  const Scene scene(scenario);
+  const NominalModel nominal = MakeNominalModel(scenario);
+
+  // the run, then its outputs, which appear only together
+  const CouplingStudy study = RunCouplingStudy(scene, nominal, scenario);
+  const CouplingErrors settled =
+      ComputeCouplingErrors(study.samples, scenario.base.motion.start_time + kSettle);
+  OutputDir out(o.out);
+  WriteText(out.File("coupling.csv"), Csv(study.samples));
+  WriteText(out.File("coupling.json"), Json(study, settled, scenario).dump(2) + "\n");
+  WriteText(out.File("coupling.md"), Markdown(study, settled, scenario));
+  WriteText(out.File("scenario.resolved.yaml"), ResolvedYaml(scenario));
+  out.Commit();
+
+  std::cout << Markdown(study, settled, scenario);
+  std::cerr << "mmbench coupling: " << scenario.name << ": " << study.result.status.state
+            << "; wrote " << o.out << '\n';
+  if (!study.result.status.ok()) throw CLI::RuntimeError(kExitDiverged);
+}
+
+}  // namespace
+
+void SetupCouplingCommand(CLI::App& app) {
+  auto o = std::make_shared<CouplingOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "coupling", "validate the dynamic-coupling model against the mount F/T sensor (paper 4.2)");
+  cmd->add_option("scenario", o->scenario, "scenario file (YAML)")->capture_default_str();
+  cmd->add_option("--out", o->out, "output directory (appears when complete)")
+      ->capture_default_str();
+  cmd->add_option("--seed", o->seed, "override the scenario's seed");
+  cmd->add_option("--set", o->sets, "override a scenario value, key.path=value (repeatable)");
+  cmd->callback([o] { RunCoupling(*o); });
+}
+
+}  // namespace mmbench

@@ -1,0 +1,205 @@
+#include "studies/coupling_validation.h"
+
+#include <kdl/rigidbodyinertia.hpp>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include "config/problems.h"
+#include "controllers/registry.h"
+#include "scenario/load.h"
+
+namespace mmbench {
+namespace {
+
+// the static part is the mean over this long before the base starts (s)
+constexpr double kStaticWindow = 2.0;
+
+Eigen::Vector3d ToEigen(const KDL::Vector& v) { return {v.x(), v.y(), v.z()}; }
+
+Eigen::Matrix3d ToEigen(const KDL::RotationalInertia& I) {
+  Eigen::Matrix3d out;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) out(r, c) = I.data[3 * r + c];
+  }
+  return out;
+}
+
+// mass properties in {A} turned into {I}
+RigidMass Rotate(const RigidMass& b, const Eigen::Matrix3d& R_IA) {
+  return {b.m, R_IA * b.c, R_IA * b.I * R_IA.transpose()};
+}
+
+// the acceleration of the mount origin from the base's motion
+Eigen::Vector3d MountAcceleration(const Eigen::Vector3d& a_B, const Eigen::Vector3d& w,
+                                  const Eigen::Vector3d& alpha, const Eigen::Vector3d& p_BA) {
+  return a_B + alpha.cross(p_BA) + w.cross(w.cross(p_BA));
+}
+
+}  // namespace
+
+Vector6 RigidCouplingWrench(const RigidMass& body, const Eigen::Vector3d& a_A,
+                            const Eigen::Vector3d& w, const Eigen::Vector3d& alpha) {
+  Vector6 F;
+  F.head<3>() = body.m * (a_A + alpha.cross(body.c) + w.cross(w.cross(body.c)));
+  F.tail<3>() = body.I * alpha + w.cross(body.I * w) + body.m * body.c.cross(a_A);
+  return F;
+}
+
+CouplingObserver::CouplingObserver(const Scene& scene, const NominalModel& nominal,
+                                   const Scenario& scenario)
+    : scene_(scene),
+      nominal_(nominal),
+      start_time_(scenario.base.motion.start_time),
+      control_every_(StepsPerControl(scenario)),
+      io_(scene, scenario.sensors, scenario.seed) {
+  // s G_f1 per differentiated axis, at the control period, as the controllers discretize it
+  const TaskControlConfig& tc = scenario.task_control;
+  const Discretization method = ParseDiscretization(tc.discretization);
+  const std::array<int, 3> axes{0, 1, 5};  // v_x, v_y, w_z of the task axes [v; w]
+  for (int i = 0; i < 3; ++i) {
+    const TransferFunctionConfig& g = tc.G_f1[static_cast<std::size_t>(axes[i])];
+    s_gf1_[i] =
+        DiscreteFilter::FromContinuous(TimesS({g.num, g.den}), scenario.control.period, method);
+  }
+  measured_.Resize(nominal.dof());
+}
+
+RigidMass CouplingObserver::MassAt(const Eigen::VectorXd& q) const {
+  // every segment's inertia moved into {A} by forward kinematics at q
+  KDL::RigidBodyInertia total = KDL::RigidBodyInertia::Zero();
+  KDL::Frame X_AS = KDL::Frame::Identity();
+  int j = 0;
+  for (const KDL::Segment& s : nominal_.chain().segments) {
+    const bool moving = s.getJoint().getType() != KDL::Joint::None;
+    X_AS = X_AS * s.pose(moving ? q(j++) : 0.0);
+    total = total + X_AS * s.getInertia();
+  }
+  return {total.getMass(), ToEigen(total.getCOG()), ToEigen(total.getRotationalInertia())};
+}
+
+void CouplingObserver::OnStep(const mjData* d, const TaskReference&) {
+  const SceneIndex& x = scene_.index();
+  const long k = step_++;
+  if (k % control_every_ == 0) {
+    // a control tick: what a controller measures, and the base twist differentiated
+    io_.Measure(d, measured_);
+    const Vector6& V = measured_.base.V_IB;
+    const Eigen::Vector3d a_B(s_gf1_[0].Step(V(0)), s_gf1_[1].Step(V(1)), 0.0);
+    const Eigen::Vector3d alpha(0.0, 0.0, s_gf1_[2].Step(V(5)));
+    const Eigen::Vector3d w = V.tail<3>();
+    const RigidMass body_A = MassAt(measured_.q);
+
+    // the prediction from odometry: the mount's pose on the base from the nominal mount
+    const Eigen::Matrix3d R_IB = measured_.base.X_IB.linear();
+    const Eigen::Matrix3d R_IA_odom = R_IB * scene_.X_BA().linear();
+    const Eigen::Vector3d p_BA_odom = R_IB * scene_.X_BA().translation();
+    pending_.predicted = RigidCouplingWrench(Rotate(body_A, R_IA_odom),
+                                             MountAcceleration(a_B, w, alpha, p_BA_odom), w, alpha);
+
+    // the true state, completed with its accelerations at the next step
+    const BaseState truth = TrueBaseState(scene_, d);
+    pending_.t = d->time;
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) pending_.R_IA(r, c) = d->site_xmat[9 * x.site_mount + 3 * r + c];
+    }
+    pending_.body_I = Rotate(body_A, pending_.R_IA);
+    pending_.p_BA_I = truth.X_IB.linear() * scene_.X_BA().translation();
+    pending_.w_z = truth.V_IB(5);
+    pending_valid_ = true;
+    return;
+  }
+  if (!pending_valid_) return;
+
+  // the step after a tick: the acceleration stage in d is that of the tick's state
+  pending_valid_ = false;
+  Vector6 raw_A;
+  for (int i = 0; i < 3; ++i) {
+    raw_A(i) = d->sensordata[x.mount_force + i];
+    raw_A(3 + i) = d->sensordata[x.mount_torque + i];
+  }
+  // the base's joints are world x, y slides and a yaw hinge
+  const Eigen::Vector3d a_B(d->qacc[x.base_dof[0]], d->qacc[x.base_dof[1]], 0.0);
+  const Eigen::Vector3d alpha(0.0, 0.0, d->qacc[x.base_dof[2]]);
+  const Eigen::Vector3d w(0.0, 0.0, pending_.w_z);
+  t_.push_back(pending_.t);
+  R_IA_.push_back(pending_.R_IA);
+  raw_A_.push_back(raw_A);
+  predicted_.push_back(pending_.predicted);
+  exact_.push_back(RigidCouplingWrench(
+      pending_.body_I, MountAcceleration(a_B, w, alpha, pending_.p_BA_I), w, alpha));
+}
+
+std::vector<CouplingSample> CouplingObserver::Samples() const {
+  // the static part: the mean in {A} at rest just before the base starts
+  Vector6 static_A = Vector6::Zero();
+  int n = 0;
+  for (std::size_t i = 0; i < t_.size(); ++i) {
+    if (t_[i] >= start_time_ - kStaticWindow && t_[i] < start_time_) {
+      static_A += raw_A_[i];
+      ++n;
+    }
+  }
+  if (n == 0) {
+    throw InputError(Location{}, "base.motion.start_time",
+                     "the coupling validation needs the base at rest for " +
+                         std::to_string(kStaticWindow) + " s before it starts, got start_time " +
+                         std::to_string(start_time_) + " s and samples up to " +
+                         std::to_string(t_.empty() ? 0.0 : t_.back()) + " s");
+  }
+  static_A /= n;
+
+  // the dynamic part, turned into {I}
+  std::vector<CouplingSample> out(t_.size());
+  for (std::size_t i = 0; i < t_.size(); ++i) {
+    const Vector6 dynamic_A = raw_A_[i] - static_A;
+    out[i].t = t_[i];
+    out[i].measured << R_IA_[i] * dynamic_A.head<3>(), R_IA_[i] * dynamic_A.tail<3>();
+    out[i].predicted = predicted_[i];
+    out[i].exact = exact_[i];
+  }
+  return out;
+}
+
+CouplingErrors ComputeCouplingErrors(const std::vector<CouplingSample>& samples, double from) {
+  // sums of squares and of absolute values per axis over the window
+  CouplingErrors e;
+  e.from = from;
+  Vector6 sq_p = Vector6::Zero(), sq_e = Vector6::Zero(), sq_m = Vector6::Zero();
+  for (const CouplingSample& s : samples) {
+    if (s.t < from) continue;
+    const Vector6 dp = s.predicted - s.measured, de = s.exact - s.measured;
+    sq_p += dp.cwiseAbs2();
+    sq_e += de.cwiseAbs2();
+    sq_m += s.measured.cwiseAbs2();
+    e.predicted.mae += dp.cwiseAbs();
+    e.exact.mae += de.cwiseAbs();
+    e.to = s.t;
+    ++e.samples;
+  }
+  if (e.samples == 0) {
+    throw std::invalid_argument("coupling errors: no sample at t >= " + std::to_string(from) +
+                                " s among " + std::to_string(samples.size()));
+  }
+  const double n = e.samples;
+  e.predicted.rmse = (sq_p / n).cwiseSqrt();
+  e.exact.rmse = (sq_e / n).cwiseSqrt();
+  e.rms_measured = (sq_m / n).cwiseSqrt();
+  e.predicted.mae /= n;
+  e.exact.mae /= n;
+  return e;
+}
+
+CouplingStudy RunCouplingStudy(const Scene& scene, const NominalModel& nominal,
+                               const Scenario& scenario) {
+  const std::unique_ptr<Controller> controller =
+      MakeController(scenario.control.controller, scenario);
+  CouplingObserver observer(scene, nominal, scenario);
+  CouplingStudy study;
+  study.result = RunEpisode(scene, nominal, scenario, *controller, nullptr, &observer);
+  study.samples = observer.Samples();
+  study.errors = ComputeCouplingErrors(study.samples, scenario.base.motion.start_time);
+  return study;
+}
+
+}  // namespace mmbench

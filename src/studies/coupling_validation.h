@@ -1,0 +1,129 @@
+// The validation of the dynamic-coupling model (paper section 4.2, Fig. "verification"): while
+// the arm holds a joint position and the base moves, the wrench that the base exerts on the arm
+// at its mount (the mount F/T sensor, less the arm's weight) is compared with the one predicted
+// from the nominal model and the base twist. Held at q, the arm moves rigidly with the base, so
+// beyond its weight the base must exert, at the mount origin A and in {I},
+//   f     = m (a_A + alpha x c + w x (w x c)),
+//   tau_A = I_A alpha + w x (I_A w) + m c x a_A,   a_A = a_B + alpha x p_BA + w x (w x p_BA),
+// with m, c (centre of mass relative to A) and I_A (rotational inertia about A) of everything
+// beyond the mount at q (every segment of the nominal chain: the nominal URDF's chain starts with
+// base_link_inertia, the mount body itself, which the mount sensor carries too), a_B, w and
+// alpha the base's linear acceleration, angular velocity and angular acceleration, p_BA the
+// mount relative to the base origin.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "controllers/controller.h"
+#include "controllers/filters.h"
+#include "model/nominal_model.h"
+#include "scenario/scenario.h"
+#include "scene/scene.h"
+#include "sim/episode.h"
+#include "sim/plant_io.h"
+
+namespace mmbench {
+
+// One control tick: wrenches [force (N); torque about the mount origin (N m)] that the base
+// exerts on the arm beyond the arm's weight, in {I}.
+struct CouplingSample {
+  double t = 0.0;                       // time of the state the sample describes (s)
+  Vector6 measured = Vector6::Zero();   // mount F/T sensor, static part removed
+  Vector6 predicted = Vector6::Zero();  // nominal model, odometry differentiated by s G_f1
+  Vector6 exact = Vector6::Zero();      // nominal model, MuJoCo's exact base acceleration
+};
+
+// Mass properties of a rigid body about a reference point A, in the frame of A.
+struct RigidMass {
+  double m = 0.0;                               // kg
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();  // centre of mass relative to A (m)
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();  // rotational inertia about A (kg m^2)
+};
+
+// The wrench [f; tau_A] in {I} (see the file comment) for a body of mass properties `body`
+// (expressed in {I}), the acceleration a_A of its reference point, angular velocity w and
+// angular acceleration alpha.
+Vector6 RigidCouplingWrench(const RigidMass& body, const Eigen::Vector3d& a_A,
+                            const Eigen::Vector3d& w, const Eigen::Vector3d& alpha);
+
+// Collects CouplingSamples every control period. The measured wrench and MuJoCo's accelerations
+// come from the acceleration stage, which at OnStep is that of the preceding physics step: the
+// state of a control tick is kept and completed at the next step, so that all three wrenches of
+// a sample describe the same state (time t). The predicted wrench uses what a controller has:
+// the arm's encoders, the base odometry (the episode's noise, same seed) and the nominal model.
+class CouplingObserver : public EpisodeObserver {
+ public:
+  // `nominal` must outlive the observer; its chain, from the mount to the tool point, must hold
+  // every body that the mount sensor carries, the mount body included.
+  CouplingObserver(const Scene& scene, const NominalModel& nominal, const Scenario& scenario);
+
+  void OnStep(const mjData* d, const TaskReference& reference) override;
+
+  // The samples, the static part (the mean measured wrench in {A} over the last 2 s before
+  // base.motion.start_time: the arm's weight, constant in {A} as the base only yaws) removed.
+  // Throws InputError when no sample lies in that window.
+  std::vector<CouplingSample> Samples() const;
+
+ private:
+  RigidMass MassAt(const Eigen::VectorXd& q) const;
+
+  // a control tick's state, completed at the next physics step
+  struct Pending {
+    double t = 0.0;
+    Eigen::Matrix3d R_IA = Eigen::Matrix3d::Identity();  // true mount orientation
+    RigidMass body_I;                                    // arm at the measured q, in {I}
+    Eigen::Vector3d p_BA_I = Eigen::Vector3d::Zero();    // mount relative to the base, in {I}
+    double w_z = 0.0;                                    // true base yaw rate (rad/s)
+    Vector6 predicted = Vector6::Zero();
+  };
+
+  const Scene& scene_;
+  const NominalModel& nominal_;
+  double start_time_;
+  int control_every_;
+  PlantIo io_;
+  MeasuredState measured_;
+  std::array<DiscreteFilter, 3> s_gf1_;  // s G_f1 on odometry v_x, v_y, w_z
+  long step_ = 0;
+  bool pending_valid_ = false;
+  Pending pending_;
+  std::vector<double> t_;
+  std::vector<Eigen::Matrix3d> R_IA_;
+  std::vector<Vector6> raw_A_;  // sensor wrench in {A}, weight included
+  std::vector<Vector6> predicted_, exact_;
+};
+
+// Error of a prediction against the measured wrench, per axis [fx fy fz tx ty tz].
+struct AxisErrors {
+  Vector6 rmse = Vector6::Zero();
+  Vector6 mae = Vector6::Zero();
+};
+
+// The errors over the samples with t >= from.
+struct CouplingErrors {
+  double from = 0.0, to = 0.0;  // window (s)
+  int samples = 0;
+  Vector6 rms_measured = Vector6::Zero();  // RMS of the measured wrench itself
+  AxisErrors predicted, exact;
+};
+
+// Errors of both predictions over t >= from. Throws std::invalid_argument if no sample is there.
+CouplingErrors ComputeCouplingErrors(const std::vector<CouplingSample>& samples, double from);
+
+// A whole validation run: `scenario`'s controller (against `nominal`) holds the arm while the
+// base moves; the observer predicts from `nominal`.
+struct CouplingStudy {
+  EpisodeResult result;
+  std::vector<CouplingSample> samples;
+  CouplingErrors errors;  // from base.motion.start_time to the end
+};
+
+// Runs the study on `scene` (built from `scenario`).
+CouplingStudy RunCouplingStudy(const Scene& scene, const NominalModel& nominal,
+                               const Scenario& scenario);
+
+}  // namespace mmbench

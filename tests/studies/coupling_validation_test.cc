@@ -1,0 +1,94 @@
+// src/studies/coupling_validation.h: with the plant's exact parameters and accelerations the
+// predicted mount wrench is the measured one; with set B and odometry the errors are reported.
+#include "studies/coupling_validation.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "config/problems.h"
+#include "model/urdf_chain.h"
+#include "scenario/load.h"
+#include "support/cli.h"
+#include "support/twin.h"
+
+namespace mmbench {
+namespace {
+
+const std::string kScenario =
+    std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/coupling_validation.yaml";
+
+// a short run: 3 s at rest (1 s to settle, then the 2 s of the static part), 12 s of motion
+const std::vector<std::string> kShort = {"duration=15", "base.motion.start_time=3"};
+
+// The twin of the plant's arm (tests/support/twin.h) with the mount body (ur5e_base) put in
+// front: the twin's chain starts after it, the mount sensor carries it.
+KDL::Chain TwinWithMount(const Scene& scene) {
+  const mjModel* m = scene.model();
+  const int b = scene.index().body_arm_base;
+  const mjtNum* ipos = m->body_ipos + 3 * b;
+  const mjtNum* iquat = m->body_iquat + 4 * b;
+  const mjtNum* inertia = m->body_inertia + 3 * b;
+  const KDL::Frame X_AC(KDL::Rotation::Quaternion(iquat[1], iquat[2], iquat[3], iquat[0]),
+                        KDL::Vector(ipos[0], ipos[1], ipos[2]));
+  const KDL::RigidBodyInertia I_C(
+      m->body_mass[b], KDL::Vector::Zero(),
+      KDL::RotationalInertia(inertia[0], inertia[1], inertia[2], 0.0, 0.0, 0.0));
+  KDL::Chain chain;
+  chain.addSegment(
+      KDL::Segment("mount", KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(), X_AC * I_C));
+  chain.addChain(ChainFromUrdf(testing::TwinUrdf(m), "twin", "base_link", "tool_center"));
+  return chain;
+}
+
+TEST(CouplingValidationTest, ExactModelAndAccelerationPredictTheMountForce) {
+  const Scenario s = LoadScenario(kScenario, kShort);
+  const Scene scene(s);
+  const NominalModel twin(TwinWithMount(scene), testing::TwinOptions(scene.model()));
+  const CouplingStudy study = RunCouplingStudy(scene, twin, s);
+  ASSERT_TRUE(study.result.status.ok()) << study.result.status.reason;
+
+  // after the start (a 2 m/s^2 step that rings the PD-held arm), the base still shakes the arm,
+  // and the rigid prediction from the exact acceleration matches within 1 % RMS
+  const CouplingErrors e = ComputeCouplingErrors(study.samples, s.base.motion.start_time + 1.0);
+  ASSERT_GT(e.samples, 1000);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_GT(e.rms_measured(i), 0.3) << "axis " << i;
+    EXPECT_LT(e.exact.rmse(i), 0.01 * e.rms_measured(i)) << "axis " << i;
+    // the filtered prediction lags and carries the odometry noise: only finite here
+    EXPECT_TRUE(std::isfinite(study.errors.predicted.rmse(i))) << "axis " << i;
+  }
+}
+
+TEST(CouplingValidationTest, TheCommandWritesItsOutputs) {
+  const testing::TempDir dir("coupling_cli", false);
+  std::string args = "coupling " + kScenario + " --out " + dir.path().string();
+  for (const std::string& o : kShort) args += " --set " + o;
+  const testing::Outcome r = testing::RunMmbench(args);
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f : {"coupling.csv", "coupling.json", "coupling.md", "scenario.resolved.yaml"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir.path() / f)) << f;
+  }
+  std::ifstream in(dir.path() / "coupling.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  for (const char* kind : {"predicted_sGf1", "exact_acceleration"}) {
+    for (const char* m : {"rmse", "mae"}) {
+      for (const char* a : {"fx", "fy"}) {
+        EXPECT_TRUE(std::isfinite(j[kind][m][a].get<double>())) << kind << ' ' << m << ' ' << a;
+      }
+    }
+  }
+}
+
+TEST(CouplingValidationTest, ABaseStartingAtOnceLeavesNoStaticPart) {
+  const Scenario s = LoadScenario(kScenario, {"duration=1", "base.motion.start_time=0"});
+  const Scene scene(s);
+  const NominalModel nominal = NominalModel::FromUrdfFile(s.robot.nominal_urdf, {});
+  EXPECT_THROW(RunCouplingStudy(scene, nominal, s), InputError);
+}
+
+}  // namespace
+}  // namespace mmbench

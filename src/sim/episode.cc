@@ -76,11 +76,7 @@ EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const 
   controller.Reset(measured);
 
   // the task timeline starts from the initial tool pose
-  Eigen::Isometry3d X_IT0 = Eigen::Isometry3d::Identity();
-  for (int r = 0; r < 3; ++r) {
-    X_IT0.translation()(r) = d->site_xpos[3 * x.site_tool + r];
-    for (int c = 0; c < 3; ++c) X_IT0.linear()(r, c) = d->site_xmat[9 * x.site_tool + 3 * r + c];
-  }
+  const Eigen::Isometry3d X_IT0 = SitePose(d, x.site_tool);
   const TaskReferenceGenerator timeline(s.task, s.base.motion, X_IT0,
                                         s.wall.face_y - scene.ToolRadius() + s.task.contact_depth);
   const ReferenceSource& task = reference_source ? *reference_source : timeline;

@@ -14,6 +14,14 @@ BaseState TrueBaseState(const Scene& scene, const mjData* d) {
   return b;
 }
 
+Eigen::Isometry3d SitePose(const mjData* d, int site) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(d->site_xpos + 3 * site);
+  X.linear() =
+      Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
+  return X;
+}
+
 PlantIo::PlantIo(const Scene& scene, const SensorConfig& noise, std::uint64_t seed)
     : scene_(scene), noise_(noise), rng_(seed) {}
 

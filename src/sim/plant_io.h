@@ -15,6 +15,9 @@ namespace mmbench {
 // The base's true pose and twist in {I}, from its planar joints.
 BaseState TrueBaseState(const Scene& scene, const mjData* d);
 
+// The pose in {I} of site `site` (after MuJoCo's position stage).
+Eigen::Isometry3d SitePose(const mjData* d, int site);
+
 class PlantIo {
  public:
   PlantIo(const Scene& scene, const SensorConfig& noise, std::uint64_t seed);

@@ -100,9 +100,7 @@ void CouplingObserver::OnStep(const mjData* d, const TaskReference&) {
     // the true state, completed with its accelerations at the next step
     const BaseState truth = TrueBaseState(scene_, d);
     pending_.t = d->time;
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) pending_.R_IA(r, c) = d->site_xmat[9 * x.site_mount + 3 * r + c];
-    }
+    pending_.R_IA = SitePose(d, x.site_mount).linear();
     pending_.body_I = Rotate(body_A, pending_.R_IA);
     pending_.p_BA_I = truth.X_IB.linear() * scene_.X_BA().translation();
     pending_.w_z = truth.V_IB(5);

@@ -33,13 +33,7 @@ const std::vector<std::pair<const char*, TaskControllerVariant>> kVariants = {
 // the tool's start pose in {I}
 Eigen::Isometry3d StartPose(const Scene& scene, const Scenario& s) {
   const testing::DataPtr d = testing::StartState(scene.model(), scene, s);
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  const int site = scene.index().site_tool;
-  for (int r = 0; r < 3; ++r) {
-    X.translation()(r) = d->site_xpos[3 * site + r];
-    for (int c = 0; c < 3; ++c) X.linear()(r, c) = d->site_xmat[9 * site + 3 * r + c];
-  }
-  return X;
+  return SitePose(d.get(), scene.index().site_tool);
 }
 
 // a slow back-and-forth along a diagonal of the wall's plane (x-z) from the start pose,

@@ -108,13 +108,9 @@ TEST_F(NominalModelTest, ParameterSetBSharesThePlantKinematicsButNotItsInertia) 
     dynamics.Compute(q, qd, terms);
     const Eigen::Isometry3d X_IA = TrueBaseState(scene_, data_).X_IB * scene_.X_BA();
     const Eigen::Isometry3d X_IT = X_IA * terms.X_AT;
-    Eigen::Matrix3d R_site;
-    for (int r = 0; r < 3; ++r) {
-      for (int c = 0; c < 3; ++c) R_site(r, c) = data_->site_xmat[9 * site + 3 * r + c];
-    }
-    const Eigen::Vector3d p_site(data_->site_xpos + 3 * site);
-    EXPECT_LT((X_IT.translation() - p_site).norm(), 1e-9) << "trial " << trial;
-    EXPECT_LT((X_IT.linear() - R_site).cwiseAbs().maxCoeff(), 1e-9) << "trial " << trial;
+    const Eigen::Isometry3d X_site = SitePose(data_, site);
+    EXPECT_LT((X_IT.translation() - X_site.translation()).norm(), 1e-9) << "trial " << trial;
+    EXPECT_LT((X_IT.linear() - X_site.linear()).cwiseAbs().maxCoeff(), 1e-9) << "trial " << trial;
     EXPECT_LT((terms.J - MujocoJacobianInA()).cwiseAbs().maxCoeff(), 1e-9) << "trial " << trial;
 
     const mjModel* m = scene_.model();

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include "scene/scene.h"
+#include "sim/plant_io.h"
 #include "sim/wall_contact.h"
 #include "support/twin.h"
 
@@ -17,14 +18,6 @@ struct WallCase {
   double damping;    // N s/m
   double force;      // N
 };
-
-Eigen::Matrix3d SiteRotation(const mjData* d, int site) {
-  Eigen::Matrix3d R;
-  for (int r = 0; r < 3; ++r) {
-    for (int k = 0; k < 3; ++k) R(r, k) = d->site_xmat[9 * site + 3 * r + k];
-  }
-  return R;
-}
 
 class WallTest : public ::testing::TestWithParam<WallCase> {};
 
@@ -53,7 +46,7 @@ TEST_P(WallTest, SettlesAtForceOverStiffnessAndTheSensorReadsTheForce) {
   // torques: the plant's own bias (exact gravity and Coriolis) plus J^T W, where the wrench W
   // pushes along +y with the test's force and holds the other five axes with a stiff PD
   const Eigen::Vector3d p0(d->site_xpos + 3 * x.site_tool);
-  const Eigen::Matrix3d R0 = SiteRotation(d, x.site_tool);
+  const Eigen::Matrix3d R0 = SitePose(d, x.site_tool).linear();
   std::vector<mjtNum> jacp(3 * m->nv), jacr(3 * m->nv);
   WallContact wall(scene, s.wall);
   for (int step = 0; step < 4000; ++step) {
@@ -63,7 +56,7 @@ TEST_P(WallTest, SettlesAtForceOverStiffnessAndTheSensorReadsTheForce) {
     mjtNum twist[6];
     mj_objectVelocity(m, d, mjOBJ_SITE, x.site_tool, twist, 0);
     const Eigen::Vector3d e_p = p0 - Eigen::Vector3d(d->site_xpos + 3 * x.site_tool);
-    const Eigen::AngleAxisd e_r(R0 * SiteRotation(d, x.site_tool).transpose());
+    const Eigen::AngleAxisd e_r(R0 * SitePose(d, x.site_tool).linear().transpose());
     Eigen::Vector3d force = 2000.0 * e_p - 100.0 * Eigen::Vector3d(twist[3], twist[4], twist[5]);
     force.y() = c.force;
     const Eigen::Vector3d torque =
@@ -85,7 +78,7 @@ TEST_P(WallTest, SettlesAtForceOverStiffnessAndTheSensorReadsTheForce) {
 
   // sensor: the force of the flange on the tool, in the site frame; the tool pushes the wall
   // with that force less the tool's weight
-  const Eigen::Matrix3d R_IS = SiteRotation(d, x.site_flange);
+  const Eigen::Matrix3d R_IS = SitePose(d, x.site_flange).linear();
   const Eigen::Vector3d F_S(d->sensordata + x.flange_force);
   const double tool_mass = m->body_mass[x.body_tool];
   const Eigen::Vector3d on_wall = R_IS * F_S + tool_mass * Eigen::Vector3d(0, 0, -9.81);

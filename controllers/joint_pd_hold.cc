@@ -17,15 +17,15 @@ void JointPdHold::Configure(const ControllerContext& context) {
   q0_ = context.q_initial;
   limit_ = context.torque_limit;
   dynamics_.emplace(*context.model);
-  terms_.Resize(n);
+  gravity_.setZero(n);
 }
 
 void JointPdHold::Reset(const MeasuredState& state) { q0_ = state.q; }
 
 void JointPdHold::Update(const MeasuredState& state, const TaskReference&,
                          Eigen::VectorXd& tau) noexcept {
-  dynamics_->Compute(state.q, state.qd, terms_);
-  tau = terms_.G + kp_.cwiseProduct(q0_ - state.q) - kd_.cwiseProduct(state.qd);
+  dynamics_->ComputeGravity(state.q, gravity_);
+  tau = gravity_ + kp_.cwiseProduct(q0_ - state.q) - kd_.cwiseProduct(state.qd);
   tau = tau.cwiseMax(-limit_).cwiseMin(limit_);
 }
 

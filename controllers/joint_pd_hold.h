@@ -23,7 +23,7 @@ class JointPdHold final : public Controller {
   JointPdConfig config_;
   Eigen::VectorXd kp_, kd_, q0_, limit_;
   std::optional<NominalDynamics> dynamics_;
-  NominalTerms terms_;
+  Eigen::VectorXd gravity_;
 };
 
 }  // namespace mmbench

@@ -119,8 +119,7 @@ void NominalDynamics::Compute(const Eigen::VectorXd& q, const Eigen::VectorXd& q
     out.C.col(j) = 0.25 * (s.h_plus.data - s.h_minus.data);
   }
 
-  dyn_->JntToGravity(s.q, s.grav);
-  out.G = s.grav.data;
+  ComputeGravity(q, out.G);
 
   // tool pose, Jacobian and its derivative (reference point: the tool, frame: {A})
   fk_->JntToCart(s.q, s.X_AT);
@@ -135,6 +134,12 @@ void NominalDynamics::Compute(const Eigen::VectorXd& q, const Eigen::VectorXd& q
     out.X_AT.translation()(r) = s.X_AT.p(r);
     for (int c = 0; c < 3; ++c) out.X_AT.linear()(r, c) = s.X_AT.M(r, c);
   }
+}
+
+void NominalDynamics::ComputeGravity(const Eigen::VectorXd& q, Eigen::VectorXd& G) {
+  s_->q.data = q;
+  dyn_->JntToGravity(s_->q, s_->grav);
+  G = s_->grav.data;
 }
 
 }  // namespace mmbench

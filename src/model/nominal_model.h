@@ -68,6 +68,8 @@ class NominalDynamics {
 
   // Fills `out` (sized by Resize) at (q, qd). Real-time safe: no heap allocation.
   void Compute(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, NominalTerms& out);
+  // Only the gravity torques at q into `G` (sized n), for controllers that need no more.
+  void ComputeGravity(const Eigen::VectorXd& q, Eigen::VectorXd& G);
 
   const NominalModel& model() const { return model_; }
 

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Smoke test of scripts/plot_ablation.py on a tiny ablation: every figure is written as a
 # non-empty PNG and SVG, a missing time series skips only the time-series figures, and a
-# directory without summary.json is an error.
+# directory without summary.json is an error; and of scripts/plot_coupling.py on a short
+# coupling study.
 #
 #   plot_ablation_test.sh BUILD_DIR SOURCE_DIR [PYTHON]
 #
@@ -63,6 +64,17 @@ grep -q "no time series" "$tmp/stderr" || fail "no note about the missing time s
 # a directory that is not an ablation's output
 if "$python" "$script" "$tmp/no_such_dir" 2>/dev/null; then
   fail "a missing directory exits 0"
+fi
+
+# the coupling study's figure (scripts/plot_coupling.py) on a short run
+(cd "$source_dir" && "$build_dir/mmbench" coupling --set duration=14 --out "$tmp/coupling" \
+  >/dev/null 2>&1) || fail "mmbench coupling failed"
+"$python" "$source_dir/scripts/plot_coupling.py" "$tmp/coupling" 2>/dev/null ||
+  fail "plot_coupling.py failed"
+[[ $(head -c 8 "$tmp/coupling/verification.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] ||
+  fail "verification.png is not a PNG"
+if "$python" "$source_dir/scripts/plot_coupling.py" "$tmp/no_such_dir" 2>/dev/null; then
+  fail "plot_coupling.py exits 0 on a missing directory"
 fi
 
 echo "plot_ablation_test: ok"

@@ -57,6 +57,7 @@ add_library(mmbench_core
   src/batch/ablation.cc
   src/batch/table.cc
   src/batch/claims.cc
+  src/batch/sweep.cc
   src/studies/coupling_validation.cc
   controllers/joint_pd_hold.cc
   controllers/registry.cc
@@ -94,6 +95,7 @@ add_executable(mmbench
   src/cli/cmd_ablation.cc
   src/cli/cmd_check_claims.cc
   src/cli/cmd_coupling.cc
+  src/cli/cmd_sweep.cc
 )
 target_link_libraries(mmbench PRIVATE mmbench_core mmbench_render CLI11::CLI11)
 target_include_directories(mmbench PRIVATE src)

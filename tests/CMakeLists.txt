@@ -20,6 +20,7 @@ mmbench_test(scene_test scene/wall_test.cc)
 mmbench_test(sim_test sim/hold_test.cc sim/experiment_test.cc)
 mmbench_test(cli_test cli/cli_test.cc)
 mmbench_test(batch_test batch/ablation_test.cc)
+mmbench_test(sweep_test batch/sweep_test.cc)
 mmbench_test(coupling_test studies/coupling_validation_test.cc)
 mmbench_test(render_test render/render_test.cc render/render_cli_test.cc)
 target_link_libraries(render_test PRIVATE mmbench_render PkgConfig::LIBPNG)
@@ -32,6 +33,7 @@ add_test(NAME mmbench_version COMMAND mmbench --version)
 set_tests_properties(mmbench_version PROPERTIES
   PASS_REGULAR_EXPRESSION "mmbench [0-9.]+ \\(git ([0-9a-f]+|unknown), MuJoCo 2\\.2\\.2\\)")
 file(GLOB_RECURSE MMBENCH_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
+list(FILTER MMBENCH_SCENARIOS EXCLUDE REGEX "/scenarios/sweeps/")  # sweep files, not scenarios
 add_test(NAME mmbench_validate_scenarios COMMAND mmbench validate ${MMBENCH_SCENARIOS})
 
 # the figures of an ablation (scripts/plot_ablation.py); skipped without matplotlib. Debian's

@@ -15,7 +15,7 @@
 namespace mmbench {
 
 std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
-                                 const std::vector<RunSpec>& specs, int jobs, OutputDir& out,
+                                 const std::vector<RunSpec>& specs, int jobs, const RunDone& done,
                                  const Progress& progress) {
   // the constant parts, built once and shared read-only by every worker
   std::vector<std::unique_ptr<Scene>> scenes;
@@ -27,36 +27,41 @@ std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
 
   std::vector<RunOutcome> outcomes(specs.size());
   std::atomic<size_t> next{0};
-  std::atomic<int> done{0}, diverged{0};
+  std::atomic<int> finished{0}, failed{0};
   std::mutex report;
-  std::exception_ptr failure;
+  std::exception_ptr callback_failure;
   const auto start = std::chrono::steady_clock::now();
   const auto worker = [&] {
     for (size_t i = next++; i < specs.size(); i = next++) {
+      // the run itself: a throw is this run's failure, not the batch's
+      Timeseries record;
       try {
         const RunSpec& spec = specs[i];
         const Scenario& s = spec.scenario;
         const std::unique_ptr<Controller> controller = MakeController(s.control.controller, s);
-        Timeseries record;
         const auto t0 = std::chrono::steady_clock::now();
         const EpisodeResult result =
             RunEpisode(*scenes[spec.scene], *nominals[spec.scene], s, *controller, &record);
         outcomes[i].metrics = ComputeMetrics(record, s, result);
         outcomes[i].wall_seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        std::ofstream(out.File(spec.dir + "/metrics.json"))
-            << ToJson(outcomes[i].metrics).dump(2) << '\n';
-        if (spec.keep_timeseries) record.WriteCsv(out.File(spec.dir + "/timeseries.csv"));
-        if (!result.status.ok()) ++diverged;
+        if (!result.status.ok()) ++failed;
+      } catch (...) {
+        outcomes[i].failure = std::current_exception();
+        ++failed;
+      }
+      // its outputs: a throw here (a write failed) stops the batch
+      try {
+        if (done) done(i, outcomes[i], record);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(report);
-        if (!failure) failure = std::current_exception();
+        if (!callback_failure) callback_failure = std::current_exception();
         next = specs.size();
       }
-      const int n = ++done;
+      const int n = ++finished;
       const std::lock_guard<std::mutex> lock(report);
       if (progress) {
-        progress(n, static_cast<int>(specs.size()), diverged.load(),
+        progress(n, static_cast<int>(specs.size()), failed.load(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       }
     }
@@ -64,7 +69,23 @@ std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
   std::vector<std::thread> threads;
   for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
   for (std::thread& t : threads) t.join();
-  if (failure) std::rethrow_exception(failure);
+  if (callback_failure) std::rethrow_exception(callback_failure);
+  return outcomes;
+}
+
+std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
+                                 const std::vector<RunSpec>& specs, int jobs, OutputDir& out,
+                                 const Progress& progress) {
+  const RunDone write = [&](size_t i, const RunOutcome& outcome, const Timeseries& record) {
+    if (outcome.failure) return;
+    const RunSpec& spec = specs[i];
+    std::ofstream(out.File(spec.dir + "/metrics.json")) << ToJson(outcome.metrics).dump(2) << '\n';
+    if (spec.keep_timeseries) record.WriteCsv(out.File(spec.dir + "/timeseries.csv"));
+  };
+  std::vector<RunOutcome> outcomes = RunBatch(scenarios, specs, jobs, write, progress);
+  for (const RunOutcome& o : outcomes) {
+    if (o.failure) std::rethrow_exception(o.failure);
+  }
   return outcomes;
 }
 
@@ -72,7 +93,7 @@ Progress StderrProgress(const std::string& label) {
   return [label](int done, int total, int diverged, double elapsed) {
     const double eta = done ? elapsed * (total - done) / done : 0.0;
     std::cerr << '\r' << label << ": " << done << '/' << total << " runs, " << diverged
-              << " diverged, " << static_cast<int>(elapsed) << " s elapsed, ETA "
+              << " failed or diverged, " << static_cast<int>(elapsed) << " s elapsed, ETA "
               << static_cast<int>(eta + 0.5) << " s   " << (done == total ? "\n" : "")
               << std::flush;
   };

@@ -3,12 +3,14 @@
 #pragma once
 
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <string>
 #include <vector>
 
 #include "metrics/metrics.h"
 #include "record/output_dir.h"
+#include "record/timeseries.h"
 #include "scenario/scenario.h"
 
 namespace mmbench {
@@ -23,13 +25,24 @@ struct RunSpec {
 struct RunOutcome {
   RunMetrics metrics;
   double wall_seconds = 0.0;
+  std::exception_ptr failure;  // set when the run threw instead of finishing
 };
 
-// Called after each run with (runs done, runs in all, runs diverged, seconds elapsed).
+// Called after each run with (runs done, runs in all, runs failed or diverged, seconds elapsed).
 using Progress = std::function<void(int, int, int, double)>;
 
+// Called on the worker thread as each run ends, failed or not, with the index of its spec, its
+// outcome and its record (empty when the run failed). Calls for different runs may overlap.
+using RunDone = std::function<void(size_t, const RunOutcome&, const Timeseries&)>;
+
 // Runs every spec on `jobs` threads. `scenarios[i]` builds the scene that specs with scene == i
-// share. Each run's metrics.json (and timeseries.csv when kept) is written under `out`.
+// share. A run that throws is recorded in its outcome's `failure` and the others go on.
+std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
+                                 const std::vector<RunSpec>& specs, int jobs, const RunDone& done,
+                                 const Progress& progress);
+
+// The same, writing each run's metrics.json (and timeseries.csv when kept) under `out`; the
+// first failed run's exception is rethrown once the batch is over.
 std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
                                  const std::vector<RunSpec>& specs, int jobs, OutputDir& out,
                                  const Progress& progress);

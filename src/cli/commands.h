@@ -15,5 +15,7 @@ void SetupAblationCommand(CLI::App& app);
 void SetupCheckClaimsCommand(CLI::App& app);
 // mmbench coupling: the validation of the dynamic-coupling model (src/studies/).
 void SetupCouplingCommand(CLI::App& app);
+// mmbench sweep and mmbench merge: grid sweeps, resumable and sharded (src/batch/sweep.h).
+void SetupSweepCommand(CLI::App& app);
 
 }  // namespace mmbench

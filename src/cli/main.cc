@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   mmbench::SetupAblationCommand(app);
   mmbench::SetupCheckClaimsCommand(app);
   mmbench::SetupCouplingCommand(app);
+  mmbench::SetupSweepCommand(app);
 
   try {
     app.parse(argc, argv);

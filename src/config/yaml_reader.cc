@@ -90,6 +90,18 @@ std::string YamlReader::Decode(const YAML::Node& node, std::vector<double>& valu
   return "";
 }
 
+std::string YamlReader::Decode(const YAML::Node& node, std::vector<std::string>& value) {
+  if (!node.IsSequence()) return "must be a list, got " + Describe(node);
+  value.clear();
+  for (size_t i = 0; i < node.size(); ++i) {
+    if (!node[i].IsScalar()) {
+      return "[" + std::to_string(i) + "] must be a single value, got " + Describe(node[i]);
+    }
+    value.push_back(node[i].Scalar());
+  }
+  return "";
+}
+
 YAML::Node ParseYaml(const std::string& text, const std::string& file) {
   try {
     YAML::Node root = YAML::Load(text);

@@ -68,16 +68,22 @@ class YamlReader {
                          "must be a list of " + std::to_string(N) + " maps");
       return;
     }
-    for (size_t i = 0; i < N; ++i) {
-      const std::string item = path + "[" + std::to_string(i) + "]";
-      if (!node[i].IsMap()) {
-        ctx_->problems.Add(ctx_->Where(item, node[i]), item, "must be a map of keys");
-        continue;
-      }
-      YamlReader sub(node[i], ctx_, item + ".");
-      sections[i].Visit(sub);
-      sub.Finish();
+    for (size_t i = 0; i < N; ++i) Item(node, path, i, sections[i]);
+  }
+
+  // A list of any length of sections, e.g. the axes of a sweep.
+  template <class S>
+  void SectionList(const char* key, std::vector<S>& sections, const char* help) {
+    (void)help;
+    const YAML::Node node = Child(key);
+    if (!node) return;
+    const std::string path = Path(key);
+    if (!node.IsSequence()) {
+      ctx_->problems.Add(ctx_->Where(path, node), path, "must be a list of maps");
+      return;
     }
+    sections.assign(node.size(), S{});
+    for (size_t i = 0; i < node.size(); ++i) Item(node, path, i, sections[i]);
   }
 
   // Reports the keys of the map that no Field or Section asked for.
@@ -85,6 +91,20 @@ class YamlReader {
 
  private:
   YAML::Node Child(const char* key);
+
+  // reads item i of the list `node` (at key path `path`) into `section`
+  template <class S>
+  void Item(const YAML::Node& node, const std::string& path, size_t i, S& section) {
+    const std::string item = path + "[" + std::to_string(i) + "]";
+    ctx_->located[item] = ctx_->Where(item, node[i]);
+    if (!node[i].IsMap()) {
+      ctx_->problems.Add(ctx_->Where(item, node[i]), item, "must be a map of keys");
+      return;
+    }
+    YamlReader sub(node[i], ctx_, item + ".");
+    section.Visit(sub);
+    sub.Finish();
+  }
   std::string Path(const char* key) const { return prefix_ + key; }
 
   static std::string Decode(const YAML::Node& node, double& value);
@@ -93,6 +113,7 @@ class YamlReader {
   static std::string Decode(const YAML::Node& node, bool& value);
   static std::string Decode(const YAML::Node& node, std::string& value);
   static std::string Decode(const YAML::Node& node, std::vector<double>& value);
+  static std::string Decode(const YAML::Node& node, std::vector<std::string>& value);
   template <size_t N>
   static std::string Decode(const YAML::Node& node, std::array<double, N>& value) {
     std::vector<double> v;

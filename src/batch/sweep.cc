@@ -1,0 +1,495 @@
+#include "batch/sweep.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "batch/batch.h"
+#include "config/problems.h"
+#include "config/yaml_reader.h"
+#include "config/yaml_writer.h"
+#include "scenario/load.h"
+#include "version.h"
+
+namespace mmbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string Hex(std::uint64_t x) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof(buffer), "%016llx", static_cast<unsigned long long>(x));
+  return buffer;
+}
+
+std::string ReadText(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// writes a temporary file beside `path`, then renames it: `path` is whole or absent
+void WriteAtomically(const std::string& path, const std::string& text) {
+  fs::create_directories(fs::path(path).parent_path());
+  std::ostringstream tmp;
+  tmp << path << ".tmp-" << getpid() << "-" << std::this_thread::get_id();
+  {
+    std::ofstream out(tmp.str());
+    out << text;
+    if (!out.flush()) throw std::runtime_error(tmp.str() + ": write failed");
+  }
+  fs::rename(tmp.str(), path);
+}
+
+Location LocationOf(const ReadContext& ctx, const std::string& key) {
+  const auto it = ctx.located.find(key);
+  return it != ctx.located.end() ? it->second : Location{ctx.file, 0, 0};
+}
+
+// the first problem of a scenario load, as one line
+std::string FirstProblem(const InputError& e) {
+  const Problem& p = e.problems().list().front();
+  return (p.key.empty() ? "" : p.key + ": ") + p.message;
+}
+
+// the coordinates of a run, sorted by key so that the order of the axes does not matter
+std::string Coordinates(const std::vector<SweepAxis>& axes, const std::vector<std::string>& values,
+                        const std::string& controller, int seed_index) {
+  std::map<std::string, std::string> sorted;
+  for (size_t a = 0; a < axes.size(); ++a) sorted[axes[a].key] = values[a];
+  std::string text = "controller=" + controller + "\nseed_index=" + std::to_string(seed_index);
+  for (const auto& [key, value] : sorted) text += "\n" + key + "=" + value;
+  return text;
+}
+
+// the scenario overrides of a grid point (without controller and seed)
+std::vector<std::string> PointOverrides(const Sweep& s, const std::vector<std::string>& values) {
+  std::vector<std::string> overrides = s.set;
+  for (size_t a = 0; a < s.axes.size(); ++a) overrides.push_back(s.axes[a].key + "=" + values[a]);
+  return overrides;
+}
+
+nlohmann::json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError({path, 0, 0}, "", "cannot open");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError({path, 0, 0}, "", std::string("not JSON: ") + e.what());
+  }
+}
+
+// the sweep.json of `dir`, or null when there is none
+nlohmann::json ReadSweepJson(const std::string& dir) {
+  const std::string path = dir + "/sweep.json";
+  if (!fs::exists(path)) return nullptr;
+  nlohmann::json j = ReadJson(path);
+  if (!j.contains("hash") || !j.contains("sweep")) {
+    throw InputError({path, 0, 0}, "", "not a sweep's sweep.json");
+  }
+  return j;
+}
+
+// writes sweep.json into `dir`, or checks that the one there is of the same sweep
+void ClaimDir(const std::string& dir, const nlohmann::json& sweep_json) {
+  const nlohmann::json old = ReadSweepJson(dir);
+  if (old.is_null()) {
+    WriteAtomically(dir + "/sweep.json", sweep_json.dump(1) + "\n");
+  } else if (old.at("hash") != sweep_json.at("hash")) {
+    throw InputError({dir + "/sweep.json", 0, 0}, "hash",
+                     "this directory holds another sweep (hash " +
+                         old.at("hash").get<std::string>() + ", this one " +
+                         sweep_json.at("hash").get<std::string>() +
+                         "): the sweep file or its base scenario changed; use a new output "
+                         "directory");
+  }
+}
+
+// every numeric leaf of `j` as "a.b" or "a.b.0" -> value, in document order
+void Flatten(const nlohmann::json& j, const std::string& prefix,
+             std::vector<std::pair<std::string, double>>* out) {
+  if (j.is_number()) {
+    out->emplace_back(prefix, j.get<double>());
+  } else if (j.is_object()) {
+    for (const auto& [key, value] : j.items()) {
+      Flatten(value, prefix.empty() ? key : prefix + "." + key, out);
+    }
+  } else if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i) Flatten(j[i], prefix + "." + std::to_string(i), out);
+  }
+}
+
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
+}
+
+// summary.json and summary.csv of `dir` from every run's metrics.json present
+void WriteSummaries(const std::string& dir) {
+  const nlohmann::json sweep_json = ReadSweepJson(dir);
+  std::vector<nlohmann::json> runs;
+  if (fs::exists(dir + "/runs")) {
+    for (const fs::directory_entry& e : fs::directory_iterator(dir + "/runs")) {
+      const fs::path metrics = e.path() / "metrics.json";
+      if (!fs::exists(metrics)) continue;
+      nlohmann::json run = ReadJson(metrics.string());
+      run.erase("timing");  // wall-clock figures: the summaries depend on nothing but the runs
+      runs.push_back(std::move(run));
+    }
+  }
+  std::sort(runs.begin(), runs.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
+    return a.at("index").get<size_t>() < b.at("index").get<size_t>();
+  });
+
+  // summary.json
+  int failed = 0;
+  for (const nlohmann::json& r : runs) failed += r.at("status") != "ok";
+  const nlohmann::json summary = {
+      {"mmbench", std::string(MMBENCH_VERSION) + " (git " + MMBENCH_GIT_COMMIT + ")"},
+      {"sweep", sweep_json.at("sweep").at("name")},
+      {"hash", sweep_json.at("hash")},
+      {"total", sweep_json.at("total")},
+      {"done", runs.size()},
+      {"failed", failed},
+      {"runs", runs}};
+  WriteAtomically(dir + "/summary.json", summary.dump(1) + "\n");
+
+  // summary.csv: the union of the numeric metrics, in order of first appearance
+  std::vector<std::string> axes;
+  for (const nlohmann::json& a : sweep_json.at("sweep").at("axes")) axes.push_back(a.at("key"));
+  std::vector<std::string> columns;
+  std::vector<std::map<std::string, double>> values;
+  for (const nlohmann::json& r : runs) {
+    std::vector<std::pair<std::string, double>> flat;
+    if (r.contains("metrics")) Flatten(r.at("metrics"), "", &flat);
+    values.emplace_back(flat.begin(), flat.end());
+    for (const auto& [key, value] : flat) {
+      if (std::find(columns.begin(), columns.end(), key) == columns.end()) columns.push_back(key);
+    }
+  }
+  std::ostringstream csv;
+  csv << "index,id,controller,seed_index,seed";
+  for (const std::string& a : axes) csv << ',' << CsvField(a);
+  csv << ",status,reason";
+  for (const std::string& c : columns) csv << ',' << c;
+  csv << '\n';
+  for (size_t i = 0; i < runs.size(); ++i) {
+    const nlohmann::json& r = runs[i];
+    csv << r.at("index").get<size_t>() << ',' << r.at("id").get<std::string>() << ','
+        << CsvField(r.at("controller")) << ',' << r.at("seed_index").get<int>() << ','
+        << r.at("seed").get<std::uint64_t>();
+    for (const std::string& a : axes) csv << ',' << CsvField(r.at("axes").at(a));
+    csv << ',' << r.at("status").get<std::string>() << ','
+        << CsvField(r.value("reason", std::string()));
+    for (const std::string& c : columns) {
+      csv << ',';
+      const auto it = values[i].find(c);
+      if (it != values[i].end()) csv << FormatDouble(it->second);
+    }
+    csv << '\n';
+  }
+  WriteAtomically(dir + "/summary.csv", csv.str());
+}
+
+// what sweep.json holds
+nlohmann::json SweepJson(const Sweep& s, size_t total) {
+  return {{"mmbench", std::string(MMBENCH_VERSION) + " (git " + MMBENCH_GIT_COMMIT + ")"},
+          {"hash", s.hash},
+          {"total", total},
+          {"sweep", s.canonical}};
+}
+
+}  // namespace
+
+std::uint64_t Fnv1a64(const std::string& text) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 0x100000001b3ull;
+  }
+  return h;
+}
+
+Sweep LoadSweep(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError({path, 0, 0}, "", "cannot open the sweep file");
+  YAML::Node root = ParseYaml(ReadText(path), path);
+  ReadContext ctx;
+  ctx.file = path;
+  SweepConfig c;
+  YamlReader reader(root, &ctx, "");
+  c.Visit(reader);
+  reader.Finish();
+
+  // the required keys and the shape of each axis
+  for (const char* key : {"name", "scenario", "controllers", "axes"}) {
+    if (!ctx.located.count(key)) ctx.problems.Add({path, 0, 0}, key, "is required");
+  }
+  if (ctx.located.count("controllers") && c.controllers.empty()) {
+    ctx.problems.Add(LocationOf(ctx, "controllers"), "controllers", "needs at least 1 controller");
+  }
+  if (ctx.located.count("axes") && c.axes.empty()) {
+    ctx.problems.Add(LocationOf(ctx, "axes"), "axes", "needs at least 1 axis");
+  }
+  Sweep s;
+  s.name = c.name;
+  s.controllers = c.controllers;
+  s.seeds = c.seeds;
+  s.seed = c.seed;
+  s.set = c.set;
+  std::set<std::string> keys;
+  for (size_t i = 0; i < c.axes.size(); ++i) {
+    const std::string item = "axes[" + std::to_string(i) + "]";
+    const SweepAxisConfig& a = c.axes[i];
+    const bool listed = ctx.located.count(item + ".values") > 0;
+    const bool ranged = ctx.located.count(item + ".range") > 0;
+    SweepAxis axis{a.key, a.values};
+    if (a.key.empty()) {
+      ctx.problems.Add(LocationOf(ctx, item), item + ".key", "is required");
+    } else if (a.key == "seed" || a.key == "control.controller") {
+      ctx.problems.Add(LocationOf(ctx, item + ".key"), item + ".key",
+                       "'" + a.key + "' is set by the sweep itself (seeds, controllers)");
+    } else if (!keys.insert(a.key).second) {
+      ctx.problems.Add(LocationOf(ctx, item + ".key"), item + ".key",
+                       "'" + a.key + "' is already an axis");
+    }
+    if (listed == ranged) {
+      ctx.problems.Add(LocationOf(ctx, item), item, "needs either values or range");
+    } else if (listed && a.values.empty()) {
+      ctx.problems.Add(LocationOf(ctx, item + ".values"), item + ".values",
+                       "needs at least 1 value");
+    } else if (ranged) {
+      for (const char* part : {"from", "to", "steps"}) {
+        const std::string key = item + ".range." + part;
+        if (!ctx.located.count(key))
+          ctx.problems.Add(LocationOf(ctx, item + ".range"), key, "is required");
+      }
+      for (int k = 0; k < a.range.steps; ++k) {
+        const double t = a.range.steps == 1 ? 0.0 : double(k) / (a.range.steps - 1);
+        axis.values.push_back(FormatDouble(a.range.from + t * (a.range.to - a.range.from)));
+      }
+    }
+    s.axes.push_back(std::move(axis));
+  }
+  if (!ctx.problems.empty()) throw InputError(ctx.problems);
+
+  // the base scenario, the overrides, every controller and every axis value must load
+  const fs::path dir = fs::path(path).parent_path();
+  s.scenario_file = fs::path(c.scenario).is_absolute()
+                        ? c.scenario
+                        : (dir.empty() ? fs::path(c.scenario) : dir / c.scenario).string();
+  try {
+    LoadScenario(s.scenario_file, s.set);
+  } catch (const InputError& e) {
+    const std::string key = ctx.located.count("set") ? "set" : "scenario";
+    ctx.problems.Add(LocationOf(ctx, key), key, FirstProblem(e));
+    throw InputError(ctx.problems);
+  }
+  for (const std::string& id : s.controllers) {
+    std::vector<std::string> overrides = s.set;
+    overrides.push_back("control.controller=" + id);
+    try {
+      LoadScenario(s.scenario_file, overrides);
+    } catch (const InputError& e) {
+      ctx.problems.Add(LocationOf(ctx, "controllers"), "controllers", FirstProblem(e));
+    }
+  }
+  for (size_t i = 0; i < s.axes.size(); ++i) {
+    const std::string item = "axes[" + std::to_string(i) + "]";
+    for (const std::string& value : s.axes[i].values) {
+      std::vector<std::string> overrides = s.set;
+      overrides.push_back(s.axes[i].key + "=" + value);
+      try {
+        LoadScenario(s.scenario_file, overrides);
+      } catch (const InputError& e) {
+        ctx.problems.Add(LocationOf(ctx, item), item,
+                         s.axes[i].key + "=" + value + " does not load: " + FirstProblem(e));
+        break;
+      }
+    }
+  }
+  if (!ctx.problems.empty()) throw InputError(ctx.problems);
+
+  // the canonical content: the sweep normalised, with the base scenario's text in the hash
+  nlohmann::json axes = nlohmann::json::array();
+  for (const SweepAxis& a : s.axes) axes.push_back({{"key", a.key}, {"values", a.values}});
+  s.canonical = {{"name", s.name},   {"scenario", c.scenario}, {"controllers", s.controllers},
+                 {"seeds", s.seeds}, {"seed", s.seed},         {"set", s.set},
+                 {"axes", axes}};
+  s.hash = Hex(Fnv1a64(s.canonical.dump() + "\n" + ReadText(s.scenario_file)));
+  return s;
+}
+
+std::uint64_t DeriveSeed(std::uint64_t sweep_seed, const std::vector<SweepAxis>& axes,
+                         const std::vector<std::string>& values, const std::string& controller,
+                         int seed_index) {
+  return Fnv1a64("sweep_seed=" + std::to_string(sweep_seed) + "\n" +
+                 Coordinates(axes, values, controller, seed_index));
+}
+
+std::vector<SweepRun> SweepRuns(const Sweep& s) {
+  std::vector<SweepRun> runs;
+  std::vector<size_t> digit(s.axes.size(), 0);  // the grid point as an odometer
+  for (size_t point = 0;; ++point) {
+    std::vector<std::string> values;
+    for (size_t a = 0; a < s.axes.size(); ++a) values.push_back(s.axes[a].values[digit[a]]);
+    for (const std::string& controller : s.controllers) {
+      for (int k = 1; k <= s.seeds; ++k) {
+        SweepRun r;
+        r.index = runs.size();
+        r.point = point;
+        r.values = values;
+        r.controller = controller;
+        r.seed_index = k;
+        r.seed = DeriveSeed(s.seed, s.axes, values, controller, k);
+        std::string safe = controller;
+        for (char& ch : safe) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '-';
+        r.id = safe + "_s" + std::to_string(k) + "_" +
+               Hex(Fnv1a64(Coordinates(s.axes, values, controller, k)));
+        runs.push_back(std::move(r));
+      }
+    }
+    // next grid point, the last axis fastest
+    size_t a = s.axes.size();
+    while (a > 0 && ++digit[a - 1] == s.axes[a - 1].values.size()) digit[--a] = 0;
+    if (a == 0) break;
+  }
+  return runs;
+}
+
+void ParseShard(const std::string& text, int* shard, int* shards) {
+  const size_t slash = text.find('/');
+  try {
+    size_t used_k = 0, used_n = 0;
+    *shard = std::stoi(text.substr(0, slash), &used_k);
+    *shards = slash == std::string::npos ? 0 : std::stoi(text.substr(slash + 1), &used_n);
+    if (used_k == slash && used_n == text.size() - slash - 1 && *shard >= 1 && *shard <= *shards) {
+      return;
+    }
+  } catch (const std::logic_error&) {
+  }
+  throw InputError({"command line (--shard)", 0, 0}, "",
+                   "must be K/N with 1 <= K <= N, got '" + text + "'");
+}
+
+SweepReport RunSweep(const SweepOptions& o) {
+  const Sweep sweep = LoadSweep(o.file);
+  const std::vector<SweepRun> all = SweepRuns(sweep);
+  fs::create_directories(o.out);
+  ClaimDir(o.out, SweepJson(sweep, all.size()));
+
+  // this shard's runs that are not finished yet, one shared scenario per grid point
+  SweepReport report;
+  std::vector<const SweepRun*> todo;
+  for (const SweepRun& r : all) {
+    if (static_cast<int>(r.index % o.shards) != o.shard - 1) continue;
+    ++report.total;
+    if (fs::exists(o.out + "/runs/" + r.id + "/metrics.json")) {
+      ++report.skipped;
+    } else {
+      todo.push_back(&r);
+    }
+  }
+  std::vector<Scenario> scenarios;
+  std::map<size_t, int> scene_of_point;
+  std::vector<RunSpec> specs;
+  for (const SweepRun* r : todo) {
+    std::vector<std::string> overrides = PointOverrides(sweep, r->values);
+    if (!scene_of_point.count(r->point)) {
+      scene_of_point[r->point] = static_cast<int>(scenarios.size());
+      scenarios.push_back(LoadScenario(sweep.scenario_file, overrides));
+    }
+    overrides.push_back("control.controller=" + r->controller);
+    overrides.push_back("seed=" + std::to_string(r->seed));
+    RunSpec spec;
+    spec.scene = scene_of_point[r->point];
+    spec.scenario = LoadScenario(sweep.scenario_file, overrides);
+    spec.dir = "runs/" + r->id;
+    specs.push_back(std::move(spec));
+  }
+
+  // each run's record, written atomically as it ends
+  const RunDone write = [&](size_t i, const RunOutcome& outcome, const Timeseries&) {
+    const SweepRun& r = *todo[i];
+    nlohmann::json record = {
+        {"index", r.index},           {"id", r.id},     {"controller", r.controller},
+        {"seed_index", r.seed_index}, {"seed", r.seed}, {"axes", nlohmann::json::object()}};
+    for (size_t a = 0; a < sweep.axes.size(); ++a) record["axes"][sweep.axes[a].key] = r.values[a];
+    if (outcome.failure) {
+      record["status"] = "failed";
+      try {
+        std::rethrow_exception(outcome.failure);
+      } catch (const std::exception& e) {
+        record["reason"] = e.what();
+      } catch (...) {
+        record["reason"] = "unknown exception";
+      }
+    } else {
+      nlohmann::json metrics = ToJson(outcome.metrics);
+      metrics.erase("realtime_factor");
+      record["status"] = outcome.metrics.status.state;
+      if (!outcome.metrics.status.ok()) record["reason"] = outcome.metrics.status.reason;
+      record["metrics"] = metrics;
+      record["timing"] = {{"wall_seconds", outcome.wall_seconds},
+                          {"realtime_factor", outcome.metrics.realtime_factor}};
+    }
+    WriteAtomically(o.out + "/" + specs[i].dir + "/metrics.json", record.dump(1) + "\n");
+  };
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  const std::string label = "sweep " + sweep.name + " (" + std::to_string(report.skipped) + " of " +
+                            std::to_string(report.total) + " already done)";
+  const std::vector<RunOutcome> outcomes =
+      specs.empty() ? std::vector<RunOutcome>{}
+                    : RunBatch(scenarios, specs, jobs, write, StderrProgress(label));
+  report.ran = static_cast<int>(outcomes.size());
+  for (const RunOutcome& outcome : outcomes) {
+    report.failed += outcome.failure || !outcome.metrics.status.ok();
+  }
+  WriteSummaries(o.out);
+  return report;
+}
+
+void MergeSweeps(const std::vector<std::string>& dirs, const std::string& out) {
+  if (dirs.empty()) throw InputError({"command line", 0, 0}, "", "merge needs sweep directories");
+  // every input must be of one sweep
+  std::vector<nlohmann::json> sweeps;
+  for (const std::string& dir : dirs) {
+    nlohmann::json j = ReadSweepJson(dir);
+    if (j.is_null()) throw InputError({dir, 0, 0}, "", "not a sweep's output (no sweep.json)");
+    if (!sweeps.empty() && j.at("hash") != sweeps.front().at("hash")) {
+      throw InputError({dir + "/sweep.json", 0, 0}, "hash",
+                       "of another sweep than " + dirs.front() + " (hash " +
+                           j.at("hash").get<std::string>() + ", not " +
+                           sweeps.front().at("hash").get<std::string>() + ")");
+    }
+    sweeps.push_back(std::move(j));
+  }
+  fs::create_directories(out);
+  ClaimDir(out, sweeps.front());
+
+  // the finished runs of every input, each copied whole
+  for (const std::string& dir : dirs) {
+    if (!fs::exists(dir + "/runs") || fs::equivalent(dir, out)) continue;
+    for (const fs::directory_entry& e : fs::directory_iterator(dir + "/runs")) {
+      const fs::path metrics = e.path() / "metrics.json";
+      if (!fs::exists(metrics)) continue;
+      const fs::path target = fs::path(out) / "runs" / e.path().filename();
+      fs::create_directories(target);
+      WriteAtomically((target / "metrics.json").string(), ReadText(metrics.string()));
+    }
+  }
+  WriteSummaries(out);
+}
+
+}  // namespace mmbench

@@ -1,0 +1,200 @@
+// Sweeps: the sweep file is validated like a scenario; the run list and its seeds are
+// deterministic; results do not depend on threads, resumption or shards.
+#include "batch/sweep.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "config/problems.h"
+#include "support/cli.h"
+
+namespace mmbench {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::RunMmbench;
+using testing::TempDir;
+
+const std::string kBase = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/low_dynamic.yaml";
+
+// a sweep file with `axes` (and `extra` lines) over the paper's low-dynamic scenario
+std::string SweepText(const std::string& axes, const std::string& extra = "") {
+  return "name: t\nscenario: " + kBase +
+         "\ncontrollers: [C4]\nseeds: 2\nseed: 3\nset: [duration=21]\n" + extra + "axes:\n" + axes;
+}
+
+std::string Write(const fs::path& path, const std::string& text) {
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+std::string Read(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// the problems of loading `text` as a sweep file, formatted
+std::string Problems(const std::string& text) {
+  const TempDir dir("sweep_bad");
+  const std::string file = Write(dir.path() / "bad.yaml", text);
+  try {
+    LoadSweep(file);
+  } catch (const InputError& e) {
+    return e.problems().Format();
+  }
+  return "";
+}
+
+TEST(SweepFile, BadFilesNameFileLineAndKey) {
+  const std::string axis = "  - {key: wall.stiffness, values: [1000]}\n";
+  struct Case {
+    std::string text, expected;
+  };
+  for (const Case& c : std::vector<Case>{
+           {SweepText(axis, "controlers: [C1]\n"),
+            "bad.yaml:7:1: controlers: unknown key; did you mean 'controllers'?"},
+           {SweepText("  - {key: wall.stifness, values: [1000]}\n"),
+            "bad.yaml:8:5: axes[0]: wall.stifness=1000 does not load: wall.stifness: unknown key; "
+            "did you mean 'wall.stiffness'?"},
+           {SweepText(axis + "  - {key: wall.damping, values: [10, soft]}\n"),
+            "bad.yaml:9:5: axes[1]: wall.damping=soft does not load: wall.damping: must be a "
+            "number, got 'soft'"},
+           {SweepText(axis + "  - {key: wall.damping, values: [10, -1]}\n"),
+            "bad.yaml:9:5: axes[1]: wall.damping=-1 does not load: wall.damping:"},
+           {SweepText(" []\n"), "bad.yaml:8:2: axes: needs at least 1 axis"},
+           {SweepText("  - {key: wall.damping}\n"), "bad.yaml:8:5: axes[0]: needs either values"},
+           {SweepText("  - {key: seed, values: [1]}\n"), "bad.yaml:8:11: axes[0].key: 'seed'"},
+           {SweepText("  - {key: wall.damping, range: {from: 1, to: 2}}\n"),
+            "bad.yaml:8:32: axes[0].range.steps: is required"},
+           {SweepText("  - {key: wall.damping, range: {from: 1, to: 2, stps: 2}}\n"),
+            "bad.yaml:8:49: axes[0].range.stps: unknown key; did you mean 'axes[0].range.steps'?"},
+       }) {
+    const std::string problems = Problems(c.text);
+    EXPECT_NE(problems.find(c.expected), std::string::npos)
+        << "expected: " << c.expected << "\ngot: " << problems << "\nfile:\n"
+        << c.text;
+  }
+}
+
+TEST(SweepFile, RunListAndSeedsAreDeterministicAndIndependent) {
+  const TempDir dir("sweep_runs");
+  const Sweep a = LoadSweep(
+      Write(dir.path() / "a.yaml", SweepText("  - {key: wall.stiffness, values: [1000, 5000]}\n"
+                                             "  - {key: wall.damping, values: [50, 100]}\n")));
+  const Sweep b = LoadSweep(Write(
+      dir.path() / "b.yaml", SweepText("  - {key: wall.damping, range: {from: 100, to: 300, "
+                                       "steps: 3}}\n  - {key: wall.stiffness, values: [5000]}\n")));
+  const std::vector<SweepRun> runs_a = SweepRuns(a), runs_b = SweepRuns(b);
+  ASSERT_EQ(runs_a.size(), 2u * 2u * 2u);
+  ASSERT_EQ(runs_b.size(), 3u * 1u * 2u);
+  EXPECT_EQ(b.axes[0].values, (std::vector<std::string>{"100", "200", "300"}));
+
+  // the order: grid points (last axis fastest), then controllers, then seeds
+  EXPECT_EQ(runs_a[2].values, (std::vector<std::string>{"1000", "100"}));
+  EXPECT_EQ(runs_a[3].seed_index, 2);
+  for (size_t i = 0; i < runs_a.size(); ++i) EXPECT_EQ(runs_a[i].index, i);
+  EXPECT_EQ(SweepRuns(a)[5].seed, runs_a[5].seed);
+
+  // (stiffness 5000, damping 100, C4, seed k) is in both sweeps, with the same seed and id
+  for (int k = 1; k <= 2; ++k) {
+    const SweepRun& in_a = runs_a[6 + k - 1];
+    const SweepRun& in_b = runs_b[k - 1];
+    EXPECT_EQ(in_a.values, (std::vector<std::string>{"5000", "100"}));
+    EXPECT_EQ(in_b.values, (std::vector<std::string>{"100", "5000"}));
+    EXPECT_EQ(in_a.seed, in_b.seed);
+    EXPECT_EQ(in_a.id, in_b.id);
+  }
+  EXPECT_NE(runs_a[0].seed, runs_a[1].seed);
+  EXPECT_NE(a.hash, b.hash);
+
+  // the committed smoke sweep: 2 x 2 grid points x 2 controllers x 2 seeds
+  const std::string smoke = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/sweeps/smoke.yaml";
+  EXPECT_EQ(SweepRuns(LoadSweep(smoke)).size(), 16u);
+}
+
+// one grid axis of 2 values x C4 x 2 seeds: 4 short runs
+std::string SmallSweep(const fs::path& dir, const std::string& stiffness = "[1000, 5000]") {
+  return Write(dir / "small.yaml",
+               SweepText("  - {key: wall.stiffness, values: " + stiffness + "}\n"));
+}
+
+TEST(Sweep, SameResultWhateverJobsResumedOrSharded) {
+  const TempDir dir("sweep_run");
+  const std::string file = SmallSweep(dir.path());
+  const fs::path one = dir.path() / "jobs1", two = dir.path() / "jobs2";
+  const SweepReport r1 = RunSweep({file, one.string(), 1, 1, 1});
+  EXPECT_EQ(r1.total, 4);
+  EXPECT_EQ(r1.ran, 4);
+  EXPECT_EQ(r1.failed, 0);
+  RunSweep({file, two.string(), 2, 1, 1});
+  const std::string summary = Read(one / "summary.json");
+  EXPECT_EQ(summary, Read(two / "summary.json"));
+  EXPECT_NE(Read(one / "summary.csv").find("wall.stiffness"), std::string::npos);
+
+  // resumed: only the deleted run is computed again, and the result is the same
+  const std::vector<SweepRun> runs = SweepRuns(LoadSweep(file));
+  const fs::path kept = one / "runs" / runs[0].id / "metrics.json";
+  const std::string kept_text = Read(kept);  // with its wall-clock time: rewritten would differ
+  fs::remove(one / "runs" / runs[2].id / "metrics.json");
+  const SweepReport again = RunSweep({file, one.string(), 2, 1, 1});
+  EXPECT_EQ(again.skipped, 3);
+  EXPECT_EQ(again.ran, 1);
+  EXPECT_EQ(Read(kept), kept_text);
+  EXPECT_EQ(Read(one / "summary.json"), summary);
+
+  // 3 shards, each its own process and folder, merged
+  std::string shards;
+  for (int k = 1; k <= 3; ++k) {
+    const std::string out = (dir.path() / ("shard" + std::to_string(k))).string();
+    const testing::Outcome o =
+        RunMmbench("sweep " + file + " --jobs 1 --shard " + std::to_string(k) + "/3 --out " + out);
+    ASSERT_EQ(o.code, 0) << o.output;
+    shards += " " + out;
+  }
+  const fs::path merged = dir.path() / "merged";
+  const testing::Outcome m = RunMmbench("merge" + shards + " --out " + merged.string());
+  ASSERT_EQ(m.code, 0) << m.output;
+  EXPECT_EQ(Read(merged / "summary.json"), summary);
+  EXPECT_EQ(Read(merged / "summary.csv"), Read(one / "summary.csv"));
+
+  // a changed sweep file is refused against the old folder, and so is a merge of two sweeps
+  SmallSweep(dir.path(), "[1000, 2000]");
+  const testing::Outcome changed = RunMmbench("sweep " + file + " --out " + one.string());
+  EXPECT_EQ(changed.code, 2) << changed.output;
+  EXPECT_NE(changed.output.find("sweep.json: hash: this directory holds another sweep"),
+            std::string::npos)
+      << changed.output;
+  const fs::path other = dir.path() / "other";
+  fs::create_directories(other);
+  std::string sweep_json = Read(one / "sweep.json");
+  sweep_json.replace(sweep_json.find("\"hash\": \"") + 9, 16, "0123456789abcdef");
+  Write(other / "sweep.json", sweep_json);
+  const testing::Outcome mixed = RunMmbench("merge " + one.string() + " " + other.string() +
+                                            " --out " + (dir.path() / "mixed").string());
+  EXPECT_EQ(mixed.code, 2) << mixed.output;
+  EXPECT_NE(mixed.output.find("of another sweep"), std::string::npos) << mixed.output;
+  EXPECT_EQ(RunMmbench("sweep " + file + " --shard 4/3 --out " + one.string()).code, 2);
+}
+
+TEST(Sweep, DivergedRunsAreRecordedAndTheSweepGoesOn) {
+  const TempDir dir("sweep_diverged");
+  const std::string file =
+      Write(dir.path() / "stiff.yaml",
+            "name: stiff\nscenario: " + kBase +
+                "\ncontrollers: [C4]\nset: [duration=21, wall.stiffness=1e7]\naxes:\n"
+                "  - {key: physics.timestep, values: [0.008, 0.004]}\n");
+  const SweepReport r = RunSweep({file, (dir.path() / "out").string(), 1, 1, 1});
+  EXPECT_EQ(r.ran, 2);
+  EXPECT_EQ(r.failed, 2);
+  const std::string csv = Read(dir.path() / "out" / "summary.csv");
+  EXPECT_NE(csv.find(",0.004,diverged,runaway"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",0.008,diverged,runaway"), std::string::npos) << csv;
+}
+
+}  // namespace
+}  // namespace mmbench

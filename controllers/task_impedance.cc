@@ -103,7 +103,7 @@ void TaskImpedanceController::Update(const MeasuredState& state, const TaskRefer
     const Eigen::Matrix3d R_IA = X_IA.linear();
     const Matrix6 B = BlockRotation(R_IA);
     const Matrix6 B_dot = BlockRotation(Skew(state.base.V_IB.tail<3>()) * R_IA);
-    J = B * J_A;
+    J = coupling_.J_hat;  // diag(R_IA, R_IA) J_A, already formed by eq. (kine7)
     J_dot = B_dot * J_A + B * J_A_dot;
     R_FI.setIdentity();
     R_FT = coupling_.X_IT.linear();

@@ -76,6 +76,7 @@ RunMetrics ComputeMetrics(const Timeseries& r, const Scenario& s, const EpisodeR
       if (ti >= t_end - s.metrics.final_window) hold[k].Add(e);
     }
     for (int j = 0; j < 6; ++j) torque.Add(r.at(i, tau + j));
+    out.force_peak = std::max(out.force_peak, r.at(i, force));
     lateral.Add(r.at(i, base_y) - y0);
     yaw.Add(r.at(i, base_yaw));
     if (ti >= s.base.motion.start_time) speed.Add(r.at(i, base_vx));
@@ -83,8 +84,6 @@ RunMetrics ComputeMetrics(const Timeseries& r, const Scenario& s, const EpisodeR
   out.force_rmse = f.Rms();
   out.force_mae = f.Mae();
   out.force_sse = sse.Mean();
-  out.force_peak = 0.0;
-  for (size_t i = 0; i < r.rows(); ++i) out.force_peak = std::max(out.force_peak, r.at(i, force));
   for (int k = 0; k < 3; ++k) {
     out.wipe_rmse[k] = wipe[k].Rms();
     out.final_rmse[k] = final[k].Rms();

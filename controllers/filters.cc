@@ -255,6 +255,22 @@ ContinuousTf TimesS(const ContinuousTf& tf) {
   return out;
 }
 
+ContinuousTf FrequencyScaled(const ContinuousTf& tf, double scale) {
+  if (!(scale > 0.0) || !std::isfinite(scale)) {
+    throw std::invalid_argument("frequency scale must be > 0 and finite, got " +
+                                std::to_string(scale));
+  }
+  ContinuousTf out = tf;
+  for (std::vector<double>* coefficients : {&out.num, &out.den}) {
+    double divisor = 1.0;  // scale^(n - k), from the constant term up
+    for (std::size_t k = coefficients->size(); k-- > 0;) {
+      (*coefficients)[k] /= divisor;
+      divisor *= scale;
+    }
+  }
+  return out;
+}
+
 FilterBank6::FilterBank6(const std::array<ContinuousTf, 6>& tfs, double period,
                          Discretization method) {
   for (std::size_t i = 0; i < 6; ++i) {

@@ -77,6 +77,11 @@ class DiscreteFilter {
 // finite, den led by 0, improper) and when s G(s) would be improper.
 ContinuousTf TimesS(const ContinuousTf& tf);
 
+// The transfer function G(s / scale): every pole and zero times `scale` (> 0), so the bandwidth
+// is `scale` times G's and the gain at DC is kept. Coefficient k of n (descending powers) is
+// divided by scale^(n - k); num and den are each scaled by their own degree.
+ContinuousTf FrequencyScaled(const ContinuousTf& tf, double scale);
+
 // Six independent discrete filters, one for each task-space axis [v; w].
 class FilterBank6 {
  public:

@@ -20,19 +20,20 @@ Eigen::Matrix3d Skew(const Eigen::Vector3d& w) {
   return S;
 }
 
-std::array<ContinuousTf, 6> Tfs(const std::array<TransferFunctionConfig, 6>& config, bool times_s) {
+std::array<ContinuousTf, 6> Tfs(const std::array<TransferFunctionConfig, 6>& config, double scale,
+                                bool times_s) {
   std::array<ContinuousTf, 6> tfs;
   for (int i = 0; i < 6; ++i) {
-    tfs[i] = {config[i].num, config[i].den};
+    tfs[i] = FrequencyScaled({config[i].num, config[i].den}, scale);
     if (times_s) tfs[i] = TimesS(tfs[i]);
   }
   return tfs;
 }
 
-FilterBank6 Bank(const std::array<TransferFunctionConfig, 6>& config, bool times_s, double period,
-                 Discretization method, const char* key) {
+FilterBank6 Bank(const std::array<TransferFunctionConfig, 6>& config, double scale, bool times_s,
+                 double period, Discretization method, const char* key) {
   try {
-    return FilterBank6(Tfs(config, times_s), period, method);
+    return FilterBank6(Tfs(config, scale, times_s), period, method);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string("task_control.") + key + ": " + e.what());
   }
@@ -54,12 +55,14 @@ void TaskImpedanceController::Configure(const ControllerContext& context) {
   D_d_ = Eigen::Map<const Vector6>(config_.D_d.data());
   const Discretization method = ParseDiscretization(config_.discretization);
   if (variant_.ude) {
-    s_gf2_ = Bank(config_.G_f2, true, context.period, method, "G_f2");
-    gf2_ = Bank(config_.G_f2, false, context.period, method, "G_f2");
+    const double scale = config_.G_f2_bandwidth_scale;
+    s_gf2_ = Bank(config_.G_f2, scale, true, context.period, method, "G_f2");
+    gf2_ = Bank(config_.G_f2, scale, false, context.period, method, "G_f2");
   }
   if (variant_.extended_ude) {
-    s_gf1_ = Bank(config_.G_f1, true, context.period, method, "G_f1");
-    gf1_ = Bank(config_.G_f1, false, context.period, method, "G_f1");
+    const double scale = config_.G_f1_bandwidth_scale;
+    s_gf1_ = Bank(config_.G_f1, scale, true, context.period, method, "G_f1");
+    gf1_ = Bank(config_.G_f1, scale, false, context.period, method, "G_f1");
   }
   dynamics_.emplace(*context.model);
   terms_.Resize(6);

@@ -71,14 +71,14 @@ void CheckCrossFields(const Scenario& s, ReadContext& ctx) {
   // every filter must discretize at the control period (proper, stable, well formed)
   const TaskControlConfig& c = s.task_control;
   const Discretization method = ParseDiscretization(c.discretization);
-  for (const auto& [name, tfs, times_s] :
-       {std::tuple{"G_f2", &c.G_f2, true}, std::tuple{"G_f1", &c.G_f1, true}}) {
+  for (const auto& [name, tfs, scale] : {std::tuple{"G_f2", &c.G_f2, c.G_f2_bandwidth_scale},
+                                         std::tuple{"G_f1", &c.G_f1, c.G_f1_bandwidth_scale}}) {
     for (size_t i = 0; i < tfs->size(); ++i) {
       const std::string key = "task_control." + std::string(name) + "[" + std::to_string(i) + "]";
       try {
-        const ContinuousTf tf{(*tfs)[i].num, (*tfs)[i].den};
+        const ContinuousTf tf = FrequencyScaled({(*tfs)[i].num, (*tfs)[i].den}, scale);
         DiscreteFilter::FromContinuous(tf, s.control.period, method);
-        if (times_s) DiscreteFilter::FromContinuous(TimesS(tf), s.control.period, method);
+        DiscreteFilter::FromContinuous(TimesS(tf), s.control.period, method);
       } catch (const std::invalid_argument& e) {
         const Location where = ctx.located.count(key + ".den")
                                    ? LocationOf(ctx, key + ".den")

@@ -280,6 +280,9 @@ struct TaskControlConfig {
                                               {{36.0}, {1.0, 8.485, 36.0}}}};
   // gain on the s G_f1 branch: 1 is the theory's filter, 3 the paper's printed 108 s/(...)
   double G_f1_factor = 1.0;
+  // bandwidth multipliers: G(s) becomes G(s / scale), every pole and zero times scale
+  double G_f2_bandwidth_scale = 1.0;
+  double G_f1_bandwidth_scale = 1.0;
   std::string discretization = "tustin";  // tustin | zoh
   double dls_threshold = 0.01;  // smallest singular value of J_hat where damping starts (-)
   double dls_damping = 0.05;    // damping at a singular J_hat (-)
@@ -293,6 +296,12 @@ struct TaskControlConfig {
     v.Field("G_f1_factor", G_f1_factor,
             "gain on the s G_f1 branch: 1 = theory, 3 = the paper's printed filter (-)",
             Check::Range(0.0, 10.0));
+    v.Field("G_f2_bandwidth_scale", G_f2_bandwidth_scale,
+            "multiplies the bandwidth of every G_f2: G_f2(s) becomes G_f2(s / scale) (-)",
+            Check::Range(0.01, 100.0));
+    v.Field("G_f1_bandwidth_scale", G_f1_bandwidth_scale,
+            "multiplies the bandwidth of every G_f1: G_f1(s) becomes G_f1(s / scale) (-)",
+            Check::Range(0.01, 100.0));
     v.Field("discretization", discretization, "continuous-to-discrete method of every filter",
             Check::OneOf({"tustin", "zoh"}));
     v.Field("dls_threshold", dls_threshold,

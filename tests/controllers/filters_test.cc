@@ -275,6 +275,26 @@ TEST(TimesSTest, DerivativeOfTheButterworthLowPass) {
   EXPECT_EQ(TimesS({{0.0}, {1.0, 1.0}}).num, std::vector<double>{0.0});
 }
 
+TEST(FrequencyScaledTest, MovesEveryPoleAndZeroByTheScale) {
+  // w/(s + w) scaled by 2 is 2w/(s + 2w), up to a common factor
+  const ContinuousTf doubled = FrequencyScaled(LowPass(6.0), 2.0);
+  EXPECT_DOUBLE_EQ(doubled.num[0] / doubled.den[0], 12.0);
+  EXPECT_DOUBLE_EQ(doubled.den[1] / doubled.den[0], 12.0);
+  // in general G_scaled(j scale w) = G(j w), for any order, and the DC gain is kept
+  for (const ContinuousTf& tf : {Butterworth(), TimesS(Butterworth()), ThirdOrder(), LeadLag()}) {
+    for (double scale : {0.25, 3.0}) {
+      const ContinuousTf scaled = FrequencyScaled(tf, scale);
+      for (double w : {0.0, 0.5, 6.0, 40.0}) {
+        const Complex expected = ContinuousResponse(tf, w);
+        EXPECT_LT(std::abs(ContinuousResponse(scaled, scale * w) - expected),
+                  1e-12 * std::max(1.0, std::abs(expected)))
+            << "scale " << scale << ", w " << w;
+      }
+    }
+  }
+  EXPECT_THROW(FrequencyScaled(LowPass(6.0), 0.0), std::invalid_argument);
+}
+
 TEST(TimesSTest, RejectsAnImproperResult) {
   try {
     TimesS(LeadLag());

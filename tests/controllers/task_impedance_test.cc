@@ -171,6 +171,31 @@ TEST(TaskImpedanceTest, UdeRemovesAnUnknownTorqueAndC4SettlesAtItsImpedance) {
   }
 }
 
+TEST(TaskImpedanceTest, BandwidthScalesActAsTheScaledFilters) {
+  // C1 on a shaking base: scale 2 on G_f2 and 0.5 on G_f1, against those filters written out
+  const std::vector<std::string> shaking = {"duration=6", "base.motion.start_time=1",
+                                            "base.motion.lateral_amplitude=0.1",
+                                            "base.motion.lateral_period=3"};
+  std::vector<std::string> scaled = shaking, written = shaking;
+  scaled.push_back("task_control.G_f2_bandwidth_scale=2");
+  scaled.push_back("task_control.G_f1_bandwidth_scale=0.5");
+  const std::string force = "{num: [12], den: [1, 12]}", moment = "{num: [6], den: [1, 6]}";
+  const std::string gf1 = "{num: [9], den: [1, 4.2425, 9]}";
+  written.push_back("task_control.G_f2=[" + force + "," + force + "," + force + "," + moment +
+                    "," + moment + "," + moment + "]");
+  written.push_back("task_control.G_f1=[" + gf1 + "," + gf1 + "," + gf1 + "," + gf1 + "," + gf1 +
+                    "," + gf1 + "]");
+  const Scenario s = testing::DefaultScenario(shaking);
+  const Diagonal hold(StartPose(Scene(s), s), 0.0, 10.0);
+  const Outcome a = RunClosedLoop(kVariants[0].second, scaled, &hold, 1.0);
+  const Outcome b = RunClosedLoop(kVariants[0].second, written, &hold, 1.0);
+  const Outcome plain = RunClosedLoop(kVariants[0].second, shaking, &hold, 1.0);
+  ASSERT_TRUE(a.result.status.ok());
+  EXPECT_LT((a.s_hat - b.s_hat).norm(), 1e-6 * b.s_hat.norm());
+  EXPECT_NEAR(a.rms, b.rms, 1e-9);
+  EXPECT_GT((a.s_hat - plain.s_hat).norm(), 1e-3 * plain.s_hat.norm());  // and it does act
+}
+
 TEST(TaskImpedanceTest, ExtendedUdePredictsTheBaseCoupling) {
   // the base swings sideways (0.1 m, 5 s period) from t = 2 s; the reference stays in {I}
   const std::vector<std::string> shaking = {"duration=17", "base.motion.start_time=2",

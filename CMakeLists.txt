@@ -22,13 +22,21 @@ pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 
-# version string with the git commit, baked in at configure time
-execute_process(COMMAND git rev-parse --short=12 HEAD
+# version string with the git commit ("-dirty" with uncommitted changes), baked in at configure
+# time; a commit or a checkout re-runs the configuration
+execute_process(COMMAND git describe --always --dirty --abbrev=12
                 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
                 OUTPUT_VARIABLE MMBENCH_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE
                 ERROR_QUIET)
 if(NOT MMBENCH_GIT_COMMIT)
   set(MMBENCH_GIT_COMMIT unknown)
+endif()
+execute_process(COMMAND git rev-parse --absolute-git-dir
+                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE MMBENCH_GIT_DIR OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(MMBENCH_GIT_DIR)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+               ${MMBENCH_GIT_DIR}/HEAD ${MMBENCH_GIT_DIR}/index)
 endif()
 configure_file(src/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h @ONLY)
 

@@ -58,6 +58,7 @@ add_library(mmbench_core
   src/batch/table.cc
   src/batch/claims.cc
   src/batch/sweep.cc
+  src/batch/sweep_table.cc
   src/studies/coupling_validation.cc
   controllers/joint_pd_hold.cc
   controllers/registry.cc

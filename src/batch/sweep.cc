@@ -13,6 +13,8 @@
 #include <thread>
 
 #include "batch/batch.h"
+#include "batch/sweep_table.h"
+#include "batch/table.h"
 #include "config/problems.h"
 #include "config/yaml_reader.h"
 #include "config/yaml_writer.h"
@@ -128,14 +130,7 @@ void Flatten(const nlohmann::json& j, const std::string& prefix,
   }
 }
 
-std::string CsvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
-  std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
-
-// summary.json and summary.csv of `dir` from every run's metrics.json present
+// summary.json, summary.csv and tables/ of `dir` from every run's metrics.json present
 void WriteSummaries(const std::string& dir) {
   const nlohmann::json sweep_json = ReadSweepJson(dir);
   std::vector<nlohmann::json> runs;
@@ -200,6 +195,9 @@ void WriteSummaries(const std::string& dir) {
     csv << '\n';
   }
   WriteAtomically(dir + "/summary.csv", csv.str());
+  for (const TableFile& t : SweepTables(sweep_json.at("sweep"), runs)) {
+    WriteAtomically(dir + "/tables/" + t.name, t.text);
+  }
 }
 
 // what sweep.json holds
@@ -339,11 +337,12 @@ std::uint64_t DeriveSeed(std::uint64_t sweep_seed, const std::vector<SweepAxis>&
 }
 
 std::vector<SweepRun> SweepRuns(const Sweep& s) {
+  std::vector<std::vector<std::string>> axes;
+  for (const SweepAxis& a : s.axes) axes.push_back(a.values);
+  const std::vector<std::vector<std::string>> points = GridPoints(axes);
   std::vector<SweepRun> runs;
-  std::vector<size_t> digit(s.axes.size(), 0);  // the grid point as an odometer
-  for (size_t point = 0;; ++point) {
-    std::vector<std::string> values;
-    for (size_t a = 0; a < s.axes.size(); ++a) values.push_back(s.axes[a].values[digit[a]]);
+  for (size_t point = 0; point < points.size(); ++point) {
+    const std::vector<std::string>& values = points[point];
     for (const std::string& controller : s.controllers) {
       for (int k = 1; k <= s.seeds; ++k) {
         SweepRun r;
@@ -360,10 +359,6 @@ std::vector<SweepRun> SweepRuns(const Sweep& s) {
         runs.push_back(std::move(r));
       }
     }
-    // next grid point, the last axis fastest
-    size_t a = s.axes.size();
-    while (a > 0 && ++digit[a - 1] == s.axes[a - 1].values.size()) digit[--a] = 0;
-    if (a == 0) break;
   }
   return runs;
 }

@@ -122,7 +122,8 @@ struct SweepReport {
 
 // Runs the sweep's runs (of one shard) that `out` does not hold yet; writes out/sweep.json at
 // the first invocation, each run's out/runs/<id>/metrics.json atomically as it ends, then
-// out/summary.csv and out/summary.json from every run present. Refuses an `out` of another
+// out/summary.csv, out/summary.json and out/tables/ (batch/sweep_table.h) from every run present.
+// Refuses an `out` of another
 // sweep (a different hash).
 SweepReport RunSweep(const SweepOptions& options);
 

@@ -27,12 +27,6 @@ double T975(int dof) {
   return dof < 1 ? 0.0 : dof <= 30 ? t[dof - 1] : 1.960;
 }
 
-std::string Fixed(double x, int digits) {
-  char buffer[64];
-  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, x);
-  return buffer;
-}
-
 std::string Baseline(const Ablation& a) {
   return a.controllers.empty() ? "" : a.controllers.front();
 }
@@ -56,15 +50,22 @@ std::string MeanCell(const Ablation& a, const std::string& scenario, const std::
 CellStats Cell(const Ablation& a, const std::string& scenario, const std::string& controller,
                const std::string& metric) {
   std::vector<double> values;
-  CellStats c;
+  int diverged = 0;
   for (const AblationRun& r : a.runs) {
     if (r.scenario != scenario || r.controller != controller) continue;
     if (!r.metrics.status.ok()) {
-      ++c.diverged;
+      ++diverged;
       continue;
     }
     values.push_back(Value(r.metrics, metric));
   }
+  CellStats c = Stats(values);
+  c.diverged = diverged;
+  return c;
+}
+
+CellStats Stats(const std::vector<double>& values) {
+  CellStats c;
   c.ok = static_cast<int>(values.size());
   if (values.empty()) return c;
   for (double v : values) c.mean += v / c.ok;
@@ -79,6 +80,19 @@ CellStats Cell(const Ablation& a, const std::string& scenario, const std::string
 
 double Improvement(double value, double baseline) {
   return 100.0 * (std::abs(baseline) - std::abs(value)) / std::abs(baseline);
+}
+
+std::string Fixed(double x, int digits) {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), "%.*f", digits, x);
+  return buffer;
+}
+
+std::string CsvField(const std::string& text) {
+  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  std::string quoted = "\"";
+  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + "\"";
 }
 
 std::string TableMarkdown(const Ablation& a) {

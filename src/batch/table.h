@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "batch/ablation.h"
 
@@ -16,12 +17,21 @@ struct CellStats {
   double mean = 0.0, std = 0.0, ci95 = 0.0;  // ci95: half-width of the 95 % interval (Student t)
 };
 
+// The statistics of `values` (the runs that ended ok): ok, mean, std and ci95; diverged is 0.
+CellStats Stats(const std::vector<double>& values);
+
 // metric: "rmse", "mae", "sse" (signed) or "sse_abs" (|SSE| per run) of the normal force
 CellStats Cell(const Ablation& a, const std::string& scenario, const std::string& controller,
                const std::string& metric);
 
 // The improvement of `value` over `baseline` in percent of |baseline|, on magnitudes.
 double Improvement(double value, double baseline);
+
+// `x` with `digits` decimals, as printf's %.*f.
+std::string Fixed(double x, int digits);
+
+// `text` as a CSV field: quoted, quotes doubled, when it holds a comma, a quote or a newline.
+std::string CsvField(const std::string& text);
 
 std::string TableMarkdown(const Ablation& a);
 std::string TableCsv(const Ablation& a);

@@ -4,10 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "batch/sweep_table.h"
 #include "config/problems.h"
 #include "support/cli.h"
 
@@ -123,6 +125,18 @@ std::string SmallSweep(const fs::path& dir, const std::string& stiffness = "[100
                SweepText("  - {key: wall.stiffness, values: " + stiffness + "}\n"));
 }
 
+// what a sweep folder's summaries and tables hold, file by file
+std::string Results(const fs::path& dir) {
+  std::vector<fs::path> files{dir / "summary.csv", dir / "summary.json"};
+  for (const fs::directory_entry& e : fs::directory_iterator(dir / "tables")) {
+    files.push_back(e.path());
+  }
+  std::sort(files.begin() + 2, files.end());
+  std::string text;
+  for (const fs::path& f : files) text += "== " + f.filename().string() + "\n" + Read(f);
+  return text;
+}
+
 TEST(Sweep, SameResultWhateverJobsResumedOrSharded) {
   const TempDir dir("sweep_run");
   const std::string file = SmallSweep(dir.path());
@@ -132,9 +146,11 @@ TEST(Sweep, SameResultWhateverJobsResumedOrSharded) {
   EXPECT_EQ(r1.ran, 4);
   EXPECT_EQ(r1.failed, 0);
   RunSweep({file, two.string(), 2, 1, 1});
-  const std::string summary = Read(one / "summary.json");
-  EXPECT_EQ(summary, Read(two / "summary.json"));
+  const std::string results = Results(one);
+  EXPECT_EQ(results, Results(two));
   EXPECT_NE(Read(one / "summary.csv").find("wall.stiffness"), std::string::npos);
+  EXPECT_TRUE(fs::exists(one / "tables" / "wall.stiffness.md"));
+  EXPECT_TRUE(fs::exists(one / "tables" / "wall.stiffness.csv"));
 
   // resumed: only the deleted run is computed again, and the result is the same
   const std::vector<SweepRun> runs = SweepRuns(LoadSweep(file));
@@ -145,7 +161,7 @@ TEST(Sweep, SameResultWhateverJobsResumedOrSharded) {
   EXPECT_EQ(again.skipped, 3);
   EXPECT_EQ(again.ran, 1);
   EXPECT_EQ(Read(kept), kept_text);
-  EXPECT_EQ(Read(one / "summary.json"), summary);
+  EXPECT_EQ(Results(one), results);
 
   // 3 shards, each its own process and folder, merged
   std::string shards;
@@ -159,8 +175,7 @@ TEST(Sweep, SameResultWhateverJobsResumedOrSharded) {
   const fs::path merged = dir.path() / "merged";
   const testing::Outcome m = RunMmbench("merge" + shards + " --out " + merged.string());
   ASSERT_EQ(m.code, 0) << m.output;
-  EXPECT_EQ(Read(merged / "summary.json"), summary);
-  EXPECT_EQ(Read(merged / "summary.csv"), Read(one / "summary.csv"));
+  EXPECT_EQ(Results(merged), results);
 
   // a changed sweep file is refused against the old folder, and so is a merge of two sweeps
   SmallSweep(dir.path(), "[1000, 2000]");
@@ -194,6 +209,64 @@ TEST(Sweep, DivergedRunsAreRecordedAndTheSweepGoesOn) {
   const std::string csv = Read(dir.path() / "out" / "summary.csv");
   EXPECT_NE(csv.find(",0.004,diverged,runaway"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",0.008,diverged,runaway"), std::string::npos) << csv;
+}
+
+// a run's record as metrics.json holds it, with the headline metrics only
+nlohmann::json Record(const std::string& stiffness, const std::string& damping,
+                      const std::string& controller, const std::string& status, double rmse) {
+  nlohmann::json r = {{"axes", {{"wall.stiffness", stiffness}, {"wall.damping", damping}}},
+                      {"controller", controller},
+                      {"status", status}};
+  if (status != "failed") {
+    r["metrics"] = {{"force", {{"rmse", rmse}, {"mae", rmse / 2}, {"sse", -rmse / 4}}},
+                    {"motion", {{"wipe_rmse_xyz", {0.003, 0.004, 0.0}}}}};
+  }
+  return r;
+}
+
+TEST(SweepTable, CellsCountDivergedAndFailedRunsNeverAveragingThem) {
+  const nlohmann::json sweep = {{"name", "t"},
+                                {"controllers", {"C1", "C4"}},
+                                {"axes",
+                                 {{{"key", "wall.stiffness"}, {"values", {"1000", "5000"}}},
+                                  {{"key", "wall.damping"}, {"values", {"50", "100"}}}}}};
+  const std::vector<nlohmann::json> runs = {
+      Record("1000", "50", "C1", "ok", 1.0),        Record("1000", "50", "C1", "ok", 2.0),
+      Record("1000", "50", "C1", "diverged", 99.0), Record("1000", "50", "C4", "diverged", 9.0),
+      Record("1000", "50", "C4", "diverged", 9.0),  Record("5000", "50", "C1", "ok", 3.0),
+      Record("5000", "50", "C4", "failed", 0.0),    Record("5000", "50", "C4", "diverged", 9.0),
+      Record("5000", "100", "C1", "ok", 4.0),       Record("5000", "100", "C1", "failed", 0.0),
+  };
+  const std::vector<TableFile> files = SweepTables(sweep, runs);
+  ASSERT_EQ(files.size(), 4u);
+  EXPECT_EQ(files[0].name, "wall.stiffness.md");
+  EXPECT_EQ(files[1].name, "wall.stiffness.csv");
+  EXPECT_EQ(files[2].name, "wall.damping.md");
+  const std::string& md = files[0].text;
+  // the other axis first, this one fastest; the std over 2 seeds; the diverged run left out
+  for (const char* row : {
+           "| wall.damping | wall.stiffness | C1 | C4 |\n|---|---|---|---|\n"
+           "| 50 | 1000 | 1.500 ± 0.707 (1/3 diverged) | diverged |\n"
+           "| 50 | 5000 | 3.000 | 1/2 diverged, 1/2 failed |\n"
+           "| 100 | 1000 | - | - |\n"
+           "| 100 | 5000 | 4.000 (1/2 failed) | - |\n",
+           "## motion.wipe_rmse: tool position RMSE while wiping (norm over x, y, z) (mm)",
+           "| 50 | 1000 | 5.0 ± 0.0 (1/3 diverged) | diverged |",
+       }) {
+    EXPECT_NE(md.find(row), std::string::npos) << row << "\nnot in:\n" << md;
+  }
+  const std::string& csv = files[1].text;
+  for (const char* line : {
+           "metric,unit,wall.damping,wall.stiffness,controller,mean,std,n_ok,n_diverged,n_failed\n",
+           "force.rmse,N,50,1000,C1,1.5,0.7071067811865476,2,1,0\n",
+           "force.rmse,N,50,1000,C4,,,0,2,0\n",
+           "force.mae,N,50,5000,C1,1.5,,1,0,0\n",
+           "force.sse,N,100,5000,C4,,,0,0,0\n",
+       }) {
+    EXPECT_NE(csv.find(line), std::string::npos) << line << "not in:\n" << csv;
+  }
+  EXPECT_NE(files[2].text.find("| 5000 | 100 | 4.000 (1/2 failed) | - |"), std::string::npos)
+      << files[2].text;
 }
 
 }  // namespace

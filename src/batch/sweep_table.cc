@@ -1,0 +1,171 @@
+#include "batch/sweep_table.h"
+
+#include <cmath>
+#include <map>
+#include <sstream>
+
+#include "batch/table.h"
+#include "config/yaml_writer.h"
+
+namespace mmbench {
+namespace {
+
+// The headline metrics (docs/sweeps.md), in the tables' units.
+struct Headline {
+  const char* id;
+  const char* title;
+  const char* unit;
+  int digits;  // decimals in the markdown
+  double (*value)(const nlohmann::json& metrics);
+};
+
+const Headline kHeadlines[] = {
+    {"force.rmse", "normal force RMSE in contact", "N", 3,
+     [](const nlohmann::json& m) { return m.at("force").at("rmse").get<double>(); }},
+    {"force.mae", "normal force MAE in contact", "N", 3,
+     [](const nlohmann::json& m) { return m.at("force").at("mae").get<double>(); }},
+    {"force.sse", "normal force steady-state error in contact (signed)", "N", 3,
+     [](const nlohmann::json& m) { return m.at("force").at("sse").get<double>(); }},
+    {"motion.wipe_rmse", "tool position RMSE while wiping (norm over x, y, z)", "mm", 1,
+     [](const nlohmann::json& m) {
+       double ss = 0.0;
+       for (double x : m.at("motion").at("wipe_rmse_xyz")) ss += x * x;
+       return 1e3 * std::sqrt(ss);
+     }},
+};
+
+// the runs of one grid point and controller
+struct Runs {
+  std::vector<const nlohmann::json*> ok;
+  int diverged = 0, failed = 0;
+};
+
+struct SweepCell {
+  CellStats stats;  // of the runs that ended ok; stats.diverged: the runs that diverged
+  int failed = 0;   // the runs that threw
+};
+
+SweepCell CellOf(const Runs& runs, const Headline& h) {
+  std::vector<double> values;
+  for (const nlohmann::json* r : runs.ok) values.push_back(h.value(r->at("metrics")));
+  SweepCell c{Stats(values), runs.failed};
+  c.stats.diverged = runs.diverged;
+  return c;
+}
+
+// "0.843 ± 0.021 (1/3 diverged)", "0.843" (one run ok), "diverged" (all), "-" (no run yet)
+std::string CellText(const SweepCell& c, int digits) {
+  const int n = c.stats.ok + c.stats.diverged + c.failed;
+  if (n == 0) return "-";
+  std::string notes;
+  const std::pair<int, const char*> counts[] = {{c.stats.diverged, "diverged"},
+                                                {c.failed, "failed"}};
+  for (const auto& [count, what] : counts) {
+    if (count == 0) continue;
+    if (c.stats.ok == 0 && count == n) return what;
+    notes +=
+        (notes.empty() ? "" : ", ") + std::to_string(count) + "/" + std::to_string(n) + " " + what;
+  }
+  if (c.stats.ok == 0) return notes;
+  std::string text = Fixed(c.stats.mean, digits);
+  if (c.stats.ok > 1) text += " ± " + Fixed(c.stats.std, digits);
+  return notes.empty() ? text : text + " (" + notes + ")";
+}
+
+}  // namespace
+
+std::vector<std::vector<std::string>> GridPoints(
+    const std::vector<std::vector<std::string>>& axes) {
+  std::vector<std::vector<std::string>> points;
+  std::vector<size_t> digit(axes.size(), 0);  // the grid point as an odometer
+  while (true) {
+    std::vector<std::string> point;
+    for (size_t a = 0; a < axes.size(); ++a) point.push_back(axes[a][digit[a]]);
+    points.push_back(std::move(point));
+    size_t a = axes.size();
+    while (a > 0 && ++digit[a - 1] == axes[a - 1].size()) digit[--a] = 0;
+    if (a == 0) return points;
+  }
+}
+
+std::vector<TableFile> SweepTables(const nlohmann::json& sweep,
+                                   const std::vector<nlohmann::json>& runs) {
+  std::vector<std::string> keys;
+  std::vector<std::vector<std::string>> values;
+  for (const nlohmann::json& a : sweep.at("axes")) {
+    keys.push_back(a.at("key"));
+    values.push_back(a.at("values"));
+  }
+  const std::vector<std::string> controllers = sweep.at("controllers");
+
+  // the runs by grid point (axis values in sweep order) and controller
+  std::map<std::pair<std::vector<std::string>, std::string>, Runs> cells;
+  for (const nlohmann::json& r : runs) {
+    std::vector<std::string> point;
+    for (const std::string& k : keys) point.push_back(r.at("axes").at(k));
+    Runs& c = cells[{point, r.at("controller")}];
+    const std::string status = r.at("status");
+    if (status == "ok") {
+      c.ok.push_back(&r);
+    } else {
+      ++(status == "failed" ? c.failed : c.diverged);
+    }
+  }
+
+  std::vector<TableFile> files;
+  for (size_t axis = 0; axis < keys.size(); ++axis) {
+    // the columns before the controllers: the other axes in sweep order, then this one
+    std::vector<size_t> order;
+    for (size_t a = 0; a < keys.size(); ++a) {
+      if (a != axis) order.push_back(a);
+    }
+    order.push_back(axis);
+    // every grid point, this axis fastest, its values back in sweep order
+    std::vector<std::vector<std::string>> ordered;
+    for (size_t a : order) ordered.push_back(values[a]);
+    std::vector<std::vector<std::string>> rows;
+    for (const std::vector<std::string>& p : GridPoints(ordered)) {
+      std::vector<std::string> point(keys.size());
+      for (size_t i = 0; i < order.size(); ++i) point[order[i]] = p[i];
+      rows.push_back(std::move(point));
+    }
+
+    std::ostringstream md, csv;
+    md << "# " << sweep.at("name").get<std::string>() << ": " << keys[axis]
+       << "\n\nMean ± standard deviation over the seeds of the runs that ended ok (the mean alone "
+          "when one did); runs that diverged or failed are counted in their cell, never averaged "
+          "into it; `-`: no run of the cell in this folder.\n";
+    csv << "metric,unit";
+    for (size_t a : order) csv << ',' << CsvField(keys[a]);
+    csv << ",controller,mean,std,n_ok,n_diverged,n_failed\n";
+    for (const Headline& h : kHeadlines) {
+      md << "\n## " << h.id << ": " << h.title << " (" << h.unit << ")\n\n|";
+      for (size_t a : order) md << ' ' << keys[a] << " |";
+      for (const std::string& c : controllers) md << ' ' << c << " |";
+      md << "\n|";
+      for (size_t i = 0; i < order.size() + controllers.size(); ++i) md << "---|";
+      md << '\n';
+      for (const std::vector<std::string>& point : rows) {
+        md << '|';
+        for (size_t a : order) md << ' ' << point[a] << " |";
+        for (const std::string& c : controllers) {
+          const auto it = cells.find({point, c});
+          const SweepCell cell = it == cells.end() ? SweepCell{} : CellOf(it->second, h);
+          md << ' ' << CellText(cell, h.digits) << " |";
+          csv << h.id << ',' << h.unit;
+          for (size_t a : order) csv << ',' << CsvField(point[a]);
+          csv << ',' << CsvField(c) << ',' << (cell.stats.ok ? FormatDouble(cell.stats.mean) : "")
+              << ',' << (cell.stats.ok > 1 ? FormatDouble(cell.stats.std) : "") << ','
+              << cell.stats.ok << ',' << cell.stats.diverged << ',' << cell.failed << '\n';
+        }
+        md << '\n';
+      }
+    }
+    // axis keys are scenario key paths (letters, digits, '_' and '.'): safe as file names
+    files.push_back({keys[axis] + ".md", md.str()});
+    files.push_back({keys[axis] + ".csv", csv.str()});
+  }
+  return files;
+}
+
+}  // namespace mmbench

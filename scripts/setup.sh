@@ -9,7 +9,8 @@ packages=(
   libeigen3-dev liborocos-kdl-dev liburdfdom-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev googletest libgtest-dev
   libosmesa6-dev libpng-dev libassimp-dev
-  python3-matplotlib python3-numpy  # scripts/plot_ablation.py
+  python3-matplotlib python3-numpy  # scripts/plot_ablation.py, scripts/plot_sweep.py
+  parallel                          # GNU parallel: the sweep test's shards at once
 )
 
 missing=()

@@ -1,5 +1,7 @@
 #include "batch/batch.h"
 
+#include <unistd.h>
+
 #include <atomic>
 #include <chrono>
 #include <fstream>
@@ -89,13 +91,21 @@ std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
   return outcomes;
 }
 
-Progress StderrProgress(const std::string& label) {
-  return [label](int done, int total, int diverged, double elapsed) {
+Progress StderrProgress(const std::string& label, int already_done) {
+  // on a terminal one line rewritten in place; otherwise (a log) a line every 10 % or 30 s
+  const bool tty = isatty(STDERR_FILENO);
+  int shown = 0;  // runs done at the last line
+  double shown_at = 0.0;
+  return [=](int done, int total, int diverged, double elapsed) mutable {
+    const bool last = done == total;
+    if (!tty && !last && (done - shown) * 10 < total && elapsed - shown_at < 30.0) return;
+    shown = done;
+    shown_at = elapsed;
     const double eta = done ? elapsed * (total - done) / done : 0.0;
-    std::cerr << '\r' << label << ": " << done << '/' << total << " runs, " << diverged
-              << " failed or diverged, " << static_cast<int>(elapsed) << " s elapsed, ETA "
-              << static_cast<int>(eta + 0.5) << " s   " << (done == total ? "\n" : "")
-              << std::flush;
+    std::cerr << (tty ? "\r" : "") << label << ": " << already_done + done << '/'
+              << already_done + total << " runs, " << diverged << " failed or diverged, "
+              << static_cast<int>(elapsed) << " s elapsed, ETA " << static_cast<int>(eta + 0.5)
+              << " s" << (tty && !last ? "   " : "\n") << std::flush;
   };
 }
 

@@ -47,7 +47,9 @@ std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
                                  const std::vector<RunSpec>& specs, int jobs, OutputDir& out,
                                  const Progress& progress);
 
-// A progress line with an ETA on stderr, rewritten in place.
-Progress StderrProgress(const std::string& label);
+// Progress on stderr with an ETA: on a terminal one line rewritten in place, otherwise a line
+// at every 10 % of the runs or 30 s, and at the end. `already_done` runs (resumed) are added to
+// the counts shown, not to the ETA.
+Progress StderrProgress(const std::string& label, int already_done = 0);
 
 }  // namespace mmbench

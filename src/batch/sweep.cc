@@ -390,9 +390,11 @@ SweepReport RunSweep(const SweepOptions& o) {
   for (const SweepRun& r : all) {
     if (static_cast<int>(r.index % o.shards) != o.shard - 1) continue;
     ++report.total;
-    if (fs::exists(o.out + "/runs/" + r.id + "/metrics.json")) {
+    const std::string run_dir = o.out + "/runs/" + r.id;
+    if (fs::exists(run_dir + "/metrics.json")) {
       ++report.skipped;
     } else {
+      fs::remove_all(run_dir);  // what an interrupted run may have left: a temporary file
       todo.push_back(&r);
     }
   }
@@ -442,11 +444,13 @@ SweepReport RunSweep(const SweepOptions& o) {
     WriteAtomically(o.out + "/" + specs[i].dir + "/metrics.json", record.dump(1) + "\n");
   };
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  const std::string label = "sweep " + sweep.name + " (" + std::to_string(report.skipped) + " of " +
-                            std::to_string(report.total) + " already done)";
+  const std::string label =
+      "sweep " + sweep.name +
+      (report.skipped ? " (" + std::to_string(report.skipped) + " already done)" : "");
   const std::vector<RunOutcome> outcomes =
-      specs.empty() ? std::vector<RunOutcome>{}
-                    : RunBatch(scenarios, specs, jobs, write, StderrProgress(label));
+      specs.empty()
+          ? std::vector<RunOutcome>{}
+          : RunBatch(scenarios, specs, jobs, write, StderrProgress(label, report.skipped));
   report.ran = static_cast<int>(outcomes.size());
   for (const RunOutcome& outcome : outcomes) {
     report.failed += outcome.failure || !outcome.metrics.status.ok();

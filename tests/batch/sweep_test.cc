@@ -1,13 +1,18 @@
 // Sweeps: the sweep file is validated like a scenario; the run list and its seeds are
-// deterministic; results do not depend on threads, resumption or shards.
+// deterministic; results and tables do not depend on threads, resumption, a kill or shards.
 #include "batch/sweep.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
+#include <thread>
 
 #include "batch/sweep_table.h"
 #include "config/problems.h"
@@ -18,6 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::RunMmbench;
+using testing::SpawnMmbench;
 using testing::TempDir;
 
 const std::string kBase = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/low_dynamic.yaml";
@@ -163,17 +169,19 @@ TEST(Sweep, SameResultWhateverJobsResumedOrSharded) {
   EXPECT_EQ(Read(kept), kept_text);
   EXPECT_EQ(Results(one), results);
 
-  // 3 shards, each its own process and folder, merged
-  std::string shards;
-  for (int k = 1; k <= 3; ++k) {
-    const std::string out = (dir.path() / ("shard" + std::to_string(k))).string();
-    const testing::Outcome o =
-        RunMmbench("sweep " + file + " --jobs 1 --shard " + std::to_string(k) + "/3 --out " + out);
-    ASSERT_EQ(o.code, 0) << o.output;
-    shards += " " + out;
-  }
+  // 3 shards at once, each its own process and folder (GNU parallel when it is there), merged
+  const std::string shard = std::string(MMBENCH_BINARY) + " sweep " + file + " --jobs 1 --out " +
+                            (dir.path() / "shard").string();
+  const testing::Outcome o = testing::RunShell(
+      "if parallel --version 2>/dev/null | grep -q GNU; then parallel --halt now,fail=1 " + shard +
+      "{} --shard {}/3 ::: 1 2 3; else for k in 1 2 3; do " + shard +
+      "$k --shard $k/3 & pids=\"$pids $!\"; done; s=0; for p in $pids; do wait $p || s=1; done; "
+      "exit $s; fi");
+  ASSERT_EQ(o.code, 0) << o.output;
   const fs::path merged = dir.path() / "merged";
-  const testing::Outcome m = RunMmbench("merge" + shards + " --out " + merged.string());
+  const std::string shards = " " + (dir.path() / "shard").string();
+  const testing::Outcome m =
+      RunMmbench("merge" + shards + "1" + shards + "2" + shards + "3 --out " + merged.string());
   ASSERT_EQ(m.code, 0) << m.output;
   EXPECT_EQ(Results(merged), results);
 
@@ -209,6 +217,79 @@ TEST(Sweep, DivergedRunsAreRecordedAndTheSweepGoesOn) {
   const std::string csv = Read(dir.path() / "out" / "summary.csv");
   EXPECT_NE(csv.find(",0.004,diverged,runaway"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",0.008,diverged,runaway"), std::string::npos) << csv;
+}
+
+// the number of runs/*/metrics.json in `dir`, each checked to be a whole run's record
+int FinishedRuns(const fs::path& dir) {
+  int n = 0;
+  if (!fs::exists(dir / "runs")) return 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir / "runs")) {
+    const fs::path metrics = e.path() / "metrics.json";
+    if (!fs::exists(metrics)) continue;
+    const nlohmann::json j = nlohmann::json::parse(Read(metrics), nullptr, false);
+    EXPECT_FALSE(j.is_discarded()) << metrics << " is not whole JSON";
+    EXPECT_TRUE(j.contains("status") && j.contains("metrics")) << metrics;
+    ++n;
+  }
+  return n;
+}
+
+// SIGKILLs `pid` once `ready` holds (polled every 2 ms) and reaps it
+template <class Ready>
+void KillWhen(pid_t pid, Ready ready) {
+  while (!ready()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status)) << "mmbench ended before it was killed";
+}
+
+TEST(Sweep, KilledAndResumedGivesTheUninterruptedResult) {
+  const TempDir dir("sweep_kill");
+  const std::string file = SmallSweep(dir.path(), "[1000, 3000, 5000]");  // 6 runs
+  const fs::path whole = dir.path() / "whole";
+  RunSweep({file, whole.string(), 2, 1, 1});
+  const std::string results = Results(whole);
+  const auto sweep = [&](const fs::path& out) {
+    return std::vector<std::string>{"sweep", file, "--jobs", "2", "--out", out.string()};
+  };
+
+  // killed at a random moment soon after its start, before any run ended
+  const fs::path early = dir.path() / "early";
+  std::random_device random;
+  const int delay_ms = std::uniform_int_distribution<int>(0, 200)(random);
+  SCOPED_TRACE("killed " + std::to_string(delay_ms) + " ms after its start");
+  const auto start = std::chrono::steady_clock::now();
+  KillWhen(SpawnMmbench(sweep(early)), [&] {
+    return std::chrono::steady_clock::now() - start > std::chrono::milliseconds(delay_ms);
+  });
+  EXPECT_EQ(FinishedRuns(early), 0);
+  ASSERT_EQ(RunMmbench("sweep " + file + " --jobs 2 --out " + early.string()).code, 0);
+  EXPECT_EQ(Results(early), results);
+
+  // killed once a run has ended: the finished runs are kept, nothing else counts as one
+  const fs::path mid = dir.path() / "mid";
+  KillWhen(SpawnMmbench(sweep(mid)), [&] {
+    return fs::exists(mid / "runs") &&
+           std::any_of(
+               fs::directory_iterator(mid / "runs"), fs::directory_iterator(),
+               [](const fs::directory_entry& e) { return fs::exists(e.path() / "metrics.json"); });
+  });
+  const int kept = FinishedRuns(mid);
+  ASSERT_GE(kept, 1);
+  ASSERT_LT(kept, 6);
+  const testing::Outcome resumed = RunMmbench("sweep " + file + " --jobs 2 --out " + mid.string());
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(Results(mid), results);
+  EXPECT_EQ(FinishedRuns(mid), 6);
+
+  // its progress, to a pipe: counts with the resumed runs, whole lines, at most one per 10 %
+  EXPECT_NE(resumed.output.find("(" + std::to_string(kept) + " already done): 6/6 runs"),
+            std::string::npos)
+      << resumed.output;
+  EXPECT_EQ(resumed.output.find('\r'), std::string::npos) << resumed.output;
+  EXPECT_LE(std::count(resumed.output.begin(), resumed.output.end(), '\n'), 6 - kept + 1)
+      << resumed.output;
 }
 
 // a run's record as metrics.json holds it, with the headline metrics only

@@ -1,5 +1,6 @@
 #include "support/cli.h"
 
+#include <fcntl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,14 +11,32 @@ namespace mmbench::testing {
 
 namespace fs = std::filesystem;
 
-Outcome RunMmbench(const std::string& args, const std::string& env) {
-  const std::string command = env + " " + MMBENCH_BINARY + " " + args + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
+Outcome RunShell(const std::string& command) {
+  FILE* pipe = popen(("(" + command + ") 2>&1").c_str(), "r");
   std::string output;
   char buffer[4096];
   while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) output.append(buffer, n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+Outcome RunMmbench(const std::string& args, const std::string& env) {
+  return RunShell(env + " " + MMBENCH_BINARY + " " + args);
+}
+
+pid_t SpawnMmbench(const std::vector<std::string>& args) {
+  std::vector<char*> argv{const_cast<char*>(MMBENCH_BINARY)};
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int null = open("/dev/null", O_WRONLY);
+    dup2(null, STDOUT_FILENO);
+    dup2(null, STDERR_FILENO);
+    execv(MMBENCH_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
 }
 
 TempDir::TempDir(const std::string& name, bool create)

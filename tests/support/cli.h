@@ -1,8 +1,11 @@
 // Test support: the mmbench binary as a subprocess, and temporary directories.
 #pragma once
 
+#include <sys/types.h>
+
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace mmbench::testing {
 
@@ -11,8 +14,14 @@ struct Outcome {
   std::string output;  // stdout and stderr
 };
 
+// Runs a shell command line (sh -c), its stderr joined to its stdout.
+Outcome RunShell(const std::string& command);
+
 // Runs the built mmbench with `args`, after the environment assignments `env` when given.
 Outcome RunMmbench(const std::string& args, const std::string& env = "");
+
+// Starts the built mmbench with `args` (no shell), its output discarded; returns its pid.
+pid_t SpawnMmbench(const std::vector<std::string>& args);
 
 // A fresh temporary directory of this process (created empty unless `create` is false),
 // removed with this object.

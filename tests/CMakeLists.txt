@@ -36,8 +36,8 @@ file(GLOB_RECURSE MMBENCH_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenar
 list(FILTER MMBENCH_SCENARIOS EXCLUDE REGEX "/scenarios/sweeps/")  # sweep files, not scenarios
 add_test(NAME mmbench_validate_scenarios COMMAND mmbench validate ${MMBENCH_SCENARIOS})
 
-# the figures of an ablation (scripts/plot_ablation.py); skipped without matplotlib. Debian's
-# interpreter first: it is the one that scripts/setup.sh gives matplotlib
+# the figures of an ablation and the plots of a sweep (scripts/plot_*.py); skipped without
+# matplotlib. Debian's interpreter first: it is the one that scripts/setup.sh gives matplotlib
 if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()
@@ -47,4 +47,8 @@ if(Python3_FOUND)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_ablation_test.sh
                    $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
   set_tests_properties(plot_ablation PROPERTIES SKIP_RETURN_CODE 77)
+  add_test(NAME plot_sweep
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_sweep_test.sh
+                   $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
+  set_tests_properties(plot_sweep PROPERTIES SKIP_RETURN_CODE 77)
 endif()

@@ -1,13 +1,20 @@
 // Sweeps: the sweep file is validated like a scenario; the run list and its seeds are
-// deterministic; results do not depend on threads, resumption or shards.
+// deterministic; results and tables do not depend on threads, resumption, a kill or shards.
 #include "batch/sweep.h"
 
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
 
+#include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
+#include <thread>
 
+#include "batch/sweep_table.h"
 #include "config/problems.h"
 #include "support/cli.h"
 
@@ -16,6 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::RunMmbench;
+using testing::SpawnMmbench;
 using testing::TempDir;
 
 const std::string kBase = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/low_dynamic.yaml";
@@ -123,6 +131,18 @@ std::string SmallSweep(const fs::path& dir, const std::string& stiffness = "[100
                SweepText("  - {key: wall.stiffness, values: " + stiffness + "}\n"));
 }
 
+// what a sweep folder's summaries and tables hold, file by file
+std::string Results(const fs::path& dir) {
+  std::vector<fs::path> files{dir / "summary.csv", dir / "summary.json"};
+  for (const fs::directory_entry& e : fs::directory_iterator(dir / "tables")) {
+    files.push_back(e.path());
+  }
+  std::sort(files.begin() + 2, files.end());
+  std::string text;
+  for (const fs::path& f : files) text += "== " + f.filename().string() + "\n" + Read(f);
+  return text;
+}
+
 TEST(Sweep, SameResultWhateverJobsResumedOrSharded) {
   const TempDir dir("sweep_run");
   const std::string file = SmallSweep(dir.path());
@@ -132,9 +152,11 @@ TEST(Sweep, SameResultWhateverJobsResumedOrSharded) {
   EXPECT_EQ(r1.ran, 4);
   EXPECT_EQ(r1.failed, 0);
   RunSweep({file, two.string(), 2, 1, 1});
-  const std::string summary = Read(one / "summary.json");
-  EXPECT_EQ(summary, Read(two / "summary.json"));
+  const std::string results = Results(one);
+  EXPECT_EQ(results, Results(two));
   EXPECT_NE(Read(one / "summary.csv").find("wall.stiffness"), std::string::npos);
+  EXPECT_TRUE(fs::exists(one / "tables" / "wall.stiffness.md"));
+  EXPECT_TRUE(fs::exists(one / "tables" / "wall.stiffness.csv"));
 
   // resumed: only the deleted run is computed again, and the result is the same
   const std::vector<SweepRun> runs = SweepRuns(LoadSweep(file));
@@ -145,22 +167,23 @@ TEST(Sweep, SameResultWhateverJobsResumedOrSharded) {
   EXPECT_EQ(again.skipped, 3);
   EXPECT_EQ(again.ran, 1);
   EXPECT_EQ(Read(kept), kept_text);
-  EXPECT_EQ(Read(one / "summary.json"), summary);
+  EXPECT_EQ(Results(one), results);
 
-  // 3 shards, each its own process and folder, merged
-  std::string shards;
-  for (int k = 1; k <= 3; ++k) {
-    const std::string out = (dir.path() / ("shard" + std::to_string(k))).string();
-    const testing::Outcome o =
-        RunMmbench("sweep " + file + " --jobs 1 --shard " + std::to_string(k) + "/3 --out " + out);
-    ASSERT_EQ(o.code, 0) << o.output;
-    shards += " " + out;
-  }
+  // 3 shards at once, each its own process and folder (GNU parallel when it is there), merged
+  const std::string shard = std::string(MMBENCH_BINARY) + " sweep " + file + " --jobs 1 --out " +
+                            (dir.path() / "shard").string();
+  const testing::Outcome o = testing::RunShell(
+      "if parallel --version 2>/dev/null | grep -q GNU; then parallel --halt now,fail=1 " + shard +
+      "{} --shard {}/3 ::: 1 2 3; else for k in 1 2 3; do " + shard +
+      "$k --shard $k/3 & pids=\"$pids $!\"; done; s=0; for p in $pids; do wait $p || s=1; done; "
+      "exit $s; fi");
+  ASSERT_EQ(o.code, 0) << o.output;
   const fs::path merged = dir.path() / "merged";
-  const testing::Outcome m = RunMmbench("merge" + shards + " --out " + merged.string());
+  const std::string shards = " " + (dir.path() / "shard").string();
+  const testing::Outcome m =
+      RunMmbench("merge" + shards + "1" + shards + "2" + shards + "3 --out " + merged.string());
   ASSERT_EQ(m.code, 0) << m.output;
-  EXPECT_EQ(Read(merged / "summary.json"), summary);
-  EXPECT_EQ(Read(merged / "summary.csv"), Read(one / "summary.csv"));
+  EXPECT_EQ(Results(merged), results);
 
   // a changed sweep file is refused against the old folder, and so is a merge of two sweeps
   SmallSweep(dir.path(), "[1000, 2000]");
@@ -194,6 +217,137 @@ TEST(Sweep, DivergedRunsAreRecordedAndTheSweepGoesOn) {
   const std::string csv = Read(dir.path() / "out" / "summary.csv");
   EXPECT_NE(csv.find(",0.004,diverged,runaway"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",0.008,diverged,runaway"), std::string::npos) << csv;
+}
+
+// the number of runs/*/metrics.json in `dir`, each checked to be a whole run's record
+int FinishedRuns(const fs::path& dir) {
+  int n = 0;
+  if (!fs::exists(dir / "runs")) return 0;
+  for (const fs::directory_entry& e : fs::directory_iterator(dir / "runs")) {
+    const fs::path metrics = e.path() / "metrics.json";
+    if (!fs::exists(metrics)) continue;
+    const nlohmann::json j = nlohmann::json::parse(Read(metrics), nullptr, false);
+    EXPECT_FALSE(j.is_discarded()) << metrics << " is not whole JSON";
+    EXPECT_TRUE(j.contains("status") && j.contains("metrics")) << metrics;
+    ++n;
+  }
+  return n;
+}
+
+// SIGKILLs `pid` once `ready` holds (polled every 2 ms) and reaps it
+template <class Ready>
+void KillWhen(pid_t pid, Ready ready) {
+  while (!ready()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status)) << "mmbench ended before it was killed";
+}
+
+TEST(Sweep, KilledAndResumedGivesTheUninterruptedResult) {
+  const TempDir dir("sweep_kill");
+  const std::string file = SmallSweep(dir.path(), "[1000, 3000, 5000]");  // 6 runs
+  const fs::path whole = dir.path() / "whole";
+  RunSweep({file, whole.string(), 2, 1, 1});
+  const std::string results = Results(whole);
+  const auto sweep = [&](const fs::path& out) {
+    return std::vector<std::string>{"sweep", file, "--jobs", "2", "--out", out.string()};
+  };
+
+  // killed at a random moment soon after its start, before any run ended
+  const fs::path early = dir.path() / "early";
+  std::random_device random;
+  const int delay_ms = std::uniform_int_distribution<int>(0, 200)(random);
+  SCOPED_TRACE("killed " + std::to_string(delay_ms) + " ms after its start");
+  const auto start = std::chrono::steady_clock::now();
+  KillWhen(SpawnMmbench(sweep(early)), [&] {
+    return std::chrono::steady_clock::now() - start > std::chrono::milliseconds(delay_ms);
+  });
+  EXPECT_EQ(FinishedRuns(early), 0);
+  ASSERT_EQ(RunMmbench("sweep " + file + " --jobs 2 --out " + early.string()).code, 0);
+  EXPECT_EQ(Results(early), results);
+
+  // killed once a run has ended: the finished runs are kept, nothing else counts as one
+  const fs::path mid = dir.path() / "mid";
+  KillWhen(SpawnMmbench(sweep(mid)), [&] {
+    return fs::exists(mid / "runs") &&
+           std::any_of(
+               fs::directory_iterator(mid / "runs"), fs::directory_iterator(),
+               [](const fs::directory_entry& e) { return fs::exists(e.path() / "metrics.json"); });
+  });
+  const int kept = FinishedRuns(mid);
+  ASSERT_GE(kept, 1);
+  ASSERT_LT(kept, 6);
+  const testing::Outcome resumed = RunMmbench("sweep " + file + " --jobs 2 --out " + mid.string());
+  ASSERT_EQ(resumed.code, 0) << resumed.output;
+  EXPECT_EQ(Results(mid), results);
+  EXPECT_EQ(FinishedRuns(mid), 6);
+
+  // its progress, to a pipe: counts with the resumed runs, whole lines, at most one per 10 %
+  EXPECT_NE(resumed.output.find("(" + std::to_string(kept) + " already done): 6/6 runs"),
+            std::string::npos)
+      << resumed.output;
+  EXPECT_EQ(resumed.output.find('\r'), std::string::npos) << resumed.output;
+  EXPECT_LE(std::count(resumed.output.begin(), resumed.output.end(), '\n'), 6 - kept + 1)
+      << resumed.output;
+}
+
+// a run's record as metrics.json holds it, with the headline metrics only
+nlohmann::json Record(const std::string& stiffness, const std::string& damping,
+                      const std::string& controller, const std::string& status, double rmse) {
+  nlohmann::json r = {{"axes", {{"wall.stiffness", stiffness}, {"wall.damping", damping}}},
+                      {"controller", controller},
+                      {"status", status}};
+  if (status != "failed") {
+    r["metrics"] = {{"force", {{"rmse", rmse}, {"mae", rmse / 2}, {"sse", -rmse / 4}}},
+                    {"motion", {{"wipe_rmse_xyz", {0.003, 0.004, 0.0}}}}};
+  }
+  return r;
+}
+
+TEST(SweepTable, CellsCountDivergedAndFailedRunsNeverAveragingThem) {
+  const nlohmann::json sweep = {{"name", "t"},
+                                {"controllers", {"C1", "C4"}},
+                                {"axes",
+                                 {{{"key", "wall.stiffness"}, {"values", {"1000", "5000"}}},
+                                  {{"key", "wall.damping"}, {"values", {"50", "100"}}}}}};
+  const std::vector<nlohmann::json> runs = {
+      Record("1000", "50", "C1", "ok", 1.0),        Record("1000", "50", "C1", "ok", 2.0),
+      Record("1000", "50", "C1", "diverged", 99.0), Record("1000", "50", "C4", "diverged", 9.0),
+      Record("1000", "50", "C4", "diverged", 9.0),  Record("5000", "50", "C1", "ok", 3.0),
+      Record("5000", "50", "C4", "failed", 0.0),    Record("5000", "50", "C4", "diverged", 9.0),
+      Record("5000", "100", "C1", "ok", 4.0),       Record("5000", "100", "C1", "failed", 0.0),
+  };
+  const std::vector<TableFile> files = SweepTables(sweep, runs);
+  ASSERT_EQ(files.size(), 4u);
+  EXPECT_EQ(files[0].name, "wall.stiffness.md");
+  EXPECT_EQ(files[1].name, "wall.stiffness.csv");
+  EXPECT_EQ(files[2].name, "wall.damping.md");
+  const std::string& md = files[0].text;
+  // the other axis first, this one fastest; the std over 2 seeds; the diverged run left out
+  for (const char* row : {
+           "| wall.damping | wall.stiffness | C1 | C4 |\n|---|---|---|---|\n"
+           "| 50 | 1000 | 1.500 ± 0.707 (1/3 diverged) | diverged |\n"
+           "| 50 | 5000 | 3.000 | 1/2 diverged, 1/2 failed |\n"
+           "| 100 | 1000 | - | - |\n"
+           "| 100 | 5000 | 4.000 (1/2 failed) | - |\n",
+           "## motion.wipe_rmse: tool position RMSE while wiping (norm over x, y, z) (mm)",
+           "| 50 | 1000 | 5.0 ± 0.0 (1/3 diverged) | diverged |",
+       }) {
+    EXPECT_NE(md.find(row), std::string::npos) << row << "\nnot in:\n" << md;
+  }
+  const std::string& csv = files[1].text;
+  for (const char* line : {
+           "metric,unit,wall.damping,wall.stiffness,controller,mean,std,n_ok,n_diverged,n_failed\n",
+           "force.rmse,N,50,1000,C1,1.5,0.7071067811865476,2,1,0\n",
+           "force.rmse,N,50,1000,C4,,,0,2,0\n",
+           "force.mae,N,50,5000,C1,1.5,,1,0,0\n",
+           "force.sse,N,100,5000,C4,,,0,0,0\n",
+       }) {
+    EXPECT_NE(csv.find(line), std::string::npos) << line << "not in:\n" << csv;
+  }
+  EXPECT_NE(files[2].text.find("| 5000 | 100 | 4.000 (1/2 failed) | - |"), std::string::npos)
+      << files[2].text;
 }
 
 }  // namespace

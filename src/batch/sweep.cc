@@ -63,12 +63,13 @@ std::string FirstProblem(const InputError& e) {
   return (p.key.empty() ? "" : p.key + ": ") + p.message;
 }
 
-// the coordinates of a run, sorted by key so that the order of the axes does not matter
+// a grid point and seed index as text, sorted by key so that the order of the axes does not
+// matter
 std::string Coordinates(const std::vector<SweepAxis>& axes, const std::vector<std::string>& values,
-                        const std::string& controller, int seed_index) {
+                        int seed_index) {
   std::map<std::string, std::string> sorted;
   for (size_t a = 0; a < axes.size(); ++a) sorted[axes[a].key] = values[a];
-  std::string text = "controller=" + controller + "\nseed_index=" + std::to_string(seed_index);
+  std::string text = "seed_index=" + std::to_string(seed_index);
   for (const auto& [key, value] : sorted) text += "\n" + key + "=" + value;
   return text;
 }
@@ -330,10 +331,9 @@ Sweep LoadSweep(const std::string& path) {
 }
 
 std::uint64_t DeriveSeed(std::uint64_t sweep_seed, const std::vector<SweepAxis>& axes,
-                         const std::vector<std::string>& values, const std::string& controller,
-                         int seed_index) {
+                         const std::vector<std::string>& values, int seed_index) {
   return Fnv1a64("sweep_seed=" + std::to_string(sweep_seed) + "\n" +
-                 Coordinates(axes, values, controller, seed_index));
+                 Coordinates(axes, values, seed_index));
 }
 
 std::vector<SweepRun> SweepRuns(const Sweep& s) {
@@ -351,11 +351,11 @@ std::vector<SweepRun> SweepRuns(const Sweep& s) {
         r.values = values;
         r.controller = controller;
         r.seed_index = k;
-        r.seed = DeriveSeed(s.seed, s.axes, values, controller, k);
+        r.seed = DeriveSeed(s.seed, s.axes, values, k);
         std::string safe = controller;
         for (char& ch : safe) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '-';
         r.id = safe + "_s" + std::to_string(k) + "_" +
-               Hex(Fnv1a64(Coordinates(s.axes, values, controller, k)));
+               Hex(Fnv1a64("controller=" + controller + "\n" + Coordinates(s.axes, values, k)));
         runs.push_back(std::move(r));
       }
     }

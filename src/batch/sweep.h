@@ -88,7 +88,7 @@ struct SweepRun {
   std::vector<std::string> values;  // one per axis
   std::string controller;
   int seed_index = 1;      // 1..seeds
-  std::uint64_t seed = 0;  // derived from the sweep seed and the coordinates above
+  std::uint64_t seed = 0;  // derived from the sweep seed, the grid point and the seed index
 };
 
 // 64-bit FNV-1a of `text`.
@@ -100,10 +100,11 @@ Sweep LoadSweep(const std::string& path);
 // Every run: grid points (last axis fastest) x controllers x seeds.
 std::vector<SweepRun> SweepRuns(const Sweep& sweep);
 
-// The seed of the run at these coordinates, independent of the other runs of the sweep.
+// The seed of the runs at this grid point and seed index, independent of the other runs of the
+// sweep. The controllers share it, so that they meet the same base motion and noise (paired
+// comparisons, as in the ablation).
 std::uint64_t DeriveSeed(std::uint64_t sweep_seed, const std::vector<SweepAxis>& axes,
-                         const std::vector<std::string>& values, const std::string& controller,
-                         int seed_index);
+                         const std::vector<std::string>& values, int seed_index);
 
 struct SweepOptions {
   std::string file;  // the sweep file

@@ -117,8 +117,20 @@ TEST(SweepFile, RunListAndSeedsAreDeterministicAndIndependent) {
     EXPECT_EQ(in_a.seed, in_b.seed);
     EXPECT_EQ(in_a.id, in_b.id);
   }
-  EXPECT_NE(runs_a[0].seed, runs_a[1].seed);
+  EXPECT_NE(runs_a[0].seed, runs_a[1].seed);  // seed indices 1 and 2
+  EXPECT_NE(runs_a[0].seed, runs_a[2].seed);  // two grid points
   EXPECT_NE(a.hash, b.hash);
+
+  // the controllers of a grid point share its seeds, under their own ids
+  std::string text = SweepText("  - {key: wall.stiffness, values: [1000]}\n");
+  text.replace(text.find("[C4]"), 4, "[C1, C4]");
+  const Sweep two = LoadSweep(Write(dir.path() / "two.yaml", text));
+  const std::vector<SweepRun> runs_two = SweepRuns(two);
+  ASSERT_EQ(runs_two.size(), 4u);
+  EXPECT_EQ(runs_two[0].controller, "C1");
+  EXPECT_EQ(runs_two[2].controller, "C4");
+  EXPECT_EQ(runs_two[0].seed, runs_two[2].seed);
+  EXPECT_NE(runs_two[0].id, runs_two[2].id);
 
   // the committed smoke sweep: 2 x 2 grid points x 2 controllers x 2 seeds
   const std::string smoke = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/sweeps/smoke.yaml";

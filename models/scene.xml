@@ -23,10 +23,12 @@
   contact was tried first: a plate light enough not to add its own resonance chatters on the
   contact at the physics rate. The arm's links still collide with the box through MuJoCo.
 
-  Names the code relies on: joints base_x, base_y, base_yaw, the six UR joints;
-  actuators base_x_vel, base_y_vel, base_yaw_vel, and one <joint>_motor per arm joint;
+  Names the code relies on: joints base_x, base_y, base_yaw; the arm's six joints, whatever
+  their names, are the joints below body arm_base in tree order (mmbench import-urdf replaces
+  that subtree with another arm); actuators base_x_vel, base_y_vel, base_yaw_vel, and one
+  <joint>_motor per arm joint;
   sites arm_mount, flange, tool_center; sensors flange_force, flange_torque, mount_force,
-  mount_torque; bodies mir_base, ur5e_base, tool; geoms tool_tip, wall_face.
+  mount_torque; bodies mir_base, arm_base, tool; geoms tool_tip, wall_face.
 -->
 <mujoco model="mmbench_ur5e_mir100">
   <compiler angle="radian" autolimits="true"/>
@@ -78,7 +80,7 @@
               xyaxes="0.911 -0.412 0 0.166 0.368 0.915"/>
 
       <!-- the arm's mount; the mount F/T sensor measures what the base exerts on the arm -->
-      <body name="ur5e_base" pos="0 0 0.35" childclass="ur5e">
+      <body name="arm_base" pos="0 0 0.35" childclass="ur5e">
         <inertial mass="4.0" pos="0 0 0" diaginertia="0.00443333156 0.00443333156 0.0072"/>
         <geom name="base_link" class="link" type="cylinder" size="0.06 0.04" pos="0 0 0.04"
               material="urblue"/>

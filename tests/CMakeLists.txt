@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(mmbench_test_support STATIC support/twin.cc support/cli.cc)
+add_library(mmbench_test_support STATIC support/twin.cc support/cli.cc support/plant_terms.cc)
 target_link_libraries(mmbench_test_support PUBLIC mmbench_core GTest::gtest)
 target_compile_definitions(mmbench_test_support PRIVATE MMBENCH_BINARY="$<TARGET_FILE:mmbench>")
 target_include_directories(mmbench_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

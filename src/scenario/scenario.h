@@ -37,6 +37,7 @@ struct ControlConfig {
 struct RobotConfig {
   std::string scene;         // MJCF of the simulated truth; relative paths: from the scenario
   std::string nominal_urdf;  // URDF of the controllers' nominal model
+  std::string nominal_root_link = "base_link";  // its link at the arm's mount (body arm_base)
   // start configuration (rad): inverse kinematics of the tool centre at (0.2, 0.4, 0.45) m in
   // the arm's mount frame, tool z along +y (shared/FACTS.md section 1)
   Vec6 initial_q{0.6051, -1.5177, 2.1652, 2.4940, -0.6051, 0.0};
@@ -52,6 +53,8 @@ struct RobotConfig {
     v.Field("scene", scene, "MJCF scene of the plant; relative to the scenario file");
     v.Field("nominal_urdf", nominal_urdf,
             "URDF of the nominal model; relative to the scenario file");
+    v.Field("nominal_root_link", nominal_root_link,
+            "the nominal model's link at the arm's mount (the scene's body arm_base)");
     v.Field("initial_q", initial_q, "initial arm joint angles (rad)", Check::Range(-6.3, 6.3));
     v.Field("tool_extra_mass", tool_extra_mass,
             "payload added to the plant's tool beyond the F/T sensor; the controllers assume the "

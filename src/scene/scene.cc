@@ -2,14 +2,11 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "config/problems.h"
 
 namespace mmbench {
-
-const std::array<const char*, SceneIndex::kArmDof> kArmJointNames = {
-    "shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-    "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
 
 namespace {
 
@@ -40,11 +37,29 @@ Scene::Scene(const Scenario& s) {
   try {
     const Resolver id(model_, s.robot.scene);
     SceneIndex& x = index_;
+    // the arm joints: every joint below the arm's root body, in tree order
+    x.body_arm_base = id(mjOBJ_BODY, "arm_base", "body");
+    std::vector<int> arm_joints;
+    for (int j = 0; j < model_->njnt; ++j) {
+      int b = model_->jnt_bodyid[j];
+      while (b > 0 && b != x.body_arm_base) b = model_->body_parentid[b];
+      if (b == x.body_arm_base) arm_joints.push_back(j);
+    }
+    if (arm_joints.size() != SceneIndex::kArmDof) {
+      throw InputError({s.robot.scene, 0, 0}, "",
+                       "the arm (body 'arm_base' and below) has " +
+                           std::to_string(arm_joints.size()) + " joints; mmbench runs arms of " +
+                           std::to_string(SceneIndex::kArmDof));
+    }
     for (int i = 0; i < SceneIndex::kArmDof; ++i) {
-      const int j = id(mjOBJ_JOINT, kArmJointNames[i], "joint");
+      const int j = arm_joints[i];
+      const char* name = mj_id2name(model_, mjOBJ_JOINT, j);
+      if (!name)
+        throw InputError({s.robot.scene, 0, 0}, "",
+                         "arm joint " + std::to_string(i) + " has no name");
       x.arm_qpos[i] = model_->jnt_qposadr[j];
       x.arm_dof[i] = model_->jnt_dofadr[j];
-      x.arm_actuator[i] = id(mjOBJ_ACTUATOR, std::string(kArmJointNames[i]) + "_motor", "actuator");
+      x.arm_actuator[i] = id(mjOBJ_ACTUATOR, std::string(name) + "_motor", "actuator");
     }
     const std::array<const char*, 3> base_joints = {"base_x", "base_y", "base_yaw"};
     for (int i = 0; i < 3; ++i) {
@@ -58,7 +73,6 @@ Scene::Scene(const Scenario& s) {
     x.site_mount = id(mjOBJ_SITE, "arm_mount", "site");
     x.site_base = id(mjOBJ_SITE, "base_frame", "site");
     x.body_tool = id(mjOBJ_BODY, "tool", "body");
-    x.body_arm_base = id(mjOBJ_BODY, "ur5e_base", "body");
     x.geom_tool = id(mjOBJ_GEOM, "tool_tip", "geom");
     x.geom_wall = id(mjOBJ_GEOM, "wall_face", "geom");
     const auto sensor = [&](const char* name) {

@@ -14,7 +14,8 @@
 
 namespace mmbench {
 
-// Indices of the named elements the code uses, resolved once at load.
+// Indices of the named elements the code uses, resolved once at load. The arm joints are the
+// joints below body arm_base in tree order (kArmDof of them), each driven by "<joint>_motor".
 struct SceneIndex {
   static constexpr int kArmDof = 6;
   std::array<int, kArmDof> arm_qpos{}, arm_dof{}, arm_actuator{};
@@ -53,8 +54,5 @@ class Scene {
   Eigen::Isometry3d X_BA_ = Eigen::Isometry3d::Identity();
   double tool_mass_ = 0.0;
 };
-
-// The arm joint names, in chain order, shared by the MJCF and the URDF.
-extern const std::array<const char*, SceneIndex::kArmDof> kArmJointNames;
 
 }  // namespace mmbench

@@ -7,6 +7,7 @@ namespace mmbench {
 
 NominalModel MakeNominalModel(const Scenario& s) {
   NominalModelOptions options;
+  options.root_link = s.robot.nominal_root_link;
   options.mass_scale = s.nominal.mass_scale;
   options.payload_mass = s.nominal.payload_mass;
   options.armature.assign(s.nominal.armature.begin(), s.nominal.armature.end());

@@ -11,6 +11,7 @@
 #include "model/urdf_chain.h"
 #include "scene/scene.h"
 #include "sim/plant_io.h"
+#include "support/plant_terms.h"
 #include "support/twin.h"
 
 namespace mmbench {
@@ -24,42 +25,15 @@ class NominalModelTest : public ::testing::Test {
       : scenario_(testing::DefaultScenario()),
         scene_(scenario_),
         data_(mj_makeData(scene_.model())),
-        twin_(ChainFromUrdf(testing::TwinUrdf(scene_.model()), "twin", "base_link", "tool_center"),
-              testing::TwinOptions(scene_.model())),
+        twin_(ChainFromUrdf(testing::TwinUrdf(scene_), "twin", "base_link", "tool_center"),
+              testing::TwinOptions(scene_)),
         set_b_(NominalModel::FromUrdfFile(scenario_.robot.nominal_urdf, {})) {}
   ~NominalModelTest() override { mj_deleteData(data_); }
 
-  // a random arm state on a still base at a random pose; mj_forward done
   void RandomState(Eigen::VectorXd& q, Eigen::VectorXd& qd) {
-    std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-2.0, 2.0), pos(-1.0, 1.0);
-    q.resize(kN);
-    qd.resize(kN);
-    const SceneIndex& x = scene_.index();
-    mj_resetData(scene_.model(), data_);
-    for (int i = 0; i < 3; ++i) data_->qpos[x.base_qpos[i]] = pos(rng_);
-    for (int i = 0; i < kN; ++i) {
-      q(i) = data_->qpos[x.arm_qpos[i]] = angle(rng_);
-      qd(i) = data_->qvel[x.arm_dof[i]] = rate(rng_);
-    }
-    mj_forward(scene_.model(), data_);
+    testing::RandomArmState(scene_, data_, rng_, q, qd);
   }
-
-  // Jacobian of the tool site in {A} from MuJoCo's world-frame one
-  Eigen::MatrixXd MujocoJacobianInA() {
-    const mjModel* m = scene_.model();
-    std::vector<mjtNum> jp(3 * m->nv), jr(3 * m->nv);
-    mj_jacSite(m, data_, jp.data(), jr.data(), scene_.index().site_tool);
-    const Eigen::Matrix3d R_IA = (TrueBaseState(scene_, data_).X_IB * scene_.X_BA()).linear();
-    Eigen::MatrixXd J(6, kN);
-    for (int i = 0; i < kN; ++i) {
-      const int c = scene_.index().arm_dof[i];
-      J.block<3, 1>(0, i) =
-          R_IA.transpose() * Eigen::Vector3d(jp[c], jp[m->nv + c], jp[2 * m->nv + c]);
-      J.block<3, 1>(3, i) =
-          R_IA.transpose() * Eigen::Vector3d(jr[c], jr[m->nv + c], jr[2 * m->nv + c]);
-    }
-    return J;
-  }
+  Eigen::MatrixXd MujocoJacobianInA() { return testing::ToolJacobianInA(scene_, data_); }
 
   std::mt19937_64 rng_{20261214};
   Scenario scenario_;
@@ -75,20 +49,17 @@ TEST_F(NominalModelTest, TwinMatchesMujocoMassBiasAndJacobian) {
   NominalDynamics dynamics(twin_);
   NominalTerms terms;
   terms.Resize(kN);
-  std::vector<mjtNum> full_m(m->nv * m->nv), bias(m->nv);
+  std::vector<mjtNum> bias(m->nv);
   for (int trial = 0; trial < 20; ++trial) {
     Eigen::VectorXd q, qd;
     RandomState(q, qd);
     dynamics.Compute(q, qd, terms);
 
-    mj_fullM(m, full_m.data(), data_->qM);
+    EXPECT_LT((terms.M - testing::ArmMassMatrix(scene_, data_)).cwiseAbs().maxCoeff(), 1e-8)
+        << "trial " << trial;
     mj_rne(m, data_, 0, bias.data());
     const Eigen::VectorXd kdl_bias = terms.C * qd + terms.G;
     for (int i = 0; i < kN; ++i) {
-      for (int j = 0; j < kN; ++j) {
-        EXPECT_NEAR(terms.M(i, j), full_m[x.arm_dof[i] * m->nv + x.arm_dof[j]], 1e-8)
-            << "M(" << i << "," << j << ") trial " << trial;
-      }
       EXPECT_NEAR(kdl_bias(i), bias[x.arm_dof[i]], 1e-8) << "bias " << i << " trial " << trial;
     }
     const Eigen::MatrixXd J = MujocoJacobianInA();
@@ -113,11 +84,8 @@ TEST_F(NominalModelTest, ParameterSetBSharesThePlantKinematicsButNotItsInertia) 
     EXPECT_LT((X_IT.linear() - X_site.linear()).cwiseAbs().maxCoeff(), 1e-9) << "trial " << trial;
     EXPECT_LT((terms.J - MujocoJacobianInA()).cwiseAbs().maxCoeff(), 1e-9) << "trial " << trial;
 
-    const mjModel* m = scene_.model();
-    std::vector<mjtNum> full_m(m->nv * m->nv);
-    mj_fullM(m, full_m.data(), data_->qM);
-    const int d0 = scene_.index().arm_dof[0];
-    inertia_gap = std::max(inertia_gap, std::abs(terms.M(0, 0) - full_m[d0 * m->nv + d0]));
+    inertia_gap = std::max(inertia_gap,
+                           std::abs(terms.M(0, 0) - testing::ArmMassMatrix(scene_, data_)(0, 0)));
   }
   // the intended model error: set B is not set A
   EXPECT_GT(inertia_gap, 0.05);

@@ -24,7 +24,7 @@ const std::string kScenario =
 // a short run: 3 s at rest (1 s to settle, then the 2 s of the static part), 12 s of motion
 const std::vector<std::string> kShort = {"duration=15", "base.motion.start_time=3"};
 
-// The twin of the plant's arm (tests/support/twin.h) with the mount body (ur5e_base) put in
+// The twin of the plant's arm (tests/support/twin.h) with the mount body (arm_base) put in
 // front: the twin's chain starts after it, the mount sensor carries it.
 KDL::Chain TwinWithMount(const Scene& scene) {
   const mjModel* m = scene.model();
@@ -40,14 +40,14 @@ KDL::Chain TwinWithMount(const Scene& scene) {
   KDL::Chain chain;
   chain.addSegment(
       KDL::Segment("mount", KDL::Joint(KDL::Joint::None), KDL::Frame::Identity(), X_AC * I_C));
-  chain.addChain(ChainFromUrdf(testing::TwinUrdf(m), "twin", "base_link", "tool_center"));
+  chain.addChain(ChainFromUrdf(testing::TwinUrdf(scene), "twin", "base_link", "tool_center"));
   return chain;
 }
 
 TEST(CouplingValidationTest, ExactModelAndAccelerationPredictTheMountForce) {
   const Scenario s = LoadScenario(kScenario, kShort);
   const Scene scene(s);
-  const NominalModel twin(TwinWithMount(scene), testing::TwinOptions(scene.model()));
+  const NominalModel twin(TwinWithMount(scene), testing::TwinOptions(scene));
   const CouplingStudy study = RunCouplingStudy(scene, twin, s);
   ASSERT_TRUE(study.result.status.ok()) << study.result.status.reason;
 

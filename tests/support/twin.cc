@@ -31,8 +31,9 @@ Scenario DefaultScenario(const std::vector<std::string>& overrides) {
   return LoadScenarioText("", "<defaults>", ".", overrides);
 }
 
-std::string TwinUrdf(const mjModel* m) {
-  const int root = mj_name2id(m, mjOBJ_BODY, "ur5e_base");
+std::string TwinUrdf(const Scene& scene) {
+  const mjModel* m = scene.model();
+  const int root = scene.index().body_arm_base;
   const int tool = mj_name2id(m, mjOBJ_BODY, "tool");
   const int site = mj_name2id(m, mjOBJ_SITE, "tool_center");
   std::vector<int> bodies;  // root excluded, tool included, root first
@@ -78,11 +79,9 @@ DataPtr StartState(const mjModel* m, const Scene& scene, const Scenario& scenari
   return d;
 }
 
-NominalModelOptions TwinOptions(const mjModel* m) {
+NominalModelOptions TwinOptions(const Scene& scene) {
   NominalModelOptions o;
-  for (const char* joint : kArmJointNames) {
-    o.armature.push_back(m->dof_armature[m->jnt_dofadr[mj_name2id(m, mjOBJ_JOINT, joint)]]);
-  }
+  for (int dof : scene.index().arm_dof) o.armature.push_back(scene.model()->dof_armature[dof]);
   return o;
 }
 

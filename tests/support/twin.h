@@ -16,9 +16,9 @@ namespace mmbench::testing {
 // The built-in defaults (models/ of this tree), with `overrides` ("key=value") applied.
 Scenario DefaultScenario(const std::vector<std::string>& overrides = {});
 
-// URDF text of the arm of `m`, from body ur5e_base (link base_link) to site tool_center (link
+// URDF text of the scene's arm, from body arm_base (link base_link) to site tool_center (link
 // tool_center), with every MuJoCo body pose, joint axis and inertia copied exactly.
-std::string TwinUrdf(const mjModel* m);
+std::string TwinUrdf(const Scene& scene);
 
 struct DataDeleter {
   void operator()(mjData* d) const { mj_deleteData(d); }
@@ -29,6 +29,6 @@ using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 DataPtr StartState(const mjModel* m, const Scene& scene, const Scenario& scenario);
 
 // Nominal model options matching the plant: armature from the MJCF.
-NominalModelOptions TwinOptions(const mjModel* m);
+NominalModelOptions TwinOptions(const Scene& scene);
 
 }  // namespace mmbench::testing

@@ -1,0 +1,55 @@
+#include "support/plant_terms.h"
+
+#include <vector>
+
+#include "sim/plant_io.h"
+
+namespace mmbench::testing {
+
+constexpr int kN = SceneIndex::kArmDof;
+
+void RandomArmState(const Scene& scene, mjData* d, std::mt19937_64& rng, Eigen::VectorXd& q,
+                    Eigen::VectorXd& qd) {
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), rate(-2.0, 2.0), pos(-1.0, 1.0);
+  q.resize(kN);
+  qd.resize(kN);
+  const SceneIndex& x = scene.index();
+  mj_resetData(scene.model(), d);
+  for (int i = 0; i < 3; ++i) d->qpos[x.base_qpos[i]] = pos(rng);
+  for (int i = 0; i < kN; ++i) {
+    q(i) = d->qpos[x.arm_qpos[i]] = angle(rng);
+    qd(i) = d->qvel[x.arm_dof[i]] = rate(rng);
+  }
+  mj_forward(scene.model(), d);
+}
+
+Eigen::MatrixXd ArmMassMatrix(const Scene& scene, const mjData* d) {
+  const mjModel* m = scene.model();
+  std::vector<mjtNum> full(m->nv * m->nv);
+  mj_fullM(m, full.data(), d->qM);
+  Eigen::MatrixXd M(kN, kN);
+  for (int i = 0; i < kN; ++i) {
+    for (int j = 0; j < kN; ++j) {
+      M(i, j) = full[scene.index().arm_dof[i] * m->nv + scene.index().arm_dof[j]];
+    }
+  }
+  return M;
+}
+
+Eigen::MatrixXd ToolJacobianInA(const Scene& scene, const mjData* d) {
+  const mjModel* m = scene.model();
+  std::vector<mjtNum> jp(3 * m->nv), jr(3 * m->nv);
+  mj_jacSite(m, d, jp.data(), jr.data(), scene.index().site_tool);
+  const Eigen::Matrix3d R_IA = (TrueBaseState(scene, d).X_IB * scene.X_BA()).linear();
+  Eigen::MatrixXd J(6, kN);
+  for (int i = 0; i < kN; ++i) {
+    const int c = scene.index().arm_dof[i];
+    J.block<3, 1>(0, i) =
+        R_IA.transpose() * Eigen::Vector3d(jp[c], jp[m->nv + c], jp[2 * m->nv + c]);
+    J.block<3, 1>(3, i) =
+        R_IA.transpose() * Eigen::Vector3d(jr[c], jr[m->nv + c], jr[2 * m->nv + c]);
+  }
+  return J;
+}
+
+}  // namespace mmbench::testing

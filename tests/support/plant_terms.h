@@ -1,0 +1,25 @@
+// Test support: the plant's arm terms from MuJoCo in the nominal model's frames, to compare
+// against KDL: a random arm state, the arm block of mj_fullM, the tool Jacobian in {A}.
+#pragma once
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+#include <random>
+
+#include "scene/scene.h"
+
+namespace mmbench::testing {
+
+// Puts a random arm state (q in +-3 rad, qd in +-2 rad/s) on a still base at a random pose
+// into `d`, returns q and qd, and runs mj_forward.
+void RandomArmState(const Scene& scene, mjData* d, std::mt19937_64& rng, Eigen::VectorXd& q,
+                    Eigen::VectorXd& qd);
+
+// The arm joints' block of MuJoCo's joint-space inertia (mj_fullM).
+Eigen::MatrixXd ArmMassMatrix(const Scene& scene, const mjData* d);
+
+// The Jacobian of the tool site, rows [v; w] in the mount frame {A}, from mj_jacSite.
+Eigen::MatrixXd ToolJacobianInA(const Scene& scene, const mjData* d);
+
+}  // namespace mmbench::testing

@@ -21,6 +21,8 @@ pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
 pkg_check_modules(YAMLCPP REQUIRED IMPORTED_TARGET yaml-cpp)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
+pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
+pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 
 # version string with the git commit, baked in at configure time
 execute_process(COMMAND git rev-parse --short=12 HEAD
@@ -59,6 +61,12 @@ add_library(mmbench_core
   src/batch/claims.cc
   src/batch/sweep.cc
   src/studies/coupling_validation.cc
+  src/robot_import/urdf_tree.cc
+  src/robot_import/mesh_convert.cc
+  src/robot_import/xml_util.cc
+  src/robot_import/mjcf_writer.cc
+  src/robot_import/nominal_urdf.cc
+  src/robot_import/import.cc
   controllers/joint_pd_hold.cc
   controllers/registry.cc
   controllers/task_impedance.cc
@@ -67,7 +75,7 @@ add_library(mmbench_core
 target_include_directories(mmbench_core PUBLIC src ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(mmbench_core PUBLIC
   mujoco::mujoco Eigen3::Eigen PkgConfig::KDL PkgConfig::URDFDOM PkgConfig::YAMLCPP
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json PkgConfig::ASSIMP PkgConfig::TINYXML2)
 target_compile_definitions(mmbench_core PUBLIC
   MMBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
@@ -96,6 +104,7 @@ add_executable(mmbench
   src/cli/cmd_check_claims.cc
   src/cli/cmd_coupling.cc
   src/cli/cmd_sweep.cc
+  src/cli/cmd_import_urdf.cc
 )
 target_link_libraries(mmbench PRIVATE mmbench_core mmbench_render CLI11::CLI11)
 target_include_directories(mmbench PRIVATE src)

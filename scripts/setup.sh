@@ -8,7 +8,7 @@ packages=(
   libmujoco-dev libqhull-dev       # MuJoCo 2.2.2 (its CMake config names qhull's headers)
   libeigen3-dev liborocos-kdl-dev liburdfdom-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev googletest libgtest-dev
-  libosmesa6-dev libpng-dev libassimp-dev
+  libosmesa6-dev libpng-dev libassimp-dev libtinyxml2-dev
   python3-matplotlib python3-numpy  # scripts/plot_ablation.py
 )
 

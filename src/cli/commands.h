@@ -17,5 +17,7 @@ void SetupCheckClaimsCommand(CLI::App& app);
 void SetupCouplingCommand(CLI::App& app);
 // mmbench sweep and mmbench merge: grid sweeps, resumable and sharded (src/batch/sweep.h).
 void SetupSweepCommand(CLI::App& app);
+// mmbench import-urdf: a URDF robot turned into a scene and nominal model (src/robot_import/).
+void SetupImportUrdfCommand(CLI::App& app);
 
 }  // namespace mmbench

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   mmbench::SetupCheckClaimsCommand(app);
   mmbench::SetupCouplingCommand(app);
   mmbench::SetupSweepCommand(app);
+  mmbench::SetupImportUrdfCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -34,8 +34,7 @@ KDL::Joint ToKdlJoint(const urdf::Joint& joint, const KDL::Frame& X_PJ, const st
     default:
       throw InputError({source, 0, 0}, "",
                        "joint '" + joint.name +
-                           "' has an unsupported type (supported: revolute, continuous, "
-                           "prismatic, fixed)");
+                           "' has an unsupported type (supported: " + kSupportedJointTypes + ")");
   }
 }
 

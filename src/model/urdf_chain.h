@@ -6,6 +6,9 @@
 
 namespace mmbench {
 
+// The URDF joint types mmbench maps, as listed in its messages.
+inline constexpr const char* kSupportedJointTypes = "revolute, continuous, prismatic, fixed";
+
 // Returns the serial chain from link `root` to link `tip` of the URDF text `urdf_xml`.
 // Revolute, continuous, prismatic and fixed joints are supported; each segment carries its
 // child link's inertia. Throws InputError naming `source` and the offending link or joint.

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <fstream>
 #include <system_error>
 
 namespace mmbench::testing {
@@ -18,6 +19,11 @@ Outcome RunMmbench(const std::string& args, const std::string& env) {
   while (size_t n = fread(buffer, 1, sizeof(buffer), pipe)) output.append(buffer, n);
   const int status = pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+void WriteFile(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path) << text;
 }
 
 TempDir::TempDir(const std::string& name, bool create)

@@ -14,6 +14,9 @@ struct Outcome {
 // Runs the built mmbench with `args`, after the environment assignments `env` when given.
 Outcome RunMmbench(const std::string& args, const std::string& env = "");
 
+// Writes `text` to `path`, creating its folders.
+void WriteFile(const std::filesystem::path& path, const std::string& text);
+
 // A fresh temporary directory of this process (created empty unless `create` is false),
 // removed with this object.
 class TempDir {

@@ -1,0 +1,62 @@
+// mmbench import-urdf ROBOT.urdf --out DIR [--tool-link NAME] [--base-mount x,y,z]
+//   [--package-path NAME=DIR ...] [--initial-q q1,...]: a robot of its own for mmbench run.
+#include <iostream>
+#include <memory>
+
+#include "cli/commands.h"
+#include "config/problems.h"
+#include "robot_import/import.h"
+
+namespace mmbench {
+
+void SetupImportUrdfCommand(CLI::App& app) {
+  struct Args {
+    ImportOptions options;
+    std::vector<std::string> package_paths;
+    std::vector<double> base_mount;
+  };
+  auto a = std::make_shared<Args>();
+  CLI::App* cmd =
+      app.add_subcommand("import-urdf",
+                         "turn a URDF (meshes in any format assimp reads) into a scene, a nominal "
+                         "model and a scenario for mmbench run (docs/robot_import.md)");
+  cmd->add_option("urdf", a->options.urdf, "the robot's URDF (xacro already expanded)")->required();
+  cmd->add_option("--out", a->options.out, "output directory (created when complete)")->required();
+  cmd->add_option("--tool-link", a->options.tool_link,
+                  "link that carries mmbench's tool (default: the child of the last moving joint)");
+  cmd->add_option("--base-mount", a->base_mount,
+                  "position of the arm's root on the base, in the base frame (m; default: where "
+                  "the UR5e sits)")
+      ->delimiter(',')
+      ->expected(3);
+  cmd->add_option("--package-path", a->package_paths,
+                  "where a ROS package of package:// mesh paths is, NAME=DIR (repeatable)");
+  cmd->add_option("--initial-q", a->options.initial_q,
+                  "the scenario's start configuration, one value per moving joint (default: zeros)")
+      ->delimiter(',');
+  cmd->callback([a] {
+    for (const std::string& p : a->package_paths) {
+      const size_t eq = p.find('=');
+      if (eq == std::string::npos || eq == 0) {
+        throw InputError({"<command line>", 0, 0}, "--package-path",
+                         "expected NAME=DIR, got '" + p + "'");
+      }
+      a->options.packages[p.substr(0, eq)] = p.substr(eq + 1);
+    }
+    if (!a->base_mount.empty()) {
+      a->options.base_mount = {a->base_mount[0], a->base_mount[1], a->base_mount[2]};
+    }
+    const ImportSummary s = ImportUrdf(a->options);
+    const std::string out = a->options.out;
+    std::cout << "mmbench import-urdf: " << s.robot << ", " << s.moving_joints << " moving joints, "
+              << s.mesh_files << " mesh files; wrote " << out << '\n';
+    if (s.scenario) {
+      std::cout << "run it:  mmbench run " << out << "/scenario.yaml --out out/" << s.robot
+                << " [--controller C1 ...]\n";
+    } else {
+      std::cout << "no scenario written: mmbench run drives arms of 6 joints\n";
+    }
+  });
+}
+
+}  // namespace mmbench

@@ -1,0 +1,193 @@
+#include "robot_import/import.h"
+
+#include <mujoco/mujoco.h>
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "config/problems.h"
+#include "config/yaml_writer.h"
+#include "record/output_dir.h"
+#include "robot_import/mjcf_writer.h"
+#include "robot_import/nominal_urdf.h"
+#include "robot_import/urdf_tree.h"
+#include "robot_import/xml_util.h"
+#include "scenario/load.h"
+#include "scene/scene.h"
+
+namespace mmbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+// a geom of the URDF before its mesh, if any, is converted
+struct PendingGeom {
+  std::string link;
+  bool visual = true;
+  std::string source;  // the mesh file; "" for a primitive
+  std::array<double, 3> scale{1.0, 1.0, 1.0};
+  ImportedGeom geom;
+};
+
+std::vector<PendingGeom> CollectGeoms(const ArmTree& arm, const PackagePaths& packages) {
+  const std::string urdf_dir = fs::path(arm.source).parent_path().string();
+  std::vector<PendingGeom> out;
+  const auto add = [&](const urdf::Link& link, bool visual, const urdf::GeometrySharedPtr& shape,
+                       const urdf::Pose& origin, const urdf::MaterialSharedPtr& material) {
+    PendingGeom p;
+    p.link = link.name;
+    p.visual = visual;
+    p.geom.origin = origin;
+    if (material) {
+      const urdf::Color& c = material->color;
+      p.geom.rgba = std::array<double, 4>{c.r, c.g, c.b, c.a};
+    }
+    switch (shape->type) {
+      case urdf::Geometry::BOX: {
+        const urdf::Vector3& d = static_cast<const urdf::Box&>(*shape).dim;
+        p.geom.type = ImportedGeom::Type::kBox;
+        p.geom.size = {d.x / 2, d.y / 2, d.z / 2};
+        break;
+      }
+      case urdf::Geometry::CYLINDER: {
+        const auto& c = static_cast<const urdf::Cylinder&>(*shape);
+        p.geom.type = ImportedGeom::Type::kCylinder;
+        p.geom.size = {c.radius, c.length / 2, 0.0};
+        break;
+      }
+      case urdf::Geometry::SPHERE:
+        p.geom.type = ImportedGeom::Type::kSphere;
+        p.geom.size = {static_cast<const urdf::Sphere&>(*shape).radius, 0.0, 0.0};
+        break;
+      case urdf::Geometry::MESH: {
+        const auto& m = static_cast<const urdf::Mesh&>(*shape);
+        p.geom.type = ImportedGeom::Type::kMesh;
+        p.source = ResolveMeshFile(m.filename, arm.source, urdf_dir, link.name, packages);
+        p.scale = {m.scale.x, m.scale.y, m.scale.z};
+        break;
+      }
+    }
+    out.push_back(p);
+  };
+  for (const auto& [name, link] : arm.model->links_) {
+    if (!arm.Kept(*link)) continue;
+    for (const urdf::VisualSharedPtr& v : link->visual_array) {
+      if (v->geometry) add(*link, true, v->geometry, v->origin, v->material);
+    }
+    for (const urdf::CollisionSharedPtr& c : link->collision_array) {
+      if (c->geometry) add(*link, false, c->geometry, c->origin, nullptr);
+    }
+  }
+  return out;
+}
+
+// meshes converted into `dir`, the geoms grouped by link
+ArmGeometry ConvertGeoms(const std::vector<PendingGeom>& pending, const std::string& dir,
+                         int& files) {
+  ArmGeometry geometry;
+  std::map<std::string, int> per_link;
+  for (const PendingGeom& p : pending) {
+    LinkGeoms& link = geometry[p.link];
+    std::vector<ImportedGeom>& list = p.visual ? link.visual : link.collision;
+    if (p.source.empty()) {
+      list.push_back(p.geom);
+      continue;
+    }
+    const std::string stem = p.link + (p.visual ? "_visual" : "_collision") +
+                             std::to_string(per_link[p.link + (p.visual ? "v" : "c")]++);
+    for (const MeshPart& part : ConvertMesh(p.source, p.scale, dir, stem)) {
+      ImportedGeom g = p.geom;
+      g.mesh_file = "meshes/" + fs::path(part.file).filename().string();
+      if (part.rgba) g.rgba = part.rgba;
+      if (!p.visual) g.rgba.reset();
+      list.push_back(g);
+      ++files;
+    }
+  }
+  return geometry;
+}
+
+void WriteScenario(const ArmTree& arm, const std::vector<double>& initial_q,
+                   const std::string& path) {
+  std::vector<double> q = initial_q, limits;
+  q.resize(arm.moving_joints.size(), 0.0);
+  for (const urdf::JointConstSharedPtr& j : arm.moving_joints) limits.push_back(EffortLimit(*j));
+  YAML::Emitter y;
+  y << YAML::Comment("The robot " + arm.model->getName() +
+                     " imported by mmbench import-urdf from " + arm.source +
+                     ":\nthe default scenario (joint PD hold of initial_q, base still) "
+                     "on it; every value not given\nhere takes its default (mmbench run writes "
+                     "them all into scenario.resolved.yaml).");
+  y << YAML::BeginMap << YAML::Key << "name" << YAML::Value << arm.model->getName();
+  y << YAML::Key << "description" << YAML::Value
+    << "joint PD hold of the imported arm " + arm.model->getName();
+  y << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "scene" << YAML::Value << "scene.xml"
+    << YAML::Comment("mmbench's world with this arm");
+  y << YAML::Key << "nominal_urdf" << YAML::Value << "robot.urdf"
+    << YAML::Comment("the controllers' nominal model");
+  y << YAML::Key << "nominal_root_link" << YAML::Value << arm.root
+    << YAML::Comment("its link at the mount");
+  const auto numbers = [&](const char* key, const std::vector<double>& xs, const char* comment) {
+    y << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double x : xs) y << FormatDouble(x);
+    y << YAML::EndSeq << YAML::Comment(comment);
+  };
+  numbers("initial_q", q, "start configuration (rad; m for prismatic joints)");
+  numbers("torque_limits", limits, "the URDF's effort limits (N m; N)");
+  y << YAML::EndMap << YAML::EndMap;
+  std::ofstream out(path);
+  out << y.c_str() << '\n';
+  if (!out) throw std::runtime_error(path + ": write failed");
+}
+
+}  // namespace
+
+ImportSummary ImportUrdf(const ImportOptions& o) {
+  const ArmTree arm = ReadArmTree(o.urdf, o.tool_link);
+  const int n = static_cast<int>(arm.moving_joints.size());
+  if (!o.initial_q.empty() && static_cast<int>(o.initial_q.size()) != n) {
+    throw InputError({"<command line>", 0, 0}, "--initial-q",
+                     "needs " + std::to_string(n) + " values (one per moving joint), got " +
+                         std::to_string(o.initial_q.size()));
+  }
+  const std::vector<PendingGeom> pending = CollectGeoms(arm, o.packages);
+  tinyxml2::XMLDocument world;
+  LoadXml(world, o.world);
+  const ToolSpec tool = ReadTool(world, o.world);
+
+  OutputDir out(o.out);
+  const fs::path staging = fs::path(out.File("scene.xml")).parent_path();
+  fs::create_directories(staging / "meshes");
+  ImportSummary summary;
+  summary.robot = arm.model->getName();
+  summary.moving_joints = n;
+  const ArmGeometry geometry =
+      ConvertGeoms(pending, (staging / "meshes").string(), summary.mesh_files);
+  ReplaceArm(world, o.world, arm, geometry, o.base_mount);
+  SetHeaderComment(world, "\n  Written by mmbench import-urdf from " + o.urdf + ": the world of " +
+                              o.world + "\n  (see its comments) with its arm replaced by " +
+                              summary.robot +
+                              ". Links are bodies, the URDF's\n  visuals geoms of "
+                              "class arm_visual, its collisions geoms of class arm_collision.\n");
+  SaveXml(world, out.File("scene.xml"));
+  WriteNominalUrdf(arm, tool, out.File("robot.urdf"));
+
+  char error[1024] = "";
+  mjModel* m = mj_loadXML(out.File("scene.xml").c_str(), nullptr, error, sizeof(error));
+  if (!m) {
+    throw InputError({o.urdf, 0, 0}, "",
+                     std::string("the imported arm does not load in MuJoCo: ") + error);
+  }
+  mj_deleteModel(m);
+  summary.scenario = n == SceneIndex::kArmDof;
+  if (summary.scenario) {
+    WriteScenario(arm, o.initial_q, out.File("scenario.yaml"));
+    const Scene check(LoadScenario(out.File("scenario.yaml")));  // what mmbench run will load
+  }
+  out.Commit();
+  return summary;
+}
+
+}  // namespace mmbench

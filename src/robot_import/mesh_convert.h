@@ -1,0 +1,34 @@
+// Mesh files of a URDF turned into what MuJoCo 2.2 reads: every format assimp imports (COLLADA,
+// STL, OBJ, ...) in, one binary STL per submesh out (MuJoCo keeps an STL's distinct vertices).
+#pragma once
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace mmbench {
+
+// ROS package name -> its directory (--package-path NAME=DIR)
+using PackagePaths = std::map<std::string, std::string>;
+
+// The file a URDF mesh `uri` names: package://NAME/PATH through `packages`, file:// and absolute
+// paths as they are, relative paths from `urdf_dir`. Throws InputError naming `urdf` and `link`
+// when the package is unknown or the file is missing.
+std::string ResolveMeshFile(const std::string& uri, const std::string& urdf,
+                            const std::string& urdf_dir, const std::string& link,
+                            const PackagePaths& packages);
+
+struct MeshPart {
+  std::string file;                           // the STL written
+  std::optional<std::array<double, 4>> rgba;  // the submesh material's diffuse colour, if any
+};
+
+// Converts `source`, its vertices scaled by `scale` (COLLADA units applied, up axis as written),
+// into `dir`/`stem`_K.stl, one per triangle submesh. Throws InputError naming `source` when
+// assimp cannot read it or it holds no triangles.
+std::vector<MeshPart> ConvertMesh(const std::string& source, const std::array<double, 3>& scale,
+                                  const std::string& dir, const std::string& stem);
+
+}  // namespace mmbench

@@ -1,0 +1,233 @@
+#include "robot_import/mjcf_writer.h"
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <set>
+#include <tuple>
+
+#include "config/problems.h"
+#include "robot_import/xml_util.h"
+
+namespace mmbench {
+namespace {
+
+using tinyxml2::XMLDocument;
+using tinyxml2::XMLElement;
+
+XMLElement* Child(XMLDocument& doc, XMLElement* parent, const char* tag) {
+  XMLElement* e = doc.NewElement(tag);
+  parent->InsertEndChild(e);
+  return e;
+}
+
+// the section `tag` of <mujoco>, created when the world has none
+XMLElement* Section(XMLDocument& doc, const char* tag) {
+  XMLElement* mujoco = doc.FirstChildElement("mujoco");
+  XMLElement* e = mujoco->FirstChildElement(tag);
+  return e ? e : Child(doc, mujoco, tag);
+}
+
+void SetPose(XMLElement* e, const urdf::Pose& pose) {
+  const urdf::Vector3& p = pose.position;
+  const urdf::Rotation& r = pose.rotation;
+  e->SetAttribute("pos", Numbers({p.x, p.y, p.z}).c_str());
+  e->SetAttribute("quat", Numbers({r.w, r.x, r.y, r.z}).c_str());
+}
+
+std::string MeshName(const std::string& file) { return std::filesystem::path(file).stem(); }
+
+void AddInertial(XMLDocument& doc, XMLElement* body, const urdf::Inertial& in) {
+  // the inertia about the centre of mass, turned from the URDF's inertial frame to the link's
+  const urdf::Rotation& r = in.origin.rotation;
+  const Eigen::Matrix3d R = Eigen::Quaterniond(r.w, r.x, r.y, r.z).toRotationMatrix();
+  Eigen::Matrix3d I;
+  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+  const Eigen::Matrix3d I_L = R * I * R.transpose();
+  XMLElement* e = Child(doc, body, "inertial");
+  const urdf::Vector3& p = in.origin.position;
+  e->SetAttribute("pos", Numbers({p.x, p.y, p.z}).c_str());
+  e->SetAttribute("mass", in.mass);
+  e->SetAttribute(
+      "fullinertia",
+      Numbers({I_L(0, 0), I_L(1, 1), I_L(2, 2), I_L(0, 1), I_L(0, 2), I_L(1, 2)}).c_str());
+}
+
+void AddJoint(XMLDocument& doc, XMLElement* body, const urdf::Joint& j) {
+  XMLElement* e = Child(doc, body, "joint");
+  e->SetAttribute("name", j.name.c_str());
+  e->SetAttribute("type", j.type == urdf::Joint::PRISMATIC ? "slide" : "hinge");
+  e->SetAttribute("axis", Numbers({j.axis.x, j.axis.y, j.axis.z}).c_str());
+  if (j.type != urdf::Joint::CONTINUOUS && j.limits && j.limits->lower < j.limits->upper) {
+    e->SetAttribute("range", Numbers({j.limits->lower, j.limits->upper}).c_str());
+  }
+}
+
+void AddGeom(XMLDocument& doc, XMLElement* body, const ImportedGeom& g, const char* cls) {
+  static const char* const kTypes[] = {"box", "cylinder", "sphere", "mesh"};
+  XMLElement* e = Child(doc, body, "geom");
+  e->SetAttribute("class", cls);
+  e->SetAttribute("type", kTypes[static_cast<int>(g.type)]);
+  if (g.type == ImportedGeom::Type::kMesh) {
+    e->SetAttribute("mesh", MeshName(g.mesh_file).c_str());
+  } else {
+    const int n = g.type == ImportedGeom::Type::kBox        ? 3
+                  : g.type == ImportedGeom::Type::kCylinder ? 2
+                                                            : 1;
+    e->SetAttribute("size", Numbers({g.size.begin(), g.size.begin() + n}).c_str());
+  }
+  SetPose(e, g.origin);
+  if (g.rgba) e->SetAttribute("rgba", Numbers({g.rgba->begin(), g.rgba->end()}).c_str());
+}
+
+class ArmWriter {
+ public:
+  ArmWriter(XMLDocument& doc, const ArmTree& arm, const ArmGeometry& geometry,
+            const XMLElement* tool)
+      : doc_(doc), arm_(arm), geometry_(geometry), tool_(tool) {}
+
+  void AddLink(const urdf::Link& link, XMLElement* parent) {
+    XMLElement* body = Child(doc_, parent, "body");
+    body->SetAttribute("name", link.name.c_str());
+    if (link.parent_joint) SetPose(body, link.parent_joint->parent_to_joint_origin_transform);
+    if (link.inertial && link.inertial->mass > 0.0) AddInertial(doc_, body, *link.inertial);
+    if (link.parent_joint && link.parent_joint->type != urdf::Joint::FIXED) {
+      AddJoint(doc_, body, *link.parent_joint);
+    }
+    if (const auto it = geometry_.find(link.name); it != geometry_.end()) {
+      for (const ImportedGeom& g : it->second.visual) AddGeom(doc_, body, g, "arm_visual");
+      for (const ImportedGeom& g : it->second.collision) AddGeom(doc_, body, g, "arm_collision");
+    }
+    if (link.name == arm_.tool) {
+      XMLElement* tool = tool_->DeepClone(&doc_)->ToElement();
+      tool->SetAttribute("pos", "0 0 0");
+      tool->SetAttribute("quat",
+                         Numbers({kToolQuatInToolLink.begin(), kToolQuatInToolLink.end()}).c_str());
+      body->InsertEndChild(tool);
+    }
+    for (const urdf::LinkSharedPtr& child : link.child_links) {
+      if (arm_.Kept(*child)) AddLink(*child, body);
+    }
+  }
+
+ private:
+  XMLDocument& doc_;
+  const ArmTree& arm_;
+  const ArmGeometry& geometry_;
+  const XMLElement* tool_;
+};
+
+XMLElement* FindArm(XMLDocument& world, const std::string& world_file) {
+  XMLElement* worldbody = world.FirstChildElement("mujoco")
+                              ? world.FirstChildElement("mujoco")->FirstChildElement("worldbody")
+                              : nullptr;
+  XMLElement* arm = worldbody ? FindNamed(worldbody, "body", "arm_base") : nullptr;
+  if (!arm) throw InputError({world_file, 0, 0}, "", "the world has no body named 'arm_base'");
+  return arm;
+}
+
+XMLElement* FindTool(XMLDocument& world, const std::string& world_file) {
+  XMLElement* tool = FindNamed(FindArm(world, world_file), "body", "tool");
+  if (!tool) throw InputError({world_file, 0, 0}, "", "the arm has no body named 'tool'");
+  return tool;
+}
+
+void CollectJoints(const XMLElement* e, std::set<std::string>& names) {
+  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (std::string(c->Name()) == "joint" && c->Attribute("name"))
+      names.insert(c->Attribute("name"));
+    CollectJoints(c, names);
+  }
+}
+
+void DeleteDefaultClass(XMLElement* e, const std::string& cls) {
+  for (XMLElement* c = e->FirstChildElement("default"); c;) {
+    XMLElement* next = c->NextSiblingElement("default");
+    if (c->Attribute("class", cls.c_str())) {
+      e->DeleteChild(c);
+    } else {
+      DeleteDefaultClass(c, cls);
+    }
+    c = next;
+  }
+}
+
+}  // namespace
+
+ToolSpec ReadTool(XMLDocument& world, const std::string& world_file) {
+  XMLElement* tool = FindTool(world, world_file);
+  const XMLElement* inertial = tool->FirstChildElement("inertial");
+  const XMLElement* centre = FindNamed(tool, "site", "tool_center");
+  if (!inertial || !centre) {
+    throw InputError({world_file, 0, 0}, "",
+                     "the tool body needs an <inertial> and the site 'tool_center'");
+  }
+  ToolSpec t;
+  t.mass = inertial->DoubleAttribute("mass");
+  t.com = Vec3Attribute(inertial, "pos");
+  t.diag_inertia = Vec3Attribute(inertial, "diaginertia");
+  t.centre = Vec3Attribute(centre, "pos");
+  return t;
+}
+
+void ReplaceArm(XMLDocument& world, const std::string& world_file, const ArmTree& arm,
+                const ArmGeometry& geometry,
+                const std::optional<std::array<double, 3>>& base_mount) {
+  XMLElement* old_arm = FindArm(world, world_file);
+  const XMLElement* tool = FindTool(world, world_file);
+
+  // classes of the imported geoms: visuals never collide; collisions meet the wall (its
+  // conaffinity is 1) as the UR5e's links do. Neither adds mass: the URDF's inertials give it
+  XMLElement* defaults = Section(world, "default");
+  if (const char* cls = old_arm->Attribute("childclass")) DeleteDefaultClass(defaults, cls);
+  for (const auto& [cls, contype, group] :
+       {std::tuple{"arm_visual", 0, 2}, {"arm_collision", 1, 3}}) {
+    XMLElement* d = Child(world, defaults, "default");
+    d->SetAttribute("class", cls);
+    XMLElement* g = Child(world, d, "geom");
+    g->SetAttribute("contype", contype);
+    g->SetAttribute("conaffinity", 0);
+    g->SetAttribute("group", group);
+    g->SetAttribute("mass", 0);
+  }
+
+  XMLElement* assets = Section(world, "asset");
+  for (const auto& [link, geoms] : geometry) {
+    for (const auto* list : {&geoms.visual, &geoms.collision}) {
+      for (const ImportedGeom& g : *list) {
+        if (g.type != ImportedGeom::Type::kMesh) continue;
+        XMLElement* mesh = Child(world, assets, "mesh");
+        mesh->SetAttribute("name", MeshName(g.mesh_file).c_str());
+        mesh->SetAttribute("file", g.mesh_file.c_str());
+      }
+    }
+  }
+
+  // the motors of the old arm's joints go with it; one per moving joint of the new arm
+  std::set<std::string> old_joints;
+  CollectJoints(old_arm, old_joints);
+  XMLElement* actuators = Section(world, "actuator");
+  for (XMLElement* a = actuators->FirstChildElement(); a;) {
+    XMLElement* next = a->NextSiblingElement();
+    if (a->Attribute("joint") && old_joints.count(a->Attribute("joint"))) actuators->DeleteChild(a);
+    a = next;
+  }
+  for (const urdf::JointConstSharedPtr& j : arm.moving_joints) {
+    XMLElement* motor = Child(world, actuators, "motor");
+    motor->SetAttribute("name", (j->name + "_motor").c_str());
+    motor->SetAttribute("joint", j->name.c_str());
+    motor->SetAttribute("ctrlrange", Numbers({-EffortLimit(*j), EffortLimit(*j)}).c_str());
+  }
+
+  XMLElement* arm_base = world.NewElement("body");
+  arm_base->SetAttribute("name", "arm_base");
+  const std::array<double, 3> mount = base_mount ? *base_mount : Vec3Attribute(old_arm, "pos");
+  arm_base->SetAttribute("pos", Numbers({mount.begin(), mount.end()}).c_str());
+  if (const char* quat = old_arm->Attribute("quat")) arm_base->SetAttribute("quat", quat);
+  Child(world, arm_base, "site")->SetAttribute("name", "arm_mount");
+  arm_base->LastChildElement("site")->SetAttribute("size", 0.01);
+  ArmWriter(world, arm, geometry, tool).AddLink(*arm.model->getRoot(), arm_base);
+  old_arm->Parent()->InsertAfterChild(old_arm, arm_base);
+  old_arm->Parent()->DeleteChild(old_arm);
+}
+
+}  // namespace mmbench

@@ -1,0 +1,54 @@
+// The imported arm as MJCF, written into mmbench's world (models/scene.xml read as a DOM): links
+// become bodies (fixed joints: nested bodies without joints), moving joints hinges or slides with
+// one <joint>_motor each, visuals and collisions geoms; mmbench's tool sits on the tool link.
+#pragma once
+
+#include <tinyxml2.h>
+#include <urdf_model/pose.h>
+
+#include <array>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "robot_import/urdf_tree.h"
+
+namespace mmbench {
+
+// One geom of a link, in the link's frame.
+struct ImportedGeom {
+  enum class Type { kBox, kCylinder, kSphere, kMesh };
+  Type type = Type::kMesh;
+  std::array<double, 3> size{};  // MuJoCo's: half extents; radius, half length; radius
+  std::string mesh_file;         // kMesh: the STL, relative to the scene file
+  urdf::Pose origin;
+  std::optional<std::array<double, 4>> rgba;
+};
+
+struct LinkGeoms {
+  std::vector<ImportedGeom> visual, collision;
+};
+using ArmGeometry = std::map<std::string, LinkGeoms>;  // by link name
+
+// mmbench's tool as the world defines it (body `tool`), in its own frame {T}.
+struct ToolSpec {
+  double mass = 0.0;
+  std::array<double, 3> com{}, diag_inertia{};
+  std::array<double, 3> centre{};  // the site tool_center
+};
+// The tool frame in the tool link's frame: turned by pi about z (z kept), as the UR5e's tool0 to
+// tool_center in models/ur5e_nominal.urdf. MuJoCo order w x y z.
+inline constexpr std::array<double, 4> kToolQuatInToolLink = {0.0, 0.0, 0.0, 1.0};
+
+// Reads the tool body of `world`; throws InputError naming `world_file` if it has none.
+ToolSpec ReadTool(tinyxml2::XMLDocument& world, const std::string& world_file);
+
+// Replaces the arm of `world` (body arm_base, its subtree and default class, the motors of its
+// joints) by `arm`, mounted at `base_mount` in the base's frame (default: where the world's arm
+// sits), with mmbench's tool on the tool link, and adds the mesh assets of `geometry`.
+void ReplaceArm(tinyxml2::XMLDocument& world, const std::string& world_file, const ArmTree& arm,
+                const ArmGeometry& geometry,
+                const std::optional<std::array<double, 3>>& base_mount);
+
+}  // namespace mmbench

@@ -1,0 +1,83 @@
+#include "robot_import/nominal_urdf.h"
+
+#include <Eigen/Geometry>
+
+#include "robot_import/xml_util.h"
+
+namespace mmbench {
+namespace {
+
+using tinyxml2::XMLDocument;
+using tinyxml2::XMLElement;
+
+XMLElement* Child(XMLDocument& doc, XMLElement* parent, const char* tag) {
+  XMLElement* e = doc.NewElement(tag);
+  parent->InsertEndChild(e);
+  return e;
+}
+
+void SetOrigin(XMLElement* e, const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
+  e->SetAttribute("xyz", Numbers({xyz.x(), xyz.y(), xyz.z()}).c_str());
+  e->SetAttribute("rpy", Numbers({rpy.x(), rpy.y(), rpy.z()}).c_str());
+}
+
+}  // namespace
+
+void WriteNominalUrdf(const ArmTree& arm, const ToolSpec& tool, const std::string& path) {
+  XMLDocument doc;
+  LoadXml(doc, arm.source);
+  XMLElement* robot = doc.FirstChildElement("robot");
+  for (XMLElement* e = robot->FirstChildElement(); e;) {
+    XMLElement* next = e->NextSiblingElement();
+    const std::string tag = e->Name();
+    const XMLElement* child = e->FirstChildElement("child");
+    if ((tag == "link" && arm.dropped_links.count(e->Attribute("name"))) ||
+        (tag == "joint" && child && arm.dropped_links.count(child->Attribute("link")))) {
+      robot->DeleteChild(e);
+    } else if (tag == "link") {
+      for (XMLElement* g = e->FirstChildElement(); g;) {
+        XMLElement* g_next = g->NextSiblingElement();
+        const XMLElement* geometry = g->FirstChildElement("geometry");
+        if (geometry && geometry->FirstChildElement("mesh")) e->DeleteChild(g);
+        g = g_next;
+      }
+    }
+    e = next;
+  }
+
+  // the tool: its frame as in the scene, tool_center at the site of that name
+  const Eigen::Quaterniond q_LT(kToolQuatInToolLink[0], kToolQuatInToolLink[1],
+                                kToolQuatInToolLink[2], kToolQuatInToolLink[3]);
+  const Eigen::Vector3d centre(tool.centre.data());
+  XMLElement* link = Child(doc, robot, "link");
+  link->SetAttribute("name", "tool_center");
+  XMLElement* inertial = Child(doc, link, "inertial");
+  Child(doc, inertial, "mass")->SetAttribute("value", tool.mass);
+  SetOrigin(Child(doc, inertial, "origin"), Eigen::Vector3d(tool.com.data()) - centre,
+            Eigen::Vector3d::Zero());
+  XMLElement* inertia = Child(doc, inertial, "inertia");
+  for (const auto& [name, value] : {std::pair{"ixx", tool.diag_inertia[0]},
+                                    {"iyy", tool.diag_inertia[1]},
+                                    {"izz", tool.diag_inertia[2]},
+                                    {"ixy", 0.0},
+                                    {"ixz", 0.0},
+                                    {"iyz", 0.0}}) {
+    inertia->SetAttribute(name, value);
+  }
+  XMLElement* joint = Child(doc, robot, "joint");
+  joint->SetAttribute("name", (arm.tool + "-tool_center").c_str());
+  joint->SetAttribute("type", "fixed");
+  Child(doc, joint, "parent")->SetAttribute("link", arm.tool.c_str());
+  Child(doc, joint, "child")->SetAttribute("link", "tool_center");
+  SetOrigin(Child(doc, joint, "origin"), q_LT * centre,
+            q_LT.toRotationMatrix().eulerAngles(2, 1, 0).reverse());
+
+  SetHeaderComment(doc, "\n  The nominal model of " + arm.model->getName() +
+                            ", written by mmbench import-urdf from " + arm.source +
+                            ":\n  its mesh geometry and the links below " + arm.tool +
+                            " left out, mmbench's wiping tool added\n  as link tool_center "
+                            "(mass at the sphere's centre, as in the scene).\n");
+  SaveXml(doc, path);
+}
+
+}  // namespace mmbench

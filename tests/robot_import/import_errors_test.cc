@@ -1,0 +1,84 @@
+// mmbench import-urdf's errors: exit code 2, the file and the offending link, joint or package
+// named, and no output folder left behind.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "robot_import/test_robot.h"
+#include "support/cli.h"
+
+namespace mmbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Case {
+  const char* name;
+  std::string urdf;
+  std::string options;
+  std::vector<std::string> expected;  // in the message
+  bool package_path = true;           // say where the mesh package is
+};
+
+class ImportErrorTest : public ::testing::TestWithParam<Case> {};
+
+TEST_P(ImportErrorTest, ExitsTwoNamingTheElementAndLeavesNothing) {
+  const Case& c = GetParam();
+  testing::TempDir dir(std::string("import_error_") + c.name);
+  const fs::path urdf = testing::WriteTestRobot(dir.path(), c.urdf);
+  const fs::path out = dir.path() / "out";
+  const std::string package =
+      c.package_path ? " --package-path test_description=" + (dir.path() / "robot").string() : "";
+  const testing::Outcome r = testing::RunMmbench("import-urdf " + urdf.string() + " --out " +
+                                                 out.string() + package + c.options);
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(urdf.string()), std::string::npos) << r.output;
+  for (const std::string& e : c.expected) {
+    EXPECT_NE(r.output.find(e), std::string::npos) << "'" << e << "' in " << r.output;
+  }
+  for (const fs::directory_entry& e : fs::directory_iterator(dir.path())) {
+    EXPECT_EQ(e.path().filename(), "robot") << "left behind: " << e.path();
+  }
+}
+
+std::string Replace(std::string text, const std::string& from, const std::string& to) {
+  return text.replace(text.find(from), from.size(), to);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ImportErrorTest,
+    ::testing::Values(
+        Case{"MissingMesh",
+             Replace(testing::TestArmUrdf(), "meshes/tetra.stl", "meshes/gone.stl"),
+             "",
+             {"link 'link2'", "robot/meshes/gone.stl", "not found"}},
+        Case{"FloatingJoint",
+             Replace(testing::TestArmUrdf(), "name=\"j2\" type=\"prismatic\"",
+                     "name=\"j2\" type=\"floating\""),
+             "",
+             {"joint 'j2'", "revolute, continuous, prismatic, fixed"}},
+        Case{"TwoMovingBranches",
+             testing::TestArmUrdf(
+                 "<link name='arm2'><inertial><mass value='1'/><inertia ixx='0.01' ixy='0' "
+                 "ixz='0' iyy='0.01' iyz='0' izz='0.01'/></inertial></link>"
+                 "<joint name='j3' type='continuous'><parent link='base'/><child link='arm2'/>"
+                 "<axis xyz='0 0 1'/></joint>"),
+             "",
+             {"link 'base'", "j1", "j3", "one serial chain"}},
+        Case{"MissingPackagePath",
+             testing::TestArmUrdf(),
+             "",
+             {"link 'link1'", "package 'test_description'", "--package-path test_description="},
+             false},
+        Case{"MassLessMovingLink",
+             Replace(testing::TestArmUrdf(), "<mass value=\"0.5\"/>", "<mass value=\"0\"/>"),
+             "",
+             {"link 'link2'", "joint 'j2'", "no mass"}},
+        Case{"ToolLinkOffTheChain",
+             testing::TestArmUrdf(),
+             " --tool-link link1",
+             {"link 'link1'", "joint 'j2'"}}),
+    [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace mmbench

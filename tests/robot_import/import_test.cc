@@ -1,0 +1,236 @@
+// mmbench import-urdf on a small test-written description (a COLLADA and an STL mesh) and on the
+// UR5e's nominal URDF: the scene loads, the meshes keep their vertices, units, scale and place,
+// the imported kinematics and dynamics equal KDL's of the URDF, and C1 runs on the imported arm.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <random>
+
+#include "model/nominal_model.h"
+#include "model/urdf_chain.h"
+#include "robot_import/test_robot.h"
+#include "scenario/load.h"
+#include "scene/scene.h"
+#include "support/cli.h"
+#include "support/plant_terms.h"
+
+namespace mmbench {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+
+ModelPtr Load(const fs::path& scene) {
+  char error[1024] = "";
+  ModelPtr m(mj_loadXML(scene.c_str(), nullptr, error, sizeof(error)));
+  EXPECT_TRUE(m) << error;
+  return m;
+}
+
+Eigen::Isometry3d BodyPose(const mjData* d, int b) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * b);
+  X.translation() = Eigen::Vector3d(d->xpos + 3 * b);
+  return X;
+}
+
+Eigen::Isometry3d ToEigen(const KDL::Frame& f) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (int i = 0; i < 3; ++i) {
+    X.translation()(i) = f.p(i);
+    for (int j = 0; j < 3; ++j) X.linear()(i, j) = f.M(i, j);
+  }
+  return X;
+}
+
+// pose of `tip` in `root` from the URDF's KDL chain, joints set from `q` by name
+Eigen::Isometry3d KdlPose(const fs::path& urdf, const std::string& root, const std::string& tip,
+                          const std::map<std::string, double>& q) {
+  const KDL::Chain chain = ChainFromUrdfFile(urdf, root, tip);
+  KDL::JntArray qa(chain.getNrOfJoints());
+  for (unsigned int s = 0, k = 0; s < chain.getNrOfSegments(); ++s) {
+    const KDL::Joint& j = chain.getSegment(s).getJoint();
+    if (j.getType() != KDL::Joint::None) qa(k++) = q.at(j.getName());
+  }
+  KDL::Frame f;
+  KDL::ChainFkSolverPos_recursive(chain).JntToCart(qa, f);
+  return ToEigen(f);
+}
+
+class SmallRobotImport : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    urdf_ = testing::WriteTestRobot(dir_.path(), testing::TestArmUrdf());
+    const testing::Outcome r =
+        testing::RunMmbench("import-urdf " + urdf_.string() + " --out " + out_.string() +
+                            " --package-path test_description=" + (dir_.path() / "robot").string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("no scenario written"), std::string::npos) << r.output;
+  }
+  testing::TempDir dir_{"import_small"};
+  fs::path urdf_, out_ = dir_.path() / "imported";
+};
+
+TEST_F(SmallRobotImport, MeshesKeepVerticesUnitsScaleAndPlace) {
+  const ModelPtr m = Load(out_ / "scene.xml");
+  ASSERT_TRUE(m);
+  EXPECT_FALSE(fs::exists(out_ / "scenario.yaml"));  // two joints: nothing mmbench runs
+  struct Expected {
+    const char* mesh;
+    int vertices;
+    Eigen::Vector3d lo, hi;  // bounding box in the link frame (m)
+    Eigen::Vector4d rgba;
+  };
+  const Expected expected[] = {
+      // the cube in centimetres, 0.1 m along x
+      {"link1_visual0_0", 8, {0.1, 0.0, 0.0}, {0.2, 0.2, 0.3}, {0.8, 0.1, 0.1, 1.0}},
+      // the tetrahedron scaled 2 x 1 x 1, 0.05 m up; the URDF's colour
+      {"link2_visual0_0", 4, {0.0, 0.0, 0.05}, {0.2, 0.1, 0.15}, {0.0, 0.0, 1.0, 1.0}}};
+  for (const Expected& e : expected) {
+    const int mesh = mj_name2id(m.get(), mjOBJ_MESH, e.mesh);
+    ASSERT_GE(mesh, 0) << e.mesh;
+    EXPECT_EQ(m->mesh_vertnum[mesh], e.vertices) << e.mesh;
+    int geom = -1;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_dataid[g] == mesh && m->geom_type[g] == mjGEOM_MESH) geom = g;
+    }
+    ASSERT_GE(geom, 0) << e.mesh;
+    EXPECT_EQ(m->geom_contype[geom], 0);  // visuals never collide
+    EXPECT_EQ(m->geom_conaffinity[geom], 0);
+    // MuJoCo 2.2 moves a mesh to its inertial frame and the geom by the inverse
+    const Eigen::Quaterniond q(m->geom_quat[4 * geom], m->geom_quat[4 * geom + 1],
+                               m->geom_quat[4 * geom + 2], m->geom_quat[4 * geom + 3]);
+    const Eigen::Vector3d p(m->geom_pos + 3 * geom);
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+    for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+      const float* x = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
+      const Eigen::Vector3d in_link = p + q * Eigen::Vector3d(x[0], x[1], x[2]);
+      lo = lo.cwiseMin(in_link);
+      hi = hi.cwiseMax(in_link);
+    }
+    EXPECT_LT((lo - e.lo).cwiseAbs().maxCoeff(), 1e-6) << e.mesh << ": " << lo.transpose();
+    EXPECT_LT((hi - e.hi).cwiseAbs().maxCoeff(), 1e-6) << e.mesh << ": " << hi.transpose();
+    for (int k = 0; k < 4; ++k) EXPECT_FLOAT_EQ(m->geom_rgba[4 * geom + k], e.rgba(k)) << e.mesh;
+  }
+  // the collision box collides with the wall, as the UR5e's links do
+  const int link1 = mj_name2id(m.get(), mjOBJ_BODY, "link1");
+  int boxes = 0;
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_bodyid[g] == link1 && m->geom_type[g] == mjGEOM_BOX) {
+      ++boxes;
+      EXPECT_EQ(m->geom_contype[g], 1);
+      EXPECT_NEAR(m->geom_size[3 * g + 2], 0.1, 1e-12);
+    }
+  }
+  EXPECT_EQ(boxes, 1);
+}
+
+TEST_F(SmallRobotImport, KinematicsAndInertiaEqualTheUrdfs) {
+  const ModelPtr m = Load(out_ / "scene.xml");
+  ASSERT_TRUE(m);
+  mjData* d = mj_makeData(m.get());
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), slide(-0.2, 0.2);
+  const int arm_base = mj_name2id(m.get(), mjOBJ_BODY, "arm_base");
+  for (int trial = 0; trial < 10; ++trial) {
+    const std::map<std::string, double> q = {{"j1", angle(rng)}, {"j2", slide(rng)}};
+    for (const auto& [joint, value] : q) {
+      d->qpos[m->jnt_qposadr[mj_name2id(m.get(), mjOBJ_JOINT, joint.c_str())]] = value;
+    }
+    mj_kinematics(m.get(), d);
+    const Eigen::Isometry3d X_WA = BodyPose(d, arm_base);
+    for (const char* link : {"link1", "link2", "sensor"}) {
+      const Eigen::Isometry3d mujoco =
+          X_WA.inverse() * BodyPose(d, mj_name2id(m.get(), mjOBJ_BODY, link));
+      const Eigen::Isometry3d kdl = KdlPose(urdf_, "base", link, q);
+      EXPECT_LT((mujoco.matrix() - kdl.matrix()).cwiseAbs().maxCoeff(), 1e-9) << link;
+    }
+    // mmbench's tool on link2, where the nominal URDF puts tool_center
+    const int site = mj_name2id(m.get(), mjOBJ_SITE, "tool_center");
+    Eigen::Isometry3d X_WT = Eigen::Isometry3d::Identity();
+    X_WT.linear() =
+        Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->site_xmat + 9 * site);
+    X_WT.translation() = Eigen::Vector3d(d->site_xpos + 3 * site);
+    const Eigen::Isometry3d kdl = KdlPose(out_ / "robot.urdf", "base", "tool_center", q);
+    EXPECT_LT(((X_WA.inverse() * X_WT).matrix() - kdl.matrix()).cwiseAbs().maxCoeff(), 1e-9);
+  }
+  mj_deleteData(d);
+  // link1's inertia, given about a turned frame, is the URDF's (to the precision of MuJoCo's
+  // iterative diagonalisation of fullinertia)
+  const int b = mj_name2id(m.get(), mjOBJ_BODY, "link1");
+  const KDL::Chain chain = ChainFromUrdfFile(urdf_, "base", "link1");
+  KDL::RigidBodyInertia I = chain.getSegment(0).getInertia();
+  EXPECT_NEAR(m->body_mass[b], I.getMass(), 1e-12);
+  const Eigen::Quaterniond iq(m->body_iquat[4 * b], m->body_iquat[4 * b + 1],
+                              m->body_iquat[4 * b + 2], m->body_iquat[4 * b + 3]);
+  const Eigen::Matrix3d I_mujoco =
+      iq * Eigen::Vector3d(m->body_inertia + 3 * b).asDiagonal() * iq.inverse();
+  const KDL::RotationalInertia I_kdl = I.RefPoint(I.getCOG()).getRotationalInertia();
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(m->body_ipos[3 * b + i], I.getCOG()(i), 1e-12);
+    for (int j = 0; j < 3; ++j) EXPECT_NEAR(I_mujoco(i, j), I_kdl.data[3 * i + j], 1e-8);
+  }
+}
+
+class Ur5eImport : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new testing::TempDir("import_ur5e");
+    const testing::Outcome r = testing::RunMmbench(
+        "import-urdf " + std::string(MMBENCH_SOURCE_DIR) + "/models/ur5e_nominal.urdf --out " +
+        Out().string() + " --tool-link tool0 --initial-q 0.6051,-1.5177,2.1652,2.4940,-0.6051,0");
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("mmbench run " + Out().string() + "/scenario.yaml"), std::string::npos)
+        << r.output;
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static fs::path Out() { return dir_->path() / "ur5e"; }
+  static testing::TempDir* dir_;
+};
+testing::TempDir* Ur5eImport::dir_ = nullptr;
+
+TEST_F(Ur5eImport, MujocoModelMatchesTheNominalMassMatrixAndJacobian) {
+  const Scenario s = LoadScenario(Out() / "scenario.yaml");
+  const Scene scene(s);
+  mjData* d = mj_makeData(scene.model());
+  std::mt19937_64 rng(20261214);
+  for (const fs::path& urdf :
+       {fs::path(MMBENCH_SOURCE_DIR) / "models/ur5e_nominal.urdf", Out() / "robot.urdf"}) {
+    const NominalModel nominal = NominalModel::FromUrdfFile(urdf, {});
+    NominalDynamics dynamics(nominal);
+    NominalTerms terms;
+    terms.Resize(SceneIndex::kArmDof);
+    for (int trial = 0; trial < 10; ++trial) {
+      Eigen::VectorXd q, qd;
+      testing::RandomArmState(scene, d, rng, q, qd);
+      dynamics.Compute(q, qd, terms);
+      EXPECT_LT((terms.M - testing::ArmMassMatrix(scene, d)).cwiseAbs().maxCoeff(), 1e-8)
+          << urdf << " trial " << trial;
+      EXPECT_LT((terms.J - testing::ToolJacobianInA(scene, d)).cwiseAbs().maxCoeff(), 1e-8)
+          << urdf << " trial " << trial;
+    }
+  }
+  mj_deleteData(d);
+}
+
+TEST_F(Ur5eImport, C1WipesWithTheImportedArm) {
+  testing::TempDir run("import_ur5e_run", false);
+  const testing::Outcome r = testing::RunMmbench(
+      "run " + (Out() / "scenario.yaml").string() + " --out " + run.path().string() +
+      " --controller C1 --set duration=9 --set base.motion.start_time=1"
+      " --set base.motion.forward_speed=0.2 --set task.approach_start=2"
+      " --set task.contact_start=4 --set task.release_start=7 --set task.release_end=8"
+      " --set 'task.force_times=[4]' --set 'task.force_levels=[5]'");
+  EXPECT_EQ(r.code, 0) << r.output;
+  EXPECT_TRUE(fs::exists(run.path() / "metrics.json"));
+}
+
+}  // namespace
+}  // namespace mmbench

@@ -1,0 +1,125 @@
+#include "robot_import/test_robot.h"
+
+#include "support/cli.h"
+
+namespace mmbench::testing {
+
+const char* const kCubeDae = R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="centimeter" meter="0.01"/><up_axis>Z_UP</up_axis></asset>
+  <library_effects><effect id="red-fx"><profile_COMMON><technique sid="common"><lambert>
+    <diffuse><color>0.8 0.1 0.1 1</color></diffuse></lambert></technique></profile_COMMON></effect>
+  </library_effects>
+  <library_materials><material id="red" name="red"><instance_effect url="#red-fx"/></material>
+  </library_materials>
+  <library_geometries><geometry id="cube" name="cube"><mesh>
+    <source id="cube-pos">
+      <float_array id="cube-pos-array" count="24">0 0 0 10 0 0 10 20 0 0 20 0 0 0 30 10 0 30 10 20 30 0 20 30</float_array>
+      <technique_common><accessor source="#cube-pos-array" count="8" stride="3">
+        <param name="X" type="float"/><param name="Y" type="float"/><param name="Z" type="float"/>
+      </accessor></technique_common>
+    </source>
+    <vertices id="cube-vtx"><input semantic="POSITION" source="#cube-pos"/></vertices>
+    <triangles material="mat" count="12"><input semantic="VERTEX" source="#cube-vtx" offset="0"/>
+      <p>0 2 1 0 3 2 4 5 6 4 6 7 0 1 5 0 5 4 3 7 6 3 6 2 0 4 7 0 7 3 1 2 6 1 6 5</p></triangles>
+  </mesh></geometry></library_geometries>
+  <library_visual_scenes><visual_scene id="scene"><node id="cube-node">
+    <instance_geometry url="#cube"><bind_material><technique_common>
+      <instance_material symbol="mat" target="#red"/></technique_common></bind_material>
+    </instance_geometry></node></visual_scene></library_visual_scenes>
+  <scene><instance_visual_scene url="#scene"/></scene>
+</COLLADA>
+)";
+
+const char* const kTetraStl = R"(solid tetra
+facet normal 0 0 -1
+ outer loop
+  vertex 0 0 0
+  vertex 0 0.1 0
+  vertex 0.1 0 0
+ endloop
+endfacet
+facet normal 0 -1 0
+ outer loop
+  vertex 0 0 0
+  vertex 0.1 0 0
+  vertex 0 0 0.1
+ endloop
+endfacet
+facet normal -1 0 0
+ outer loop
+  vertex 0 0 0
+  vertex 0 0 0.1
+  vertex 0 0.1 0
+ endloop
+endfacet
+facet normal 0.577 0.577 0.577
+ outer loop
+  vertex 0.1 0 0
+  vertex 0 0.1 0
+  vertex 0 0 0.1
+ endloop
+endfacet
+endsolid tetra
+)";
+
+std::string TestArmUrdf(const std::string& extra) {
+  return R"(<?xml version="1.0"?>
+<robot name="test_arm">
+  <link name="base"/>
+  <link name="link1">
+    <inertial>
+      <origin xyz="0 0 0.1" rpy="0.1 0.2 0.3"/>
+      <mass value="1.5"/>
+      <inertia ixx="0.01" ixy="0.001" ixz="0" iyy="0.02" iyz="0.002" izz="0.015"/>
+    </inertial>
+    <visual>
+      <origin xyz="0.1 0 0"/>
+      <geometry><mesh filename="package://test_description/meshes/cube.dae"/></geometry>
+    </visual>
+    <collision>
+      <origin xyz="0 0 0.1"/>
+      <geometry><box size="0.1 0.1 0.2"/></geometry>
+    </collision>
+  </link>
+  <link name="link2">
+    <inertial>
+      <origin xyz="0.05 0 0"/>
+      <mass value="0.5"/>
+      <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.002" iyz="0" izz="0.002"/>
+    </inertial>
+    <visual>
+      <origin xyz="0 0 0.05"/>
+      <geometry><mesh filename="meshes/tetra.stl" scale="2 1 1"/></geometry>
+      <material name="blue"><color rgba="0 0 1 1"/></material>
+    </visual>
+  </link>
+  <link name="sensor"/>
+  <joint name="j1" type="revolute">
+    <parent link="base"/><child link="link1"/>
+    <origin xyz="0 0 0.2" rpy="0 0 0.5"/>
+    <axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" effort="50" velocity="1"/>
+  </joint>
+  <joint name="j2" type="prismatic">
+    <parent link="link1"/><child link="link2"/>
+    <origin xyz="0.3 0 0.1" rpy="1.5707963267948966 0 0"/>
+    <axis xyz="1 0 0"/>
+    <limit lower="-0.2" upper="0.2" effort="100" velocity="1"/>
+  </joint>
+  <joint name="sensor_joint" type="fixed">
+    <parent link="link1"/><child link="sensor"/>
+    <origin xyz="0 0.05 0"/>
+  </joint>
+)" + extra +
+         "</robot>\n";
+}
+
+std::filesystem::path WriteTestRobot(const std::filesystem::path& dir, const std::string& urdf) {
+  WriteFile(dir / "robot/meshes/cube.dae", kCubeDae);
+  WriteFile(dir / "robot/meshes/tetra.stl", kTetraStl);
+  WriteFile(dir / "robot/arm.urdf", urdf);
+  return dir / "robot/arm.urdf";
+}
+
+}  // namespace mmbench::testing

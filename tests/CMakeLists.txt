@@ -1,7 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(mmbench_test_support STATIC support/twin.cc support/cli.cc)
+add_library(mmbench_test_support STATIC support/twin.cc support/cli.cc support/plant_terms.cc)
 target_link_libraries(mmbench_test_support PUBLIC mmbench_core GTest::gtest)
 target_compile_definitions(mmbench_test_support PRIVATE MMBENCH_BINARY="$<TARGET_FILE:mmbench>")
 target_include_directories(mmbench_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -24,6 +24,8 @@ mmbench_test(sweep_test batch/sweep_test.cc)
 mmbench_test(coupling_test studies/coupling_validation_test.cc)
 mmbench_test(render_test render/render_test.cc render/render_cli_test.cc)
 target_link_libraries(render_test PRIVATE mmbench_render PkgConfig::LIBPNG)
+mmbench_test(robot_import_test robot_import/import_test.cc robot_import/import_errors_test.cc
+             robot_import/test_robot.cc)
 mmbench_test(controllers_test controllers/filters_test.cc controllers/task_impedance_test.cc
              support/allocation_counter.cc)
 

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <fstream>
 #include <system_error>
 
 namespace mmbench::testing {
@@ -37,6 +38,11 @@ pid_t SpawnMmbench(const std::vector<std::string>& args) {
     _exit(127);
   }
   return pid;
+}
+
+void WriteFile(const fs::path& path, const std::string& text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path) << text;
 }
 
 TempDir::TempDir(const std::string& name, bool create)

@@ -23,6 +23,9 @@ Outcome RunMmbench(const std::string& args, const std::string& env = "");
 // Starts the built mmbench with `args` (no shell), its output discarded; returns its pid.
 pid_t SpawnMmbench(const std::vector<std::string>& args);
 
+// Writes `text` to `path`, creating its folders.
+void WriteFile(const std::filesystem::path& path, const std::string& text);
+
 // A fresh temporary directory of this process (created empty unless `create` is false),
 // removed with this object.
 class TempDir {

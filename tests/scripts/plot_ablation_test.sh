@@ -10,23 +10,8 @@
 # cannot import matplotlib and numpy.
 set -euo pipefail
 
-build_dir=$1
-source_dir=$2
-python=${3:-python3}
+source "$(dirname "$0")/plot_test_setup.sh"
 script=$source_dir/scripts/plot_ablation.py
-
-fail() {
-  echo "plot_ablation_test: FAIL: $*" >&2
-  exit 1
-}
-
-if ! "$python" -c "import matplotlib, numpy" 2>/dev/null; then
-  echo "plot_ablation_test: SKIP: $python cannot import matplotlib and numpy" >&2
-  exit 77
-fi
-
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 
 # a tiny ablation: both paper scenarios, two controllers, one seed, up to the first contact
 (cd "$source_dir" && "$build_dir/mmbench" ablation --seeds 1 --controllers C1,C4 \

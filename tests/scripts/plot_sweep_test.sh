@@ -9,23 +9,8 @@
 # cannot import matplotlib and numpy.
 set -euo pipefail
 
-build_dir=$1
-source_dir=$2
-python=${3:-python3}
+source "$(dirname "$0")/plot_test_setup.sh"
 script=$source_dir/scripts/plot_sweep.py
-
-fail() {
-  echo "plot_sweep_test: FAIL: $*" >&2
-  exit 1
-}
-
-if ! "$python" -c "import matplotlib, numpy" 2>/dev/null; then
-  echo "plot_sweep_test: SKIP: $python cannot import matplotlib and numpy" >&2
-  exit 77
-fi
-
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
 
 # 2 x 2 grid points x 2 controllers x 2 seeds, up to the first second of contact; the stiff
 # wall's runs diverge

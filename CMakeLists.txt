@@ -74,8 +74,10 @@ add_library(mmbench_core
   src/robot_import/mesh_convert.cc
   src/robot_import/xml_util.cc
   src/robot_import/mjcf_writer.cc
+  src/robot_import/link_geoms.cc
   src/robot_import/nominal_urdf.cc
   src/robot_import/import.cc
+  src/robot_import/visuals_onto.cc
   controllers/joint_pd_hold.cc
   controllers/registry.cc
   controllers/task_impedance.cc

@@ -1,11 +1,14 @@
 // mmbench import-urdf ROBOT.urdf --out DIR [--tool-link NAME] [--base-mount x,y,z]
-//   [--package-path NAME=DIR ...] [--initial-q q1,...]: a robot of its own for mmbench run.
+//   [--package-path NAME=DIR ...] [--initial-q q1,...]: a robot of its own for mmbench run;
+// with --visuals-onto SCENE.xml: the URDF's visuals onto that scene's robot.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "cli/commands.h"
 #include "config/problems.h"
 #include "robot_import/import.h"
+#include "robot_import/visuals_onto.h"
 
 namespace mmbench {
 
@@ -14,6 +17,7 @@ void SetupImportUrdfCommand(CLI::App& app) {
     ImportOptions options;
     std::vector<std::string> package_paths;
     std::vector<double> base_mount;
+    std::string visuals_onto;
   };
   auto a = std::make_shared<Args>();
   CLI::App* cmd =
@@ -22,18 +26,27 @@ void SetupImportUrdfCommand(CLI::App& app) {
                          "model and a scenario for mmbench run (docs/robot_import.md)");
   cmd->add_option("urdf", a->options.urdf, "the robot's URDF (xacro already expanded)")->required();
   cmd->add_option("--out", a->options.out, "output directory (created when complete)")->required();
-  cmd->add_option("--tool-link", a->options.tool_link,
-                  "link that carries mmbench's tool (default: the child of the last moving joint)");
-  cmd->add_option("--base-mount", a->base_mount,
-                  "position of the arm's root on the base, in the base frame (m; default: where "
-                  "the UR5e sits)")
-      ->delimiter(',')
-      ->expected(3);
+  CLI::Option* tool = cmd->add_option(
+      "--tool-link", a->options.tool_link,
+      "link that carries mmbench's tool (default: the child of the last moving joint)");
+  CLI::Option* mount = cmd->add_option("--base-mount", a->base_mount,
+                                       "position of the arm's root on the base, in the base frame "
+                                       "(m; default: where the UR5e sits)")
+                           ->delimiter(',')
+                           ->expected(3);
   cmd->add_option("--package-path", a->package_paths,
                   "where a ROS package of package:// mesh paths is, NAME=DIR (repeatable)");
-  cmd->add_option("--initial-q", a->options.initial_q,
-                  "the scenario's start configuration, one value per moving joint (default: zeros)")
-      ->delimiter(',');
+  CLI::Option* initial_q =
+      cmd->add_option("--initial-q", a->options.initial_q,
+                      "the scenario's start configuration, one value per moving joint (default: "
+                      "zeros)")
+          ->delimiter(',');
+  cmd->add_option("--visuals-onto", a->visuals_onto,
+                  "instead: put the URDF's visuals onto the bodies of this MJCF scene's robot "
+                  "(the same robot: the kinematics are checked) and write DIR/scene.xml only")
+      ->excludes(tool)
+      ->excludes(mount)
+      ->excludes(initial_q);
   cmd->callback([a] {
     for (const std::string& p : a->package_paths) {
       const size_t eq = p.find('=');
@@ -42,6 +55,16 @@ void SetupImportUrdfCommand(CLI::App& app) {
                          "expected NAME=DIR, got '" + p + "'");
       }
       a->options.packages[p.substr(0, eq)] = p.substr(eq + 1);
+    }
+    if (!a->visuals_onto.empty()) {
+      const VisualsSummary s = ImportVisualsOnto(
+          {a->options.urdf, a->visuals_onto, a->options.out, a->options.packages});
+      std::cout << "mmbench import-urdf: " << s.geoms << " visual geoms of " << s.robot << " ("
+                << s.mesh_files << " mesh files) onto " << a->visuals_onto << "; wrote "
+                << a->options.out << "/scene.xml (no robot.urdf or scenario.yaml: the scene's "
+                << "robot is unchanged)\nuse it:  mmbench render SCENARIO --set robot.scene="
+                << std::filesystem::absolute(a->options.out).string() << "/scene.xml ...\n";
+      return;
     }
     if (!a->base_mount.empty()) {
       a->options.base_mount = {a->base_mount[0], a->base_mount[1], a->base_mount[2]};

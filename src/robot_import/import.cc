@@ -9,6 +9,7 @@
 #include "config/problems.h"
 #include "config/yaml_writer.h"
 #include "record/output_dir.h"
+#include "robot_import/link_geoms.h"
 #include "robot_import/mjcf_writer.h"
 #include "robot_import/nominal_urdf.h"
 #include "robot_import/urdf_tree.h"
@@ -20,93 +21,6 @@ namespace mmbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-// a geom of the URDF before its mesh, if any, is converted
-struct PendingGeom {
-  std::string link;
-  bool visual = true;
-  std::string source;  // the mesh file; "" for a primitive
-  std::array<double, 3> scale{1.0, 1.0, 1.0};
-  ImportedGeom geom;
-};
-
-std::vector<PendingGeom> CollectGeoms(const ArmTree& arm, const PackagePaths& packages) {
-  const std::string urdf_dir = fs::path(arm.source).parent_path().string();
-  std::vector<PendingGeom> out;
-  const auto add = [&](const urdf::Link& link, bool visual, const urdf::GeometrySharedPtr& shape,
-                       const urdf::Pose& origin, const urdf::MaterialSharedPtr& material) {
-    PendingGeom p;
-    p.link = link.name;
-    p.visual = visual;
-    p.geom.origin = origin;
-    if (material) {
-      const urdf::Color& c = material->color;
-      p.geom.rgba = std::array<double, 4>{c.r, c.g, c.b, c.a};
-    }
-    switch (shape->type) {
-      case urdf::Geometry::BOX: {
-        const urdf::Vector3& d = static_cast<const urdf::Box&>(*shape).dim;
-        p.geom.type = ImportedGeom::Type::kBox;
-        p.geom.size = {d.x / 2, d.y / 2, d.z / 2};
-        break;
-      }
-      case urdf::Geometry::CYLINDER: {
-        const auto& c = static_cast<const urdf::Cylinder&>(*shape);
-        p.geom.type = ImportedGeom::Type::kCylinder;
-        p.geom.size = {c.radius, c.length / 2, 0.0};
-        break;
-      }
-      case urdf::Geometry::SPHERE:
-        p.geom.type = ImportedGeom::Type::kSphere;
-        p.geom.size = {static_cast<const urdf::Sphere&>(*shape).radius, 0.0, 0.0};
-        break;
-      case urdf::Geometry::MESH: {
-        const auto& m = static_cast<const urdf::Mesh&>(*shape);
-        p.geom.type = ImportedGeom::Type::kMesh;
-        p.source = ResolveMeshFile(m.filename, arm.source, urdf_dir, link.name, packages);
-        p.scale = {m.scale.x, m.scale.y, m.scale.z};
-        break;
-      }
-    }
-    out.push_back(p);
-  };
-  for (const auto& [name, link] : arm.model->links_) {
-    if (!arm.Kept(*link)) continue;
-    for (const urdf::VisualSharedPtr& v : link->visual_array) {
-      if (v->geometry) add(*link, true, v->geometry, v->origin, v->material);
-    }
-    for (const urdf::CollisionSharedPtr& c : link->collision_array) {
-      if (c->geometry) add(*link, false, c->geometry, c->origin, nullptr);
-    }
-  }
-  return out;
-}
-
-// meshes converted into `dir`, the geoms grouped by link
-ArmGeometry ConvertGeoms(const std::vector<PendingGeom>& pending, const std::string& dir,
-                         int& files) {
-  ArmGeometry geometry;
-  std::map<std::string, int> per_link;
-  for (const PendingGeom& p : pending) {
-    LinkGeoms& link = geometry[p.link];
-    std::vector<ImportedGeom>& list = p.visual ? link.visual : link.collision;
-    if (p.source.empty()) {
-      list.push_back(p.geom);
-      continue;
-    }
-    const std::string stem = p.link + (p.visual ? "_visual" : "_collision") +
-                             std::to_string(per_link[p.link + (p.visual ? "v" : "c")]++);
-    for (const MeshPart& part : ConvertMesh(p.source, p.scale, dir, stem)) {
-      ImportedGeom g = p.geom;
-      g.mesh_file = "meshes/" + fs::path(part.file).filename().string();
-      if (part.rgba) g.rgba = part.rgba;
-      if (!p.visual) g.rgba.reset();
-      list.push_back(g);
-      ++files;
-    }
-  }
-  return geometry;
-}
 
 void WriteScenario(const ArmTree& arm, const std::vector<double>& initial_q,
                    const std::string& path) {
@@ -152,7 +66,8 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
                      "needs " + std::to_string(n) + " values (one per moving joint), got " +
                          std::to_string(o.initial_q.size()));
   }
-  const std::vector<PendingGeom> pending = CollectGeoms(arm, o.packages);
+  const std::vector<PendingGeom> pending =
+      CollectGeoms(*arm.model, arm.source, o.packages, arm.dropped_links, true);
   tinyxml2::XMLDocument world;
   LoadXml(world, o.world);
   const ToolSpec tool = ReadTool(world, o.world);

@@ -2,8 +2,8 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <map>
 #include <set>
-#include <tuple>
 
 #include "config/problems.h"
 #include "robot_import/xml_util.h"
@@ -79,6 +79,33 @@ void AddGeom(XMLDocument& doc, XMLElement* body, const ImportedGeom& g, const ch
   if (g.rgba) e->SetAttribute("rgba", Numbers({g.rgba->begin(), g.rgba->end()}).c_str());
 }
 
+constexpr const char* kVisualClass = "arm_visual";
+
+// a default class of geoms without mass (the bodies' inertials give it)
+void AddGeomClass(XMLDocument& doc, const char* cls, int contype, int group) {
+  XMLElement* d = Child(doc, Section(doc, "default"), "default");
+  d->SetAttribute("class", cls);
+  XMLElement* g = Child(doc, d, "geom");
+  g->SetAttribute("contype", contype);
+  g->SetAttribute("conaffinity", 0);
+  g->SetAttribute("group", group);
+  g->SetAttribute("mass", 0);
+}
+
+void AddMeshAssets(XMLDocument& doc, const ArmGeometry& geometry) {
+  XMLElement* assets = Section(doc, "asset");
+  for (const auto& [link, geoms] : geometry) {
+    for (const auto* list : {&geoms.visual, &geoms.collision}) {
+      for (const ImportedGeom& g : *list) {
+        if (g.type != ImportedGeom::Type::kMesh) continue;
+        XMLElement* mesh = Child(doc, assets, "mesh");
+        mesh->SetAttribute("name", MeshName(g.mesh_file).c_str());
+        mesh->SetAttribute("file", g.mesh_file.c_str());
+      }
+    }
+  }
+}
+
 class ArmWriter {
  public:
   ArmWriter(XMLDocument& doc, const ArmTree& arm, const ArmGeometry& geometry,
@@ -94,7 +121,7 @@ class ArmWriter {
       AddJoint(doc_, body, *link.parent_joint);
     }
     if (const auto it = geometry_.find(link.name); it != geometry_.end()) {
-      for (const ImportedGeom& g : it->second.visual) AddGeom(doc_, body, g, "arm_visual");
+      for (const ImportedGeom& g : it->second.visual) AddGeom(doc_, body, g, kVisualClass);
       for (const ImportedGeom& g : it->second.collision) AddGeom(doc_, body, g, "arm_collision");
     }
     if (link.name == arm_.tool) {
@@ -151,6 +178,34 @@ void DeleteDefaultClass(XMLElement* e, const std::string& cls) {
   }
 }
 
+XMLElement* MujocoRoot(XMLDocument& world, const std::string& world_file) {
+  XMLElement* mujoco = world.FirstChildElement("mujoco");
+  if (!mujoco) throw InputError({world_file, 0, 0}, "", "not an MJCF model (no <mujoco>)");
+  return mujoco;
+}
+
+bool DefinesClass(const XMLElement* e, const char* cls) {
+  for (const XMLElement* c = e->FirstChildElement("default"); c;
+       c = c->NextSiblingElement("default")) {
+    if (c->Attribute("class", cls) || DefinesClass(c, cls)) return true;
+  }
+  return false;
+}
+
+// the file attributes of `e` and below made absolute: `dirs` maps a tag to its folder
+void RebaseFiles(XMLElement* e, const std::map<std::string, std::filesystem::path>& dirs) {
+  if (const auto it = dirs.find(e->Name()); it != dirs.end()) {
+    for (const char* attribute :
+         {"file", "fileright", "fileleft", "fileup", "filedown", "filefront", "fileback"}) {
+      if (const char* file = e->Attribute(attribute)) {
+        const std::filesystem::path path = std::filesystem::absolute(it->second / file);
+        e->SetAttribute(attribute, path.lexically_normal().c_str());
+      }
+    }
+  }
+  for (XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) RebaseFiles(c, dirs);
+}
+
 }  // namespace
 
 ToolSpec ReadTool(XMLDocument& world, const std::string& world_file) {
@@ -175,32 +230,13 @@ void ReplaceArm(XMLDocument& world, const std::string& world_file, const ArmTree
   XMLElement* old_arm = FindArm(world, world_file);
   const XMLElement* tool = FindTool(world, world_file);
 
-  // classes of the imported geoms: visuals never collide; collisions meet the wall (its
-  // conaffinity is 1) as the UR5e's links do. Neither adds mass: the URDF's inertials give it
-  XMLElement* defaults = Section(world, "default");
-  if (const char* cls = old_arm->Attribute("childclass")) DeleteDefaultClass(defaults, cls);
-  for (const auto& [cls, contype, group] :
-       {std::tuple{"arm_visual", 0, 2}, {"arm_collision", 1, 3}}) {
-    XMLElement* d = Child(world, defaults, "default");
-    d->SetAttribute("class", cls);
-    XMLElement* g = Child(world, d, "geom");
-    g->SetAttribute("contype", contype);
-    g->SetAttribute("conaffinity", 0);
-    g->SetAttribute("group", group);
-    g->SetAttribute("mass", 0);
+  // visuals never collide; collisions meet the wall (its conaffinity is 1) as the UR5e's links do
+  if (const char* cls = old_arm->Attribute("childclass")) {
+    DeleteDefaultClass(Section(world, "default"), cls);
   }
-
-  XMLElement* assets = Section(world, "asset");
-  for (const auto& [link, geoms] : geometry) {
-    for (const auto* list : {&geoms.visual, &geoms.collision}) {
-      for (const ImportedGeom& g : *list) {
-        if (g.type != ImportedGeom::Type::kMesh) continue;
-        XMLElement* mesh = Child(world, assets, "mesh");
-        mesh->SetAttribute("name", MeshName(g.mesh_file).c_str());
-        mesh->SetAttribute("file", g.mesh_file.c_str());
-      }
-    }
-  }
+  AddGeomClass(world, kVisualClass, 0, 2);
+  AddGeomClass(world, "arm_collision", 1, 3);
+  AddMeshAssets(world, geometry);
 
   // the motors of the old arm's joints go with it; one per moving joint of the new arm
   std::set<std::string> old_joints;
@@ -228,6 +264,44 @@ void ReplaceArm(XMLDocument& world, const std::string& world_file, const ArmTree
   ArmWriter(world, arm, geometry, tool).AddLink(*arm.model->getRoot(), arm_base);
   old_arm->Parent()->InsertAfterChild(old_arm, arm_base);
   old_arm->Parent()->DeleteChild(old_arm);
+}
+
+void AddVisuals(XMLDocument& world, const std::string& world_file, const ArmGeometry& geometry) {
+  XMLElement* mujoco = MujocoRoot(world, world_file);
+  XMLElement* worldbody = mujoco->FirstChildElement("worldbody");
+  if (!worldbody) throw InputError({world_file, 0, 0}, "", "the model has no <worldbody>");
+  if (const XMLElement* defaults = mujoco->FirstChildElement("default");
+      defaults && DefinesClass(defaults, kVisualClass)) {
+    throw InputError({world_file, 0, 0}, "",
+                     std::string("defines the default class '") + kVisualClass +
+                         "' itself (is it an imported scene already?)");
+  }
+  AddGeomClass(world, kVisualClass, 0, 2);
+  AddMeshAssets(world, geometry);
+  for (const auto& [name, geoms] : geometry) {
+    XMLElement* body = FindNamed(worldbody, "body", name);
+    if (!body) throw InputError({world_file, 0, 0}, "", "has no body named '" + name + "'");
+    for (const ImportedGeom& g : geoms.visual) AddGeom(world, body, g, kVisualClass);
+  }
+}
+
+void RebaseAssetFiles(XMLDocument& world, const std::string& world_file) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::path(world_file).parent_path();
+  fs::path meshdir, texturedir;
+  XMLElement* mujoco = MujocoRoot(world, world_file);
+  for (XMLElement* c = mujoco->FirstChildElement("compiler"); c;
+       c = c->NextSiblingElement("compiler")) {
+    if (const char* d = c->Attribute("meshdir")) meshdir = d;
+    if (const char* d = c->Attribute("texturedir")) texturedir = d;
+    c->DeleteAttribute("meshdir");
+    c->DeleteAttribute("texturedir");
+  }
+  RebaseFiles(mujoco, {{"mesh", dir / meshdir},
+                       {"skin", dir / meshdir},
+                       {"hfield", dir / meshdir},
+                       {"texture", dir / texturedir},
+                       {"include", dir}});
 }
 
 }  // namespace mmbench

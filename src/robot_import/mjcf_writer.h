@@ -51,4 +51,16 @@ void ReplaceArm(tinyxml2::XMLDocument& world, const std::string& world_file, con
                 const ArmGeometry& geometry,
                 const std::optional<std::array<double, 3>>& base_mount);
 
+// Adds the visuals of `geometry` (keyed by body name, posed in those bodies' frames) to the
+// bodies of `world` as geoms of class arm_visual (group 2, no contact, no mass), with their mesh
+// assets. Throws InputError naming `world_file` if it defines that class itself or lacks a body.
+void AddVisuals(tinyxml2::XMLDocument& world, const std::string& world_file,
+                const ArmGeometry& geometry);
+
+// Makes the files that `world` names (meshes, skins, height fields, textures, includes) absolute
+// paths, resolved as MuJoCo does from the folder of `world_file` and the compiler's meshdir and
+// texturedir, and drops those two, so that a copy elsewhere loads the same files and finds its
+// own meshes/ beside it. (Files named inside included files are not rebased.)
+void RebaseAssetFiles(tinyxml2::XMLDocument& world, const std::string& world_file);
+
 }  // namespace mmbench

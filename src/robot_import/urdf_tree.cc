@@ -35,7 +35,7 @@ void CollectBelow(const urdf::Link& link, std::set<std::string>& names) {
 
 }  // namespace
 
-ArmTree ReadArmTree(const std::string& path, const std::string& tool_link) {
+urdf::ModelInterfaceSharedPtr ParseUrdfFile(const std::string& path) {
   const auto fail = [&](const std::string& message) {
     throw InputError({path, 0, 0}, "", message);
   };
@@ -43,11 +43,9 @@ ArmTree ReadArmTree(const std::string& path, const std::string& tool_link) {
   if (!in) fail("cannot open the URDF file");
   std::ostringstream text;
   text << in.rdbuf();
-  ArmTree arm;
-  arm.source = path;
-  arm.model = urdf::parseURDF(text.str());
-  if (!arm.model) fail("not a valid URDF (urdfdom could not parse it)");
-  for (const auto& [name, joint] : arm.model->joints_) {
+  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
+  if (!model) fail("not a valid URDF (urdfdom could not parse it)");
+  for (const auto& [name, joint] : model->joints_) {
     const int t = joint->type;
     if (t != urdf::Joint::REVOLUTE && t != urdf::Joint::CONTINUOUS && t != urdf::Joint::PRISMATIC &&
         t != urdf::Joint::FIXED) {
@@ -55,6 +53,16 @@ ArmTree ReadArmTree(const std::string& path, const std::string& tool_link) {
            ")");
     }
   }
+  return model;
+}
+
+ArmTree ReadArmTree(const std::string& path, const std::string& tool_link) {
+  const auto fail = [&](const std::string& message) {
+    throw InputError({path, 0, 0}, "", message);
+  };
+  ArmTree arm;
+  arm.source = path;
+  arm.model = ParseUrdfFile(path);
 
   // follow the moving chain from the root: at most one child may lead on to a moving joint
   urdf::LinkConstSharedPtr link = arm.model->getRoot();

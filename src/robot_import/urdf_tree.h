@@ -23,10 +23,14 @@ struct ArmTree {
   bool Kept(const urdf::Link& link) const { return !dropped_links.count(link.name); }
 };
 
-// Parses the URDF file at `path` and checks it: supported joint types only, one chain of moving
-// joints, mass on every moving link, no name that mmbench's scene uses itself. `tool_link` ""
-// picks the child link of the last moving joint. Throws InputError naming the file and the
-// offending link or joint.
+// Parses the URDF file at `path`; throws InputError naming it when it cannot, or when a joint
+// has a type other than revolute, continuous, prismatic or fixed (naming the joint).
+urdf::ModelInterfaceSharedPtr ParseUrdfFile(const std::string& path);
+
+// Parses the URDF file at `path` (ParseUrdfFile) and checks it as an arm to import: one chain of
+// moving joints, mass on every moving link, no name that mmbench's scene uses itself.
+// `tool_link` "" picks the child link of the last moving joint. Throws InputError naming the file
+// and the offending link or joint.
 ArmTree ReadArmTree(const std::string& path, const std::string& tool_link);
 
 // The effort limit of a moving joint (N m or N): the URDF's, or when it gives none 1000, the

@@ -27,6 +27,10 @@ void SetHeaderComment(tinyxml2::XMLDocument& doc, const std::string& comment) {
     if (n->ToComment()) doc.DeleteNode(n);
     n = next;
   }
+  AddHeaderComment(doc, comment);
+}
+
+void AddHeaderComment(tinyxml2::XMLDocument& doc, const std::string& comment) {
   tinyxml2::XMLNode* first = doc.FirstChild();
   tinyxml2::XMLComment* c = doc.NewComment(comment.c_str());
   if (first && first->ToDeclaration()) {

@@ -15,6 +15,8 @@ void LoadXml(tinyxml2::XMLDocument& doc, const std::string& path);
 void SaveXml(tinyxml2::XMLDocument& doc, const std::string& path);
 // Replaces the comments before the root element with `comment`.
 void SetHeaderComment(tinyxml2::XMLDocument& doc, const std::string& comment);
+// Inserts `comment` before the comments that precede the root element.
+void AddHeaderComment(tinyxml2::XMLDocument& doc, const std::string& comment);
 
 // "a b c": the shortest text of each number that reads back exactly
 std::string Numbers(const std::vector<double>& values);

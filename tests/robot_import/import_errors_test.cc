@@ -1,5 +1,5 @@
-// mmbench import-urdf's errors: exit code 2, the file and the offending link, joint or package
-// named, and no output folder left behind.
+// mmbench import-urdf's errors (also with --visuals-onto): exit code 2, the file and the
+// offending link, joint or package named, and no output folder left behind.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -45,6 +45,9 @@ std::string Replace(std::string text, const std::string& from, const std::string
   return text.replace(text.find(from), from.size(), to);
 }
 
+const std::string kOntoScene =
+    " --visuals-onto " + std::string(MMBENCH_SOURCE_DIR) + "/models/scene.xml";
+
 INSTANTIATE_TEST_SUITE_P(
     Cases, ImportErrorTest,
     ::testing::Values(
@@ -77,7 +80,24 @@ INSTANTIATE_TEST_SUITE_P(
         Case{"ToolLinkOffTheChain",
              testing::TestArmUrdf(),
              " --tool-link link1",
-             {"link 'link1'", "joint 'j2'"}}),
+             {"link 'link1'", "joint 'j2'"}},
+        // --visuals-onto: the URDF's chain must be the scene's
+        Case{"VisualsOntoChangedJointOrigin",
+             Replace(testing::Ur5eUrdfWithVisuals(), "xyz=\"-0.425 0 0\"", "xyz=\"-0.4 0 0\""),
+             kOntoScene,
+             {"link 'forearm_link'", "does not move with the scene's body 'forearm_link'"}},
+        Case{"VisualsOntoFlippedAxis",
+             Replace(testing::Ur5eUrdfWithVisuals(), "<axis xyz=\"0 0 1\"/>",
+                     "<axis xyz=\"0 0 -1\"/>"),
+             kOntoScene,
+             {"link 'shoulder_link'", "axis of joint 'shoulder_pan_joint'"}},
+        Case{"VisualsOntoLinkWithoutBody",
+             testing::Ur5eUrdfWithVisuals(
+                 "<link name='camera'><visual><geometry><box size='0.1 0.1 0.1'/></geometry>"
+                 "</visual></link><joint name='camera_pan' type='continuous'>"
+                 "<parent link='wrist_3_link'/><child link='camera'/></joint>"),
+             kOntoScene,
+             {"link 'camera'", "has a <visual> but no body"}}),
     [](const ::testing::TestParamInfo<Case>& info) { return std::string(info.param.name); });
 
 }  // namespace

@@ -1,11 +1,15 @@
 // mmbench import-urdf on a small test-written description (a COLLADA and an STL mesh) and on the
 // UR5e's nominal URDF: the scene loads, the meshes keep their vertices, units, scale and place,
 // the imported kinematics and dynamics equal KDL's of the URDF, and C1 runs on the imported arm.
+// With --visuals-onto models/scene.xml: the visuals sit where the URDF puts them, and a run on
+// the dressed scene is bit-identical to one on the plain scene.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <fstream>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <random>
 
@@ -230,6 +234,142 @@ TEST_F(Ur5eImport, C1WipesWithTheImportedArm) {
       " --set 'task.force_times=[4]' --set 'task.force_levels=[5]'");
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_TRUE(fs::exists(run.path() / "metrics.json"));
+}
+
+// --visuals-onto: the test description's visuals onto models/scene.xml's UR5e
+class Ur5eVisuals : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new testing::TempDir("visuals_ur5e");
+    const fs::path urdf = testing::WriteTestRobot(dir_->path(), testing::Ur5eUrdfWithVisuals());
+    const testing::Outcome r = testing::RunMmbench(
+        "import-urdf " + urdf.string() + " --visuals-onto " + Scene().string() + " --out " +
+        Out().string() + " --package-path test_description=" + (dir_->path() / "robot").string());
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_NE(r.output.find("4 visual geoms of ur5e_nominal (3 mesh files)"), std::string::npos)
+        << r.output;
+  }
+  static void TearDownTestSuite() { delete dir_; }
+  static fs::path Scene() { return fs::path(MMBENCH_SOURCE_DIR) / "models/scene.xml"; }
+  static fs::path Urdf() { return dir_->path() / "robot/arm.urdf"; }
+  static fs::path Out() { return dir_->path() / "dressed"; }
+  static testing::TempDir* dir_;
+};
+testing::TempDir* Ur5eVisuals::dir_ = nullptr;
+
+TEST_F(Ur5eVisuals, OnlyVisualGeomsWithoutMassOrContactAreAdded) {
+  EXPECT_FALSE(fs::exists(Out() / "robot.urdf"));
+  EXPECT_FALSE(fs::exists(Out() / "scenario.yaml"));
+  const ModelPtr plain = Load(Scene()), dressed = Load(Out() / "scene.xml");
+  ASSERT_TRUE(plain && dressed);
+  ASSERT_EQ(dressed->ngeom, plain->ngeom + 4);
+  ASSERT_EQ(dressed->nbody, plain->nbody);
+  for (int b = 0; b < plain->nbody; ++b) {
+    EXPECT_EQ(dressed->body_mass[b], plain->body_mass[b]);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(dressed->body_inertia[3 * b + k], plain->body_inertia[3 * b + k]);
+      EXPECT_EQ(dressed->body_ipos[3 * b + k], plain->body_ipos[3 * b + k]);
+    }
+  }
+  for (int g = 0; g < dressed->ngeom; ++g) {
+    if (dressed->geom_group[g] != 2) continue;
+    EXPECT_EQ(dressed->geom_contype[g], 0);
+    EXPECT_EQ(dressed->geom_conaffinity[g], 0);
+  }
+}
+
+TEST_F(Ur5eVisuals, VisualsFollowTheUrdfsVisualFramesAtRandomJointPositions) {
+  const ModelPtr m = Load(Out() / "scene.xml");
+  ASSERT_TRUE(m);
+  const urdf::ModelInterfaceSharedPtr urdf = urdf::parseURDFFile(Urdf());
+  ASSERT_TRUE(urdf);
+  const std::vector<Eigen::Vector3d> tetra = {
+      {0, 0, 0}, {0.1, 0, 0}, {0, 0.2, 0}, {0, 0, 0.1}};  // scaled 1 x 2 x 1
+  std::vector<Eigen::Vector3d> cube;
+  for (int i = 0; i < 8; ++i) cube.emplace_back(0.1 * (i & 1), 0.2 * (i >> 1 & 1), 0.3 * (i >> 2));
+  struct Visual {
+    const char* link;
+    const char* body;  // where the visual goes: the link's body or its fixed parent's
+    const char* mesh;  // nullptr: the cylinder
+    std::vector<Eigen::Vector3d> vertices;
+  };
+  const Visual visuals[] = {{"base_link_inertia", "arm_base", nullptr, {}},
+                            {"shoulder_link", "shoulder_link", "shoulder_link_visual0_0", tetra},
+                            {"forearm_link", "forearm_link", "forearm_link_visual0_0", cube},
+                            {"tool0", "wrist_3_link", "tool0_visual0_0", tetra}};
+  mjData* d = mj_makeData(m.get());
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> angle(-3.0, 3.0), slide(-1.0, 1.0);
+  const int arm_base = mj_name2id(m.get(), mjOBJ_BODY, "arm_base");
+  for (int trial = 0; trial < 5; ++trial) {
+    std::map<std::string, double> q;
+    for (int j = 0; j < m->njnt; ++j) {
+      const double v = m->jnt_type[j] == mjJNT_SLIDE ? slide(rng) : angle(rng);
+      d->qpos[m->jnt_qposadr[j]] = q[mj_id2name(m.get(), mjOBJ_JOINT, j)] = v;
+    }
+    mj_kinematics(m.get(), d);
+    for (const Visual& v : visuals) {
+      const urdf::Pose& o = urdf->getLink(v.link)->visual->origin;
+      Eigen::Isometry3d X_LV = Eigen::Isometry3d::Identity();
+      X_LV.linear() =
+          Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z).matrix();
+      X_LV.translation() = Eigen::Vector3d(o.position.x, o.position.y, o.position.z);
+      const Eigen::Isometry3d X_WV =
+          BodyPose(d, arm_base) * KdlPose(Urdf(), "base_link", v.link, q) * X_LV;
+      const int body = mj_name2id(m.get(), mjOBJ_BODY, v.body);
+      const int mesh = v.mesh ? mj_name2id(m.get(), mjOBJ_MESH, v.mesh) : -1;
+      int geom = -1;
+      for (int g = 0; g < m->ngeom; ++g) {
+        if (m->geom_bodyid[g] == body && m->geom_group[g] == 2 &&
+            (v.mesh ? m->geom_dataid[g] == mesh : m->geom_type[g] == mjGEOM_CYLINDER)) {
+          geom = g;
+        }
+      }
+      ASSERT_GE(geom, 0) << v.link;
+      const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> R(d->geom_xmat +
+                                                                             9 * geom);
+      const Eigen::Vector3d p(d->geom_xpos + 3 * geom);
+      if (!v.mesh) {  // a primitive: its frame is the visual's
+        EXPECT_LT((p - X_WV.translation()).cwiseAbs().maxCoeff(), 1e-9);
+        EXPECT_LT((R - X_WV.linear()).cwiseAbs().maxCoeff(), 1e-9);
+        EXPECT_DOUBLE_EQ(m->geom_size[3 * geom], 0.07);
+        EXPECT_DOUBLE_EQ(m->geom_size[3 * geom + 1], 0.05);
+        continue;
+      }
+      // MuJoCo's vertices, recentred and stored as floats, in the world: each is one of the
+      // URDF's
+      ASSERT_EQ(m->mesh_vertnum[mesh], static_cast<int>(v.vertices.size())) << v.link;
+      for (int k = 0; k < m->mesh_vertnum[mesh]; ++k) {
+        const float* x = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + k);
+        const Eigen::Vector3d world = p + R * Eigen::Vector3d(x[0], x[1], x[2]);
+        double nearest = 1e9;
+        for (const Eigen::Vector3d& u : v.vertices) {
+          nearest = std::min(nearest, (world - X_WV * u).norm());
+        }
+        EXPECT_LT(nearest, 1e-6) << v.link << " vertex " << k << " trial " << trial;
+      }
+    }
+  }
+  mj_deleteData(d);
+}
+
+TEST_F(Ur5eVisuals, RunOnTheDressedSceneGivesTheSameTimeSeries) {
+  testing::TempDir runs("visuals_runs");
+  const std::string wipe =
+      "run " + std::string(MMBENCH_SOURCE_DIR) + "/scenarios/wipe.yaml --set duration=2 --out ";
+  const testing::Outcome plain = testing::RunMmbench(wipe + (runs.path() / "plain").string());
+  ASSERT_EQ(plain.code, 0) << plain.output;
+  const testing::Outcome dressed =
+      testing::RunMmbench(wipe + (runs.path() / "dressed").string() +
+                          " --set robot.scene=" + (Out() / "scene.xml").string());
+  ASSERT_EQ(dressed.code, 0) << dressed.output;
+  const auto read = [](const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  const std::string a = read(runs.path() / "plain/timeseries.csv");
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_TRUE(a == read(runs.path() / "dressed/timeseries.csv"));
 }
 
 }  // namespace

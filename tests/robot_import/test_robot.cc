@@ -1,5 +1,9 @@
 #include "robot_import/test_robot.h"
 
+#include <fstream>
+#include <sstream>
+#include <utility>
+
 #include "support/cli.h"
 
 namespace mmbench::testing {
@@ -113,6 +117,31 @@ std::string TestArmUrdf(const std::string& extra) {
   </joint>
 )" + extra +
          "</robot>\n";
+}
+
+std::string Ur5eUrdfWithVisuals(const std::string& extra) {
+  std::ifstream in(std::string(MMBENCH_SOURCE_DIR) + "/models/ur5e_nominal.urdf");
+  std::ostringstream text;
+  text << in.rdbuf();
+  std::string urdf = text.str();
+  const auto visual = [](const char* origin, const char* geometry) {
+    return std::string("<visual><origin ") + origin + "/><geometry>" + geometry +
+           "</geometry></visual>";
+  };
+  const std::string tetra = "<mesh filename=\"meshes/tetra.stl\" scale=\"1 2 1\"/>";
+  const std::pair<std::string, std::string> edits[] = {
+      {"<link name=\"base_link_inertia\">", visual("xyz=\"0.01 0.02 0.05\" rpy=\"0.1 0 0.3\"",
+                                                   "<cylinder radius=\"0.07\" length=\"0.1\"/>")},
+      {"<link name=\"shoulder_link\">",
+       visual("xyz=\"0 0.01 -0.03\" rpy=\"0.2 0.3 3.0\"", tetra.c_str())},
+      {"<link name=\"forearm_link\">",
+       visual("xyz=\"-0.2 0 0.007\" rpy=\"1.5707963267948966 0 -1.5707963267948966\"",
+              "<mesh filename=\"package://test_description/meshes/cube.dae\"/>")},
+      {"<link name=\"tool0\">", visual("xyz=\"0 0 0.02\" rpy=\"0 0.5 0\"", tetra.c_str())}};
+  const std::string bare_tool0 = "<link name=\"tool0\"/>";
+  urdf.replace(urdf.find(bare_tool0), bare_tool0.size(), "<link name=\"tool0\"></link>");
+  for (const auto& [link, element] : edits) urdf.insert(urdf.find(link) + link.size(), element);
+  return urdf.insert(urdf.find("</robot>"), extra);
 }
 
 std::filesystem::path WriteTestRobot(const std::filesystem::path& dir, const std::string& urdf) {

@@ -18,6 +18,12 @@ extern const char* const kTetraStl;
 // 2 x 1 x 1, at z 0.05, blue). `extra` goes inside <robot>.
 std::string TestArmUrdf(const std::string& extra = "");
 
+// models/ur5e_nominal.urdf with visuals: a cylinder on base_link_inertia; the tetrahedron
+// (meshes/tetra.stl, scaled 1 x 2 x 1) on shoulder_link and on tool0; the cube
+// (package://test_description/meshes/cube.dae) on forearm_link; each at a turned origin.
+// `extra` goes inside <robot>.
+std::string Ur5eUrdfWithVisuals(const std::string& extra = "");
+
 // Writes `urdf` as dir/robot/arm.urdf and the meshes beside it (the package test_description is
 // dir/robot); returns the URDF's path.
 std::filesystem::path WriteTestRobot(const std::filesystem::path& dir, const std::string& urdf);

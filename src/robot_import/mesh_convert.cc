@@ -73,6 +73,7 @@ std::vector<MeshPart> ConvertMesh(const std::string& source, const std::array<do
         material->Get(AI_MATKEY_COLOR_DIFFUSE, c) == aiReturn_SUCCESS) {
       part.rgba = std::array<double, 4>{c.r, c.g, c.b, c.a};
     }
+    mesh->mMaterialIndex = 0;  // the only material of the one-mesh scene below
 
     // a scene of this one submesh, which borrows the mesh from the imported scene
     aiScene one;

@@ -93,8 +93,9 @@ TEST_F(SmallRobotImport, MeshesKeepVerticesUnitsScaleAndPlace) {
     Eigen::Vector4d rgba;
   };
   const Expected expected[] = {
-      // the cube in centimetres, 0.1 m along x
-      {"link1_visual0_0", 8, {0.1, 0.0, 0.0}, {0.2, 0.2, 0.3}, {0.8, 0.1, 0.1, 1.0}},
+      // the cube in centimetres, 0.1 m along x: its blue and red halves (in assimp's order)
+      {"link1_visual0_0", 8, {0.1, 0.0, 0.0}, {0.2, 0.2, 0.3}, {0.1, 0.1, 0.8, 1.0}},
+      {"link1_visual0_1", 8, {0.1, 0.0, 0.0}, {0.2, 0.2, 0.3}, {0.8, 0.1, 0.1, 1.0}},
       // the tetrahedron scaled 2 x 1 x 1, 0.05 m up; the URDF's colour
       {"link2_visual0_0", 4, {0.0, 0.0, 0.05}, {0.2, 0.1, 0.15}, {0.0, 0.0, 1.0, 1.0}}};
   for (const Expected& e : expected) {
@@ -246,7 +247,7 @@ class Ur5eVisuals : public ::testing::Test {
         "import-urdf " + urdf.string() + " --visuals-onto " + Scene().string() + " --out " +
         Out().string() + " --package-path test_description=" + (dir_->path() / "robot").string());
     ASSERT_EQ(r.code, 0) << r.output;
-    EXPECT_NE(r.output.find("4 visual geoms of ur5e_nominal (3 mesh files)"), std::string::npos)
+    EXPECT_NE(r.output.find("5 visual geoms of ur5e_nominal (4 mesh files)"), std::string::npos)
         << r.output;
   }
   static void TearDownTestSuite() { delete dir_; }
@@ -262,7 +263,7 @@ TEST_F(Ur5eVisuals, OnlyVisualGeomsWithoutMassOrContactAreAdded) {
   EXPECT_FALSE(fs::exists(Out() / "scenario.yaml"));
   const ModelPtr plain = Load(Scene()), dressed = Load(Out() / "scene.xml");
   ASSERT_TRUE(plain && dressed);
-  ASSERT_EQ(dressed->ngeom, plain->ngeom + 4);
+  ASSERT_EQ(dressed->ngeom, plain->ngeom + 5);
   ASSERT_EQ(dressed->nbody, plain->nbody);
   for (int b = 0; b < plain->nbody; ++b) {
     EXPECT_EQ(dressed->body_mass[b], plain->body_mass[b]);
@@ -296,6 +297,7 @@ TEST_F(Ur5eVisuals, VisualsFollowTheUrdfsVisualFramesAtRandomJointPositions) {
   const Visual visuals[] = {{"base_link_inertia", "arm_base", nullptr, {}},
                             {"shoulder_link", "shoulder_link", "shoulder_link_visual0_0", tetra},
                             {"forearm_link", "forearm_link", "forearm_link_visual0_0", cube},
+                            {"forearm_link", "forearm_link", "forearm_link_visual0_1", cube},
                             {"tool0", "wrist_3_link", "tool0_visual0_0", tetra}};
   mjData* d = mj_makeData(m.get());
   std::mt19937_64 rng(11);

@@ -13,8 +13,11 @@ const char* const kCubeDae = R"(<?xml version="1.0" encoding="utf-8"?>
   <asset><unit name="centimeter" meter="0.01"/><up_axis>Z_UP</up_axis></asset>
   <library_effects><effect id="red-fx"><profile_COMMON><technique sid="common"><lambert>
     <diffuse><color>0.8 0.1 0.1 1</color></diffuse></lambert></technique></profile_COMMON></effect>
+    <effect id="blue-fx"><profile_COMMON><technique sid="common"><lambert>
+    <diffuse><color>0.1 0.1 0.8 1</color></diffuse></lambert></technique></profile_COMMON></effect>
   </library_effects>
   <library_materials><material id="red" name="red"><instance_effect url="#red-fx"/></material>
+    <material id="blue" name="blue"><instance_effect url="#blue-fx"/></material>
   </library_materials>
   <library_geometries><geometry id="cube" name="cube"><mesh>
     <source id="cube-pos">
@@ -24,12 +27,15 @@ const char* const kCubeDae = R"(<?xml version="1.0" encoding="utf-8"?>
       </accessor></technique_common>
     </source>
     <vertices id="cube-vtx"><input semantic="POSITION" source="#cube-pos"/></vertices>
-    <triangles material="mat" count="12"><input semantic="VERTEX" source="#cube-vtx" offset="0"/>
-      <p>0 2 1 0 3 2 4 5 6 4 6 7 0 1 5 0 5 4 3 7 6 3 6 2 0 4 7 0 7 3 1 2 6 1 6 5</p></triangles>
+    <triangles material="mat" count="6"><input semantic="VERTEX" source="#cube-vtx" offset="0"/>
+      <p>0 2 1 0 3 2 4 5 6 4 6 7 0 1 5 0 5 4</p></triangles>
+    <triangles material="mat2" count="6"><input semantic="VERTEX" source="#cube-vtx" offset="0"/>
+      <p>3 7 6 3 6 2 0 4 7 0 7 3 1 2 6 1 6 5</p></triangles>
   </mesh></geometry></library_geometries>
   <library_visual_scenes><visual_scene id="scene"><node id="cube-node">
     <instance_geometry url="#cube"><bind_material><technique_common>
-      <instance_material symbol="mat" target="#red"/></technique_common></bind_material>
+      <instance_material symbol="mat" target="#red"/>
+      <instance_material symbol="mat2" target="#blue"/></technique_common></bind_material>
     </instance_geometry></node></visual_scene></library_visual_scenes>
   <scene><instance_visual_scene url="#scene"/></scene>
 </COLLADA>

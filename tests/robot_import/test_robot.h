@@ -7,7 +7,8 @@
 
 namespace mmbench::testing {
 
-// The COLLADA cube: 8 vertices, 12 triangles, 10 x 20 x 30 cm from its origin, red.
+// The COLLADA cube: 8 vertices, 12 triangles, 10 x 20 x 30 cm from its origin; two submeshes
+// of 6 triangles and all 8 vertices each, red (bottom, top, front) and blue.
 extern const char* const kCubeDae;
 // The ASCII STL tetrahedron: 4 vertices, corners at the origin and 0.1 m along each axis.
 extern const char* const kTetraStl;

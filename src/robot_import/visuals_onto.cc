@@ -72,8 +72,9 @@ class TreeMatcher {
   // the links with a body, a parent before its children
   std::vector<LinkOnBody> Match() {
     const urdf::Link& root = *urdf_.getRoot();
+    // not MuJoCo's world body, which a ROS description's root link "world" would name
     int body = mj_name2id(m_, mjOBJ_BODY, root.name.c_str());
-    if (body < 0) body = mj_name2id(m_, mjOBJ_BODY, "arm_base");
+    if (body <= 0) body = mj_name2id(m_, mjOBJ_BODY, "arm_base");
     if (body >= 0) Add(root, body, true);
     return std::move(links_);
   }

@@ -25,7 +25,8 @@ struct VisualsSummary {
 
 // Writes the output directory, which appears only once complete. A URDF link's visuals go onto
 // the scene's body of its name, or, for a link fixed to another, onto that link's body; the
-// URDF's root link is the frame of its body or of mmbench's mount body arm_base. Throws
+// URDF's root link is the frame of its body (other than MuJoCo's world) or of mmbench's mount body
+// arm_base. Throws
 // InputError naming the URDF and the link when the two kinematic trees do not agree (joint
 // names, types, axes, and the link frames' poses at random joint positions up to a fixed offset
 // per link) or a link with visuals has no body.

@@ -23,7 +23,8 @@ void SetupImportUrdfCommand(CLI::App& app) {
   CLI::App* cmd =
       app.add_subcommand("import-urdf",
                          "turn a URDF (meshes in any format assimp reads) into a scene, a nominal "
-                         "model and a scenario for mmbench run (docs/robot_import.md)");
+                         "model and a scenario for mmbench run, or dress a scene's robot in its "
+                         "visual meshes (docs/robot_import.md)");
   cmd->add_option("urdf", a->options.urdf, "the robot's URDF (xacro already expanded)")->required();
   cmd->add_option("--out", a->options.out, "output directory (created when complete)")->required();
   CLI::Option* tool = cmd->add_option(

@@ -237,12 +237,17 @@ TEST_F(Ur5eImport, C1WipesWithTheImportedArm) {
   EXPECT_TRUE(fs::exists(run.path() / "metrics.json"));
 }
 
-// --visuals-onto: the test description's visuals onto models/scene.xml's UR5e
+// --visuals-onto: the test description's visuals onto models/scene.xml's UR5e (the URDF's
+// base_link, fixed to its root, is the frame of arm_base)
 class Ur5eVisuals : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new testing::TempDir("visuals_ur5e");
-    const fs::path urdf = testing::WriteTestRobot(dir_->path(), testing::Ur5eUrdfWithVisuals());
+    // rooted at a link "world", as ROS descriptions are
+    const fs::path urdf = testing::WriteTestRobot(
+        dir_->path(),
+        testing::Ur5eUrdfWithVisuals("<link name='world'/><joint name='world_joint' type='fixed'>"
+                                     "<parent link='world'/><child link='base_link'/></joint>"));
     const testing::Outcome r = testing::RunMmbench(
         "import-urdf " + urdf.string() + " --visuals-onto " + Scene().string() + " --out " +
         Out().string() + " --package-path test_description=" + (dir_->path() / "robot").string());

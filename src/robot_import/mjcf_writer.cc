@@ -14,12 +14,6 @@ namespace {
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
-XMLElement* Child(XMLDocument& doc, XMLElement* parent, const char* tag) {
-  XMLElement* e = doc.NewElement(tag);
-  parent->InsertEndChild(e);
-  return e;
-}
-
 // the section `tag` of <mujoco>, created when the world has none
 XMLElement* Section(XMLDocument& doc, const char* tag) {
   XMLElement* mujoco = doc.FirstChildElement("mujoco");

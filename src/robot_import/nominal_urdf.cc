@@ -10,12 +10,6 @@ namespace {
 using tinyxml2::XMLDocument;
 using tinyxml2::XMLElement;
 
-XMLElement* Child(XMLDocument& doc, XMLElement* parent, const char* tag) {
-  XMLElement* e = doc.NewElement(tag);
-  parent->InsertEndChild(e);
-  return e;
-}
-
 void SetOrigin(XMLElement* e, const Eigen::Vector3d& xyz, const Eigen::Vector3d& rpy) {
   e->SetAttribute("xyz", Numbers({xyz.x(), xyz.y(), xyz.z()}).c_str());
   e->SetAttribute("rpy", Numbers({rpy.x(), rpy.y(), rpy.z()}).c_str());

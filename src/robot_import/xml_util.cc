@@ -40,6 +40,13 @@ void AddHeaderComment(tinyxml2::XMLDocument& doc, const std::string& comment) {
   }
 }
 
+tinyxml2::XMLElement* Child(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent,
+                            const char* tag) {
+  tinyxml2::XMLElement* e = doc.NewElement(tag);
+  parent->InsertEndChild(e);
+  return e;
+}
+
 std::string Numbers(const std::vector<double>& values) {
   std::string text;
   for (double v : values) text += (text.empty() ? "" : " ") + FormatDouble(v);

@@ -18,6 +18,10 @@ void SetHeaderComment(tinyxml2::XMLDocument& doc, const std::string& comment);
 // Inserts `comment` before the comments that precede the root element.
 void AddHeaderComment(tinyxml2::XMLDocument& doc, const std::string& comment);
 
+// A new element `tag`, appended to `parent`'s children.
+tinyxml2::XMLElement* Child(tinyxml2::XMLDocument& doc, tinyxml2::XMLElement* parent,
+                            const char* tag);
+
 // "a b c": the shortest text of each number that reads back exactly
 std::string Numbers(const std::vector<double>& values);
 // The three numbers of attribute `name` of `e` (`fallback` when it is absent).

@@ -33,7 +33,7 @@ mmbench_test(controllers_test controllers/filters_test.cc controllers/task_imped
 add_test(NAME mmbench_help COMMAND mmbench --help)
 add_test(NAME mmbench_version COMMAND mmbench --version)
 set_tests_properties(mmbench_version PROPERTIES
-  PASS_REGULAR_EXPRESSION "mmbench [0-9.]+ \\(git ([0-9a-f]+|unknown), MuJoCo 2\\.2\\.2\\)")
+  PASS_REGULAR_EXPRESSION "mmbench [0-9.]+ \\(git ([0-9a-f]+(-dirty)?|unknown), MuJoCo 2\\.2\\.2\\)")
 file(GLOB_RECURSE MMBENCH_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
 list(FILTER MMBENCH_SCENARIOS EXCLUDE REGEX "/scenarios/sweeps/")  # sweep files, not scenarios
 add_test(NAME mmbench_validate_scenarios COMMAND mmbench validate ${MMBENCH_SCENARIOS})

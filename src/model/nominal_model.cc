@@ -9,6 +9,8 @@
 #include <kdl/jntarrayvel.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
 #include <stdexcept>
+
+#include "model/kdl_eigen.h"
 #include <utility>
 
 #include "model/urdf_chain.h"
@@ -130,10 +132,7 @@ void NominalDynamics::Compute(const Eigen::VectorXd& q, const Eigen::VectorXd& q
   jacdot_->JntToJacDot(s.q_qd, s.jacdot);
   out.Jdot = s.jacdot.data;
 
-  for (int r = 0; r < 3; ++r) {
-    out.X_AT.translation()(r) = s.X_AT.p(r);
-    for (int c = 0; c < 3; ++c) out.X_AT.linear()(r, c) = s.X_AT.M(r, c);
-  }
+  out.X_AT = ToEigen(s.X_AT);
 }
 
 void NominalDynamics::ComputeGravity(const Eigen::VectorXd& q, Eigen::VectorXd& G) {

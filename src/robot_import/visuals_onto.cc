@@ -9,12 +9,14 @@
 #include <random>
 
 #include "config/problems.h"
+#include "model/kdl_eigen.h"
 #include "model/urdf_chain.h"
 #include "record/output_dir.h"
 #include "robot_import/link_geoms.h"
 #include "robot_import/mjcf_writer.h"
 #include "robot_import/urdf_tree.h"
 #include "robot_import/xml_util.h"
+#include "sim/plant_io.h"
 
 namespace mmbench {
 namespace {
@@ -30,13 +32,6 @@ struct MujocoDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
-
-Pose BodyPose(const mjData* d, int b) {
-  Pose X = Pose::Identity();
-  X.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * b);
-  X.translation() = Eigen::Vector3d(d->xpos + 3 * b);
-  return X;
-}
 
 Pose FromUrdf(const urdf::Pose& p) {
   Pose X = Pose::Identity();
@@ -124,14 +119,9 @@ class TreeMatcher {
 Pose LinkInBody(const mjData* d, int root_body, const LinkOnBody& l) {
   KDL::JntArray q(l.qpos.size());
   for (size_t i = 0; i < l.qpos.size(); ++i) q(i) = d->qpos[l.qpos[i]];
-  KDL::Frame f;
-  KDL::ChainFkSolverPos_recursive(l.chain).JntToCart(q, f);
-  Pose X_RL = Pose::Identity();
-  for (int i = 0; i < 3; ++i) {
-    X_RL.translation()(i) = f.p(i);
-    for (int k = 0; k < 3; ++k) X_RL.linear()(i, k) = f.M(i, k);
-  }
-  return BodyPose(d, l.body).inverse() * BodyPose(d, root_body) * X_RL;
+  KDL::Frame X_RL;
+  KDL::ChainFkSolverPos_recursive(l.chain).JntToCart(q, X_RL);
+  return BodyPose(d, l.body).inverse() * BodyPose(d, root_body) * ToEigen(X_RL);
 }
 
 // Sets the offsets of `links` at the scene's qpos0 and checks that the URDF's link frames keep

@@ -22,6 +22,13 @@ Eigen::Isometry3d SitePose(const mjData* d, int site) {
   return X;
 }
 
+Eigen::Isometry3d BodyPose(const mjData* d, int body) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translation() = Eigen::Vector3d(d->xpos + 3 * body);
+  X.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * body);
+  return X;
+}
+
 PlantIo::PlantIo(const Scene& scene, const SensorConfig& noise, std::uint64_t seed)
     : scene_(scene), noise_(noise), rng_(seed) {}
 

@@ -17,6 +17,8 @@ BaseState TrueBaseState(const Scene& scene, const mjData* d);
 
 // The pose in {I} of site `site` (after MuJoCo's position stage).
 Eigen::Isometry3d SitePose(const mjData* d, int site);
+// The pose of body `body` in {I}.
+Eigen::Isometry3d BodyPose(const mjData* d, int body);
 
 class PlantIo {
  public:

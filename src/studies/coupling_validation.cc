@@ -7,6 +7,7 @@
 
 #include "config/problems.h"
 #include "controllers/registry.h"
+#include "model/kdl_eigen.h"
 #include "scenario/load.h"
 
 namespace mmbench {
@@ -14,16 +15,6 @@ namespace {
 
 // the static part is the mean over this long before the base starts (s)
 constexpr double kStaticWindow = 2.0;
-
-Eigen::Vector3d ToEigen(const KDL::Vector& v) { return {v.x(), v.y(), v.z()}; }
-
-Eigen::Matrix3d ToEigen(const KDL::RotationalInertia& I) {
-  Eigen::Matrix3d out;
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) out(r, c) = I.data[3 * r + c];
-  }
-  return out;
-}
 
 // mass properties in {A} turned into {I}
 RigidMass Rotate(const RigidMass& b, const Eigen::Matrix3d& R_IA) {

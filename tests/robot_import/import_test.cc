@@ -13,11 +13,13 @@
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <random>
 
+#include "model/kdl_eigen.h"
 #include "model/nominal_model.h"
 #include "model/urdf_chain.h"
 #include "robot_import/test_robot.h"
 #include "scenario/load.h"
 #include "scene/scene.h"
+#include "sim/plant_io.h"
 #include "support/cli.h"
 #include "support/plant_terms.h"
 
@@ -36,22 +38,6 @@ ModelPtr Load(const fs::path& scene) {
   ModelPtr m(mj_loadXML(scene.c_str(), nullptr, error, sizeof(error)));
   EXPECT_TRUE(m) << error;
   return m;
-}
-
-Eigen::Isometry3d BodyPose(const mjData* d, int b) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  X.linear() = Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * b);
-  X.translation() = Eigen::Vector3d(d->xpos + 3 * b);
-  return X;
-}
-
-Eigen::Isometry3d ToEigen(const KDL::Frame& f) {
-  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
-  for (int i = 0; i < 3; ++i) {
-    X.translation()(i) = f.p(i);
-    for (int j = 0; j < 3; ++j) X.linear()(i, j) = f.M(i, j);
-  }
-  return X;
 }
 
 // pose of `tip` in `root` from the URDF's KDL chain, joints set from `q` by name

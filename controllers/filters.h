@@ -1,5 +1,6 @@
 // Discrete-time linear filters built from continuous transfer functions, for the uncertainty-
-// and-disturbance estimators of the controllers (FACTS.md section 3: G_f1, G_f2). A continuous
+// and-disturbance estimators of the controllers (G_f1, G_f2: docs/paper_facts.md#filters).
+// A continuous transfer function
 //   G(s) = num(s) / den(s)
 // is discretized at the control period T, either by Tustin's rule s = (2/T) (z - 1)/(z + 1) or by
 // an exact zero-order hold, into

@@ -3,9 +3,10 @@
 
   Arm kinematics: Universal Robots' published DH parameters of the UR5e (d1 0.1625, a2 -0.425,
   a3 -0.3922, d4 0.1333, d5 0.0997, d6 0.0996 m), laid out in the link frames of MuJoCo
-  Menagerie's universal_robots_ur5e so that its inertial parameters (set A of shared/FACTS.md:
-  masses, centres of mass, diagonal inertias, armature 0.1) apply unchanged. The offsets along the
-  parallel joint axes 2-4 (0.138, -0.131, 0.1263 m) add up to d4.
+  Menagerie's universal_robots_ur5e so that its inertial parameters (set A of
+  docs/paper_facts.md#inertial-parameters: masses, centres of mass, diagonal inertias, armature
+  0.1) apply unchanged. The offsets along the parallel joint axes 2-4 (0.138, -0.131, 0.1263 m)
+  add up to d4.
   Joint friction from the paper's Gazebo code: Coulomb 2 N m, viscous 0.2 N m s/rad (the
   scenario's robot.joint_friction and robot.joint_damping replace them at load).
   Torque-controlled: motor actuators with the UR5e's torque limits (150/28 N m; the scenario's

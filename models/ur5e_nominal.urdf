@@ -1,16 +1,17 @@
 <?xml version="1.0"?>
 <!--
-  The controllers' nominal model of the UR5e: parameter set B of shared/FACTS.md, from Universal
-  Robots' own ROS 2 description (UniversalRobots/Universal_Robots_ROS2_Description,
-  config/ur5e/physical_parameters.yaml and default kinematics, urdf/ur_macro.xacro frames).
+  The controllers' nominal model of the UR5e: parameter set B of
+  docs/paper_facts.md#inertial-parameters, from Universal Robots' own ROS 2 description
+  (UniversalRobots/Universal_Robots_ROS2_Description, config/ur5e/physical_parameters.yaml and
+  default kinematics, urdf/ur_macro.xacro frames).
   Its masses, centres of mass and full inertia tensors differ from the plant's (set A, see
   scene.xml), so the model error the controllers face is a real one. No rotor inertia (armature):
   UR's description has none; the nominal model's `armature` option can add it.
 
   Kinematic chain used by mmbench: base_link (the arm's mount, x forward, z up) to tool_center
   (centre of the wiping sphere, 0.03 m beyond the flange along tool0's z). The tool frame is
-  tool0 turned by pi about z, so that the start pose of shared/FACTS.md has the paper's
-  orientation RPY (-pi/2, 0, 0).
+  tool0 turned by pi about z, so that the start pose (docs/paper_facts.md#start-pose) has the
+  paper's orientation RPY (-pi/2, 0, 0).
 -->
 <robot name="ur5e_nominal">
   <link name="base_link"/>

@@ -7,7 +7,8 @@ seed: 1
 robot:
   scene: ../models/scene.xml
   nominal_urdf: ../models/ur5e_nominal.urdf
-  initial_q: [0.6051, -1.5177, 2.1652, 2.4940, -0.6051, 0.0]   # rad, FACTS.md section 1
+  # the start pose (docs/paper_facts.md#start-pose)
+  initial_q: [0.6051, -1.5177, 2.1652, 2.4940, -0.6051, 0.0]   # rad
 control:
   period: 0.008            # s, 125 Hz as in the paper
   controller: joint_pd

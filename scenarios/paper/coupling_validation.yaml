@@ -13,7 +13,7 @@ robot:
   # "the manipulator applies joint impedance control to maintain the joint position of
   # [1, 0.14, -1.45, 4.41, -1.35, 0]" (paper 4.2)
   initial_q: [1.0, 0.14, -1.45, 4.41, -1.35, 0.0]   # rad
-  joint_friction: 2.0         # N m, Coulomb on every joint (the paper's Gazebo code, FACTS.md 1)
+  joint_friction: 2.0         # N m, Coulomb on every joint (docs/paper_facts.md#ur5e-arm)
   joint_damping: 0.2          # N m s/rad, viscous on every joint (same source)
 
 control:
@@ -25,24 +25,24 @@ base:
   kv_yaw: 400.0               # N m s/rad: as high_dynamic.yaml (our choice)
   kp_position: 1.0            # 1/s: as high_dynamic.yaml (our choice)
   motion:
-    start_time: 10.0          # s (FACTS.md 1)
+    start_time: 10.0          # s (docs/paper_facts.md#timeline)
     forward_speed: 0.2        # m/s (paper section 4.3)
-    forward_accel: 2.0        # m/s^2: the MiR-100's acceleration limit (FACTS.md 2)
+    forward_accel: 2.0        # m/s^2: the MiR-100's acceleration limit (docs/paper_facts.md#base)
     # "random changes in the movement of the mobile base" (paper 4.3): as high_dynamic.yaml,
     # our choice of 0.02 m/s, 0.02 m/s, 0.02 rad/s RMS in the band 0.1-0.5 Hz
     random_rms: [0.02, 0.02, 0.02]
     random_band: [0.1, 0.5]   # Hz
-    # the lateral sinusoid with an 8 s period (paper 4.3), +-0.064 m (FACTS.md 1)
+    # the lateral sinusoid (paper 4.3): 8 s period, +-0.064 m (docs/paper_facts.md#base-motions)
     lateral_amplitude: 0.064  # m
     lateral_period: 8.0       # s
-    # the yaw oscillation (FACTS.md 1): our choice, 0.05 rad, same period
+    # the yaw oscillation (docs/paper_facts.md#base-motions): our choice, 0.05 rad, same period
     yaw_amplitude: 0.05       # rad
     yaw_period: 8.0           # s
 
 sensors:
   ft_force_noise: 0.1         # N std on the flange force (our choice, as high_dynamic.yaml)
   ft_torque_noise: 0.005      # N m std on the flange torque (our choice)
-  odom_linear_noise: 0.01     # m/s std on the base velocity (the paper's code, FACTS.md 1)
+  odom_linear_noise: 0.01     # m/s std on the base velocity (docs/paper_facts.md#noise)
   odom_angular_noise: 0.01    # rad/s std on the base yaw rate (same)
 
 task:
@@ -55,6 +55,7 @@ task:
   force_levels: [0.0]         # N
 
 task_control:
-  # G_f1 = 36/(s^2 + 8.485 s + 36) (the defaults; FACTS.md 3): its s G_f1 differentiates the
-  # odometry's base twist for the predicted coupling wrench, discretized by Tustin's rule
+  # G_f1 = 36/(s^2 + 8.485 s + 36) (the defaults; docs/paper_facts.md#filters): its s G_f1
+  # differentiates the odometry's base twist for the predicted coupling wrench, discretized by
+  # Tustin's rule
   discretization: tustin

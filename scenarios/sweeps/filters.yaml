@@ -1,4 +1,4 @@
-# The estimators' filters (shared/FACTS.md section 3): the bandwidth of the feedback UDE's
+# The estimators' filters (docs/paper_facts.md#filters): the bandwidth of the feedback UDE's
 # low-pass G_f2 (scale 1: 6 rad/s on the forces, 3 rad/s on the moments, the paper's), from a
 # quarter to four times it, against the G_f1 factor: 1 is the theory's unit-DC filter, 3 the
 # paper's printed 108 s/(s^2 + 8.485 s + 36). G_f1 enters C1 only; C2 and C3 repeat across the

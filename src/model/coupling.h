@@ -1,7 +1,7 @@
 // Kinematics of the arm on the moving base, paper eqs. (kine1), (kine7):
 //   x_dot = eta_dot + J_hat q_dot + d,   J_hat = diag(R_IA, R_IA) J_A,   d = [w_IB x P_I; 0],
-// with P_I the tool point relative to the base origin, in {I}. FACTS.md section 4: d uses the
-// base's angular velocity w_IB.
+// with P_I the tool point relative to the base origin, in {I}. d uses the base's angular
+// velocity w_IB (docs/paper_facts.md#inconsistencies, item 1).
 #pragma once
 
 #include <Eigen/Core>

@@ -38,15 +38,16 @@ struct RobotConfig {
   std::string scene;         // MJCF of the simulated truth; relative paths: from the scenario
   std::string nominal_urdf;  // URDF of the controllers' nominal model
   std::string nominal_root_link = "base_link";  // its link at the arm's mount (body arm_base)
-  // start configuration (rad): inverse kinematics of the tool centre at (0.2, 0.4, 0.45) m in
-  // the arm's mount frame, tool z along +y (shared/FACTS.md section 1)
+  // start configuration (rad): inverse kinematics of the flange at (0.2, 0.4, 0.45) m in the
+  // arm's mount frame, tool z along +y (docs/paper_facts.md#start-pose)
   Vec6 initial_q{0.6051, -1.5177, 2.1652, 2.4940, -0.6051, 0.0};
   double tool_extra_mass = 0.0;     // payload on the plant's tool, beyond the F/T sensor (kg)
   Vec6 joint_torque_disturbance{};  // constant torque on the arm joints, unknown to the controllers
                                     // (N m)
   Vec6 torque_limits{150.0, 150.0, 150.0, 28.0, 28.0, 28.0};  // actuator limits (N m), UR5e
-  double joint_friction = 2.0;  // Coulomb friction of every arm joint (N m), FACTS.md
-  double joint_damping = 0.2;   // viscous friction of every arm joint (N m s/rad), FACTS.md
+  // joint friction of the paper's code (docs/paper_facts.md#ur5e-arm)
+  double joint_friction = 2.0;  // Coulomb friction of every arm joint (N m)
+  double joint_damping = 0.2;   // viscous friction of every arm joint (N m s/rad)
 
   template <class V>
   void Visit(V& v) {
@@ -198,14 +199,13 @@ struct JointPdConfig {
   }
 };
 
-// The task-space reference of the wall-wiping timeline (shared/FACTS.md section 1), in {I}:
+// The task-space reference of the wall-wiping timeline (docs/paper_facts.md#timeline), in {I}:
 // the tool starts at its start pose; from base.motion.start_time its x follows the base's
 // commanded forward motion; from approach_start it moves to the wall (quintic in y), arriving at
 // contact_start, when motion/force mode starts: K_f and the normal-force schedule switch on (each
 // change of the desired force a ramp of force_ramp) and z wipes a sinusoid; from
 // release_start K_f and the force ramp to zero, reached at release_end; full motion control
-// after that, y returning to its start (quintic) over as long as the release took (FACTS.md 1:
-// "after 55 s, y off the wall").
+// after that, y returning to its start (quintic) over as long as the release took.
 struct TaskConfig {
   double approach_start = 15.0;  // s
   double contact_start = 20.0;   // s

@@ -1,7 +1,7 @@
-// The discrete filters against independent computations: the Tustin coefficients of FACTS.md
-// section 3, the continuous frequency response at Tustin's warped frequency, gain and phase
-// measured by running Step() on sinusoids, and the analytic step responses that a zero-order
-// hold reproduces exactly at the sample instants.
+// The discrete filters against independent computations: the Tustin coefficients of
+// docs/paper_facts.md#filters, the continuous frequency response at Tustin's warped frequency,
+// gain and phase measured by running Step() on sinusoids, and the analytic step responses that a
+// zero-order hold reproduces exactly at the sample instants.
 #include "controllers/filters.h"
 
 #include <gtest/gtest.h>
@@ -32,7 +32,7 @@ constexpr Discretization kMethods[] = {Discretization::kTustin, Discretization::
 // w / (s + w)
 ContinuousTf LowPass(double w) { return {{w}, {1.0, w}}; }
 
-// the unit-DC 2nd-order Butterworth low-pass at 6 rad/s of FACTS.md section 3
+// the unit-DC 2nd-order Butterworth low-pass at 6 rad/s (docs/paper_facts.md#filters)
 ContinuousTf Butterworth() { return {{36.0}, {1.0, 8.485, 36.0}}; }
 
 // G_f1 as the paper prints it
@@ -262,7 +262,7 @@ TEST(TimesSTest, DerivativeOfTheButterworthLowPass) {
   EXPECT_EQ(s_g.num, (std::vector<double>{36.0, 0.0}));
   EXPECT_EQ(s_g.den, Butterworth().den);
 
-  // FACTS.md section 3: the printed G_f1 is 3 s times the low-pass, so its DC gain is 0
+  // the printed G_f1 is 3 s times the low-pass, so its DC gain is 0 (docs/paper_facts.md#filters)
   for (Discretization method : kMethods) {
     const DiscreteFilter derivative = DiscreteFilter::FromContinuous(s_g, kPeriod, method);
     const DiscreteFilter gf1 = DiscreteFilter::FromContinuous(PrintedGf1(), kPeriod, method);

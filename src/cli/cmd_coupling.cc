@@ -1,6 +1,5 @@
 // mmbench coupling [SCENARIO] [--out DIR] [--seed N] [--set key=value ...]
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -11,6 +10,7 @@
 
 #include "cli/commands.h"
 #include "record/output_dir.h"
+#include "record/write_file.h"
 #include "scenario/load.h"
 #include "sim/run_scenario.h"
 #include "studies/coupling_validation.h"
@@ -24,18 +24,13 @@ struct CouplingOptions {
   std::string out = "out/coupling";
   std::optional<std::uint64_t> seed;
   std::vector<std::string> sets;
+  bool force = false;
 };
 
 constexpr const char* kAxes[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
 
 // the second window starts this long after the base, past its start transient (s)
 constexpr double kSettle = 1.0;
-
-void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error(path + ": write failed");
-}
 
 std::string Csv(const std::vector<CouplingSample>& samples) {
   // one row per control tick: measured, predicted (s G_f1), exact-acceleration wrenches
@@ -116,10 +111,10 @@ std::string Markdown(const CouplingStudy& study, const CouplingErrors& settled,
   Table(study.errors, s);
   Table(settled, s);
   s << "The paper (section 4.2): \"RMSE and MAE ... 2.71, 3.38, and 6.77, 8.19 for x and y "
-       "directions\". These four numbers cannot all be RMSE/MAE pairs: read as (RMSE, MAE) per "
-       "axis, x = (2.71, 3.38) would have an MAE above its RMSE, which is impossible "
-       "(shared/FACTS.md section 4); read as RMSE (x, y) = (2.71, 3.38) and MAE (x, y) = "
-       "(6.77, 8.19) the same holds. Only the orders of magnitude compare.\n\n"
+       "directions\". No reading makes these four numbers RMSE/MAE pairs, since an MAE never "
+       "exceeds its RMSE: as (RMSE, MAE) per axis, x = (2.71, 3.38) has its MAE above its RMSE; "
+       "as RMSE (x, y) = (2.71, 3.38) and MAE (x, y) = (6.77, 8.19), both MAEs are above their "
+       "RMSEs (docs/paper_facts.md#inconsistencies). Only the orders of magnitude compare.\n\n"
        "Prediction: nominal model (parameter set B) at the measured q, the arm moving rigidly "
        "with the base, base accelerations from the odometry's twist through s G_f1, G_f1 = "
        "36/(s^2 + 8.485 s + 36), discretized at the control period ("
@@ -140,11 +135,11 @@ void RunCoupling(const CouplingOptions& o) {
   const CouplingStudy study = RunCouplingStudy(scene, nominal, scenario);
   const CouplingErrors settled =
       ComputeCouplingErrors(study.samples, scenario.base.motion.start_time + kSettle);
-  OutputDir out(o.out);
-  WriteText(out.File("coupling.csv"), Csv(study.samples));
-  WriteText(out.File("coupling.json"), Json(study, settled, scenario).dump(2) + "\n");
-  WriteText(out.File("coupling.md"), Markdown(study, settled, scenario));
-  WriteText(out.File("scenario.resolved.yaml"), ResolvedYaml(scenario));
+  OutputDir out(o.out, {"coupling", o.force});
+  WriteFileAtomic(out.File("coupling.csv"), Csv(study.samples));
+  WriteFileAtomic(out.File("coupling.json"), Json(study, settled, scenario).dump(2) + "\n");
+  WriteFileAtomic(out.File("coupling.md"), Markdown(study, settled, scenario));
+  WriteFileAtomic(out.File("scenario.resolved.yaml"), ResolvedYaml(scenario));
   out.Commit();
 
   std::cout << Markdown(study, settled, scenario);
@@ -162,6 +157,7 @@ void SetupCouplingCommand(CLI::App& app) {
   cmd->add_option("scenario", o->scenario, "scenario file (YAML)")->capture_default_str();
   cmd->add_option("--out", o->out, "output directory (appears when complete)")
       ->capture_default_str();
+  cmd->add_flag("--force", o->force, kForceHelp);
   cmd->add_option("--seed", o->seed, "override the scenario's seed");
   cmd->add_option("--set", o->sets, "override a scenario value, key.path=value (repeatable)");
   cmd->callback([o] { RunCoupling(*o); });

@@ -49,6 +49,7 @@ add_library(mmbench_core
   src/config/yaml_reader.cc
   src/config/yaml_writer.cc
   src/config/overrides.cc
+  src/config/safe_name.cc
   src/scenario/load.cc
   src/model/urdf_chain.cc
   src/model/nominal_model.cc

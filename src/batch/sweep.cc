@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +15,7 @@
 #include "batch/sweep_table.h"
 #include "batch/table.h"
 #include "config/problems.h"
+#include "config/safe_name.h"
 #include "config/yaml_reader.h"
 #include "config/yaml_writer.h"
 #include "scenario/load.h"
@@ -352,9 +352,7 @@ std::vector<SweepRun> SweepRuns(const Sweep& s) {
         r.controller = controller;
         r.seed_index = k;
         r.seed = DeriveSeed(s.seed, s.axes, values, k);
-        std::string safe = controller;
-        for (char& ch : safe) ch = std::isalnum(static_cast<unsigned char>(ch)) ? ch : '-';
-        r.id = safe + "_s" + std::to_string(k) + "_" +
+        r.id = SafeName(controller) + "_s" + std::to_string(k) + "_" +
                Hex(Fnv1a64("controller=" + controller + "\n" + Coordinates(s.axes, values, k)));
         runs.push_back(std::move(r));
       }

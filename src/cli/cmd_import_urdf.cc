@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "config/problems.h"
+#include "config/safe_name.h"
 #include "robot_import/import.h"
 #include "robot_import/visuals_onto.h"
 
@@ -75,8 +76,8 @@ void SetupImportUrdfCommand(CLI::App& app) {
     std::cout << "mmbench import-urdf: " << s.robot << ", " << s.moving_joints << " moving joints, "
               << s.mesh_files << " mesh files; wrote " << out << '\n';
     if (s.scenario) {
-      std::cout << "run it:  mmbench run " << out << "/scenario.yaml --out out/" << s.robot
-                << " [--controller C1 ...]\n";
+      std::cout << "run it:  mmbench run " << out << "/scenario.yaml --out out/"
+                << SafeName(s.robot) << " [--controller C1 ...]\n";
     } else {
       std::cout << "no scenario written: mmbench run drives arms of 6 joints\n";
     }

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "config/problems.h"
+#include "config/safe_name.h"
 
 namespace mmbench {
 
@@ -19,6 +20,11 @@ std::string Check::Violation(double x) const {
 }
 
 std::string Check::Violation(const std::string& s) const {
+  if (safe_name && !IsSafeName(s)) {
+    return "must be 1 to " + std::to_string(kMaxSafeNameLength) +
+           " of the characters A-Z a-z 0-9 _ . - and not start with '.' (it names files), got '" +
+           s + "'";
+  }
   if (choices.empty()) return "";
   for (const std::string& c : choices) {
     if (c == s) return "";

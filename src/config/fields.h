@@ -10,13 +10,14 @@
 
 namespace mmbench {
 
-// The admissible values of a field: a numeric interval (applied to each element of an array) or
-// a list of allowed strings.
+// The admissible values of a field: a numeric interval (applied to each element of an array), a
+// list of allowed strings, or a name safe as a file name (config/safe_name.h).
 struct Check {
   double min = -std::numeric_limits<double>::infinity();
   double max = std::numeric_limits<double>::infinity();
   bool min_exclusive = false;
   std::vector<std::string> choices;
+  bool safe_name = false;
 
   static Check AtLeast(double lo) {
     return {lo, std::numeric_limits<double>::infinity(), false, {}};
@@ -26,6 +27,11 @@ struct Check {
   static Check OneOf(std::vector<std::string> allowed) {
     Check c;
     c.choices = std::move(allowed);
+    return c;
+  }
+  static Check SafeName() {
+    Check c;
+    c.safe_name = true;
     return c;
   }
 

@@ -7,6 +7,7 @@
 #include <fstream>
 
 #include "config/problems.h"
+#include "config/safe_name.h"
 #include "config/yaml_writer.h"
 #include "record/output_dir.h"
 #include "robot_import/link_geoms.h"
@@ -33,7 +34,7 @@ void WriteScenario(const ArmTree& arm, const std::vector<double>& initial_q,
                      ":\nthe default scenario (joint PD hold of initial_q, base still) "
                      "on it; every value not given\nhere takes its default (mmbench run writes "
                      "them all into scenario.resolved.yaml).");
-  y << YAML::BeginMap << YAML::Key << "name" << YAML::Value << arm.model->getName();
+  y << YAML::BeginMap << YAML::Key << "name" << YAML::Value << SafeName(arm.model->getName());
   y << YAML::Key << "description" << YAML::Value
     << "joint PD hold of the imported arm " + arm.model->getName();
   y << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;

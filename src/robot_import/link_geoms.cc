@@ -2,6 +2,9 @@
 
 #include <filesystem>
 #include <map>
+#include <utility>
+
+#include "config/safe_name.h"
 
 namespace mmbench {
 
@@ -65,7 +68,9 @@ std::vector<PendingGeom> CollectGeoms(const urdf::ModelInterface& model,
 ArmGeometry ConvertGeoms(const std::vector<PendingGeom>& pending, const std::string& dir,
                          int& files) {
   ArmGeometry geometry;
-  std::map<std::string, int> per_link;
+  std::map<std::string, std::string> link_stem;  // a link's name made safe and unique
+  std::set<std::string> stems;
+  std::map<std::pair<std::string, bool>, int> per_link;  // meshes so far of (link, visual)
   for (const PendingGeom& p : pending) {
     LinkGeoms& link = geometry[p.link];
     std::vector<ImportedGeom>& list = p.visual ? link.visual : link.collision;
@@ -73,8 +78,15 @@ ArmGeometry ConvertGeoms(const std::vector<PendingGeom>& pending, const std::str
       list.push_back(p.geom);
       continue;
     }
-    const std::string stem = p.link + (p.visual ? "_visual" : "_collision") +
-                             std::to_string(per_link[p.link + (p.visual ? "v" : "c")]++);
+    if (!link_stem.count(p.link)) {
+      std::string stem = SafeName(p.link);
+      for (int k = 2; !stems.insert(stem).second; ++k) {
+        stem = SafeName(p.link) + "-" + std::to_string(k);
+      }
+      link_stem[p.link] = stem;
+    }
+    const std::string stem = link_stem[p.link] + (p.visual ? "_visual" : "_collision") +
+                             std::to_string(per_link[{p.link, p.visual}]++);
     for (const MeshPart& part : ConvertMesh(p.source, p.scale, dir, stem)) {
       ImportedGeom g = p.geom;
       g.mesh_file = "meshes/" + fs::path(part.file).filename().string();

@@ -32,8 +32,9 @@ std::vector<PendingGeom> CollectGeoms(const urdf::ModelInterface& model,
                                       const std::set<std::string>& skipped_links, bool collisions);
 
 // The geoms of `pending` by link, their meshes converted into `dir` (one STL per submesh, named
-// <link>_visual<i>_<k>.stl or <link>_collision<i>_<k>.stl, referred to as meshes/<name>); adds
-// the number of files written to `files`.
+// <link>_visual<i>_<k>.stl or <link>_collision<i>_<k>.stl, referred to as meshes/<name>, where
+// <link> is the link's name made safe, SafeName, and unique: "-2", "-3" ... after a repeat);
+// adds the number of files written to `files`.
 ArmGeometry ConvertGeoms(const std::vector<PendingGeom>& pending, const std::string& dir,
                          int& files);
 

@@ -365,7 +365,8 @@ struct Scenario {
 
   template <class V>
   void Visit(V& v) {
-    v.Field("name", name, "scenario name");
+    v.Field("name", name, "scenario name, which names its files: A-Z a-z 0-9 _ . -",
+            Check::SafeName());
     v.Field("description", description, "what the scenario is for");
     v.Field("duration", duration, "simulated time (s)", Check::Range(0.001, 3600.0));
     v.Field("seed", seed, "seed of every random source (noise, random base motion)");

@@ -2,7 +2,11 @@
 // defaults fill in; the resolved copy reads back to the same scenario.
 #include <gtest/gtest.h>
 
+#include <string>
+#include <vector>
+
 #include "config/problems.h"
+#include "config/safe_name.h"
 #include "scenario/load.h"
 
 namespace mmbench {
@@ -51,6 +55,10 @@ INSTANTIATE_TEST_SUITE_P(
         Fault{"ElementOutOfRange", "joint_pd:\n  kp: [1, 1, 1, 1, 1, -1]\n", "joint_pd.kp", 2,
               "[5] must be >= 0"},
         Fault{"NotAnInteger", "seed: 1.5\n", "seed", 1, "must be a non-negative integer"},
+        Fault{"NameIsAPath", "duration: 1\nname: ../../escape/evil\n", "name", 2,
+              "must be 1 to 100 of the characters A-Z a-z 0-9 _ . - and not start with '.'"},
+        Fault{"NameIsHidden", "name: .hidden\n", "name", 1, "not start with '.'"},
+        Fault{"NameHasASpace", "name: low dynamic\n", "name", 1, "got 'low dynamic'"},
         Fault{"UnknownController", "control:\n  controller: joint_pdd\n", "control.controller", 2,
               "did you mean 'joint_pd'?"},
         Fault{"PeriodNotMultiple", "control:\n  period: 0.0085\n", "control.period", 2,
@@ -80,6 +88,25 @@ TEST(ScenarioTest, OverridesAreCheckedAndNamed) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'wall.stiffness'"), std::string::npos);
   }
   EXPECT_THROW(LoadScenarioText("", "x.yaml", ".", {"no_equals_sign"}), InputError);
+}
+
+TEST(SafeNameTest, SafeNamesAreSinglePathComponents) {
+  for (const char* ok : {"low_dynamic", "a.b-c_1", "C1", "x..y"}) EXPECT_TRUE(IsSafeName(ok)) << ok;
+  for (const std::string bad : {"", ".", "..", "../x", ".hidden", "a/b", "a b", "a\\b", "é"}) {
+    EXPECT_FALSE(IsSafeName(bad)) << bad;
+  }
+  EXPECT_TRUE(IsSafeName(std::string(100, 'a')));
+  EXPECT_FALSE(IsSafeName(std::string(101, 'a')));
+  EXPECT_EQ(SafeName("../../../outside/pwn"), "_._.._.._outside_pwn");
+  EXPECT_EQ(SafeName("ok_name"), "ok_name");
+  EXPECT_EQ(SafeName(""), "_");
+  EXPECT_EQ(SafeName(".."), "_.");
+  EXPECT_EQ(SafeName("a b/c"), "a_b_c");
+  EXPECT_EQ(SafeName(std::string(150, 'x')), std::string(100, 'x'));
+  for (const std::string& name :
+       std::vector<std::string>{"", "..", "/", "../../x", "\n", ".a", std::string(300, '/')}) {
+    EXPECT_TRUE(IsSafeName(SafeName(name))) << name;
+  }
 }
 
 TEST(ScenarioTest, MissingFileIsNamed) {

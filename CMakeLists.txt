@@ -117,6 +117,7 @@ add_executable(mmbench
   src/cli/cmd_coupling.cc
   src/cli/cmd_sweep.cc
   src/cli/cmd_import_urdf.cc
+  src/cli/option_checks.cc
 )
 target_link_libraries(mmbench PRIVATE mmbench_core mmbench_render CLI11::CLI11)
 target_include_directories(mmbench PRIVATE src)

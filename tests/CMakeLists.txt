@@ -18,7 +18,7 @@ mmbench_test(config_test scenario/config_test.cc)
 mmbench_test(model_test model/nominal_model_test.cc model/coupling_test.cc)
 mmbench_test(scene_test scene/wall_test.cc)
 mmbench_test(sim_test sim/hold_test.cc sim/experiment_test.cc)
-mmbench_test(cli_test cli/cli_test.cc)
+mmbench_test(cli_test cli/cli_test.cc cli/input_test.cc)
 mmbench_test(batch_test batch/ablation_test.cc)
 mmbench_test(sweep_test batch/sweep_test.cc)
 mmbench_test(coupling_test studies/coupling_validation_test.cc)
@@ -34,8 +34,8 @@ add_test(NAME mmbench_help COMMAND mmbench --help)
 add_test(NAME mmbench_version COMMAND mmbench --version)
 set_tests_properties(mmbench_version PROPERTIES
   PASS_REGULAR_EXPRESSION "mmbench [0-9.]+ \\(git ([0-9a-f]+(-dirty)?|unknown), MuJoCo 2\\.2\\.2\\)")
+# every shipped scenario and sweep file
 file(GLOB_RECURSE MMBENCH_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
-list(FILTER MMBENCH_SCENARIOS EXCLUDE REGEX "/scenarios/sweeps/")  # sweep files, not scenarios
 add_test(NAME mmbench_validate_scenarios COMMAND mmbench validate ${MMBENCH_SCENARIOS})
 
 # the figures of an ablation and the plots of a sweep (scripts/plot_*.py); skipped without

@@ -221,9 +221,7 @@ std::uint64_t Fnv1a64(const std::string& text) {
 }
 
 Sweep LoadSweep(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError({path, 0, 0}, "", "cannot open the sweep file");
-  YAML::Node root = ParseYaml(ReadText(path), path);
+  YAML::Node root = ParseYaml(ReadInputFile(path, "sweep file"), path);
   ReadContext ctx;
   ctx.file = path;
   SweepConfig c;
@@ -328,6 +326,10 @@ Sweep LoadSweep(const std::string& path) {
                  {"axes", axes}};
   s.hash = Hex(Fnv1a64(s.canonical.dump() + "\n" + ReadText(s.scenario_file)));
   return s;
+}
+
+bool IsSweepFile(const std::string& path) {
+  return ParseYaml(ReadInputFile(path, "scenario or sweep file"), path)["axes"].IsDefined();
 }
 
 std::uint64_t DeriveSeed(std::uint64_t sweep_seed, const std::vector<SweepAxis>& axes,

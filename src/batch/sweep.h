@@ -97,6 +97,10 @@ std::uint64_t Fnv1a64(const std::string& text);
 // Reads and validates a sweep file; throws InputError with file:line:key for every problem.
 Sweep LoadSweep(const std::string& path);
 
+// Whether the YAML file `path` is a sweep file (it has a top-level key `axes`), not a scenario.
+// Throws InputError when it is no YAML map.
+bool IsSweepFile(const std::string& path);
+
 // Every run: grid points (last axis fastest) x controllers x seeds.
 std::vector<SweepRun> SweepRuns(const Sweep& sweep);
 

@@ -1,4 +1,5 @@
 // mmbench ablation [SCENARIO...] [--controllers C1,C2,C3,C4] [--seeds N] [--jobs J] [--out DIR]
+#include <climits>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -6,6 +7,7 @@
 
 #include "batch/ablation.h"
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 
 namespace mmbench {
 
@@ -21,8 +23,9 @@ void SetupAblationCommand(CLI::App& app) {
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--seeds", o->seeds, "seeds 1..N per scenario and controller")
-      ->capture_default_str();
-  cmd->add_option("--jobs", o->jobs, "threads (default: every core)");
+      ->capture_default_str()
+      ->check(WholeIn(1, INT_MAX));
+  cmd->add_option("--jobs", o->jobs, "threads (default: every core)")->check(WholeIn(1, kMaxJobs));
   cmd->add_option("--out", o->out, "output directory (appears when complete)")
       ->capture_default_str();
   cmd->add_option("--timeseries", o->timeseries, "per-run time series kept: none, first, all")

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 #include "record/output_dir.h"
 #include "scenario/load.h"
 #include "sim/run_scenario.h"
@@ -162,7 +163,7 @@ void SetupCouplingCommand(CLI::App& app) {
   cmd->add_option("scenario", o->scenario, "scenario file (YAML)")->capture_default_str();
   cmd->add_option("--out", o->out, "output directory (appears when complete)")
       ->capture_default_str();
-  cmd->add_option("--seed", o->seed, "override the scenario's seed");
+  cmd->add_option("--seed", o->seed, "override the scenario's seed")->check(WholeIn(0, UINT64_MAX));
   cmd->add_option("--set", o->sets, "override a scenario value, key.path=value (repeatable)");
   cmd->callback([o] { RunCoupling(*o); });
 }

@@ -6,12 +6,18 @@
 #include <memory>
 
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 #include "config/problems.h"
 #include "config/safe_name.h"
 #include "robot_import/import.h"
 #include "robot_import/visuals_onto.h"
+#include "scenario/scenario.h"
 
 namespace mmbench {
+
+// the farthest --base-mount from the base's origin along each axis (m): beyond, the arm would
+// hang off its base or stand in the wall
+constexpr double kMaxBaseMount = 2.0;
 
 void SetupImportUrdfCommand(CLI::App& app) {
   struct Args {
@@ -35,14 +41,16 @@ void SetupImportUrdfCommand(CLI::App& app) {
                                        "position of the arm's root on the base, in the base frame "
                                        "(m; default: where the UR5e sits)")
                            ->delimiter(',')
-                           ->expected(3);
+                           ->expected(3)
+                           ->check(NumberIn(-kMaxBaseMount, kMaxBaseMount));
   cmd->add_option("--package-path", a->package_paths,
                   "where a ROS package of package:// mesh paths is, NAME=DIR (repeatable)");
   CLI::Option* initial_q =
       cmd->add_option("--initial-q", a->options.initial_q,
                       "the scenario's start configuration, one value per moving joint (default: "
                       "zeros)")
-          ->delimiter(',');
+          ->delimiter(',')
+          ->check(NumberIn(-kInitialQLimit, kInitialQLimit));
   cmd->add_option("--visuals-onto", a->visuals_onto,
                   "instead: put the URDF's visuals onto the bodies of this MJCF scene's robot "
                   "(the same robot: the kinematics are checked) and write DIR/scene.xml only")

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 #include "controllers/registry.h"
 #include "metrics/metrics.h"
 #include "record/output_dir.h"
@@ -59,7 +60,7 @@ void AddRunOptions(CLI::App* cmd, RunOptions& o) {
   cmd->add_option("scenario", o.scenario, "scenario file (YAML)")->required();
   cmd->add_option("--out", o.out, "output directory (created when the run is complete)")
       ->required();
-  cmd->add_option("--seed", o.seed, "override the scenario's seed");
+  cmd->add_option("--seed", o.seed, "override the scenario's seed")->check(WholeIn(0, UINT64_MAX));
   std::string ids;
   for (const std::string& id : ControllerIds()) ids += (ids.empty() ? "" : ", ") + id;
   cmd->add_option("--controller", o.controller, "override the scenario's controller: " + ids);

@@ -4,6 +4,7 @@
 
 #include "batch/sweep.h"
 #include "cli/commands.h"
+#include "cli/option_checks.h"
 
 namespace mmbench {
 
@@ -14,7 +15,7 @@ void SetupSweepCommand(CLI::App& app) {
       "sweep", "run a sweep file's grid x controllers x seeds; resumable, in shards if asked");
   cmd->add_option("file", o->file, "sweep file (YAML)")->required();
   cmd->add_option("--out", o->out, "output directory (re-running resumes it)")->required();
-  cmd->add_option("--jobs", o->jobs, "threads (default: every core)");
+  cmd->add_option("--jobs", o->jobs, "threads (default: every core)")->check(WholeIn(1, kMaxJobs));
   cmd->add_option("--shard", *shard, "run only shard K of N: the runs with index % N == K-1")
       ->capture_default_str();
   cmd->callback([o, shard] {

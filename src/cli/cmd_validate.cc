@@ -1,7 +1,8 @@
-// mmbench validate FILE...: checks scenario files without running them.
+// mmbench validate FILE...: checks scenario and sweep files without running them.
 #include <iostream>
 #include <memory>
 
+#include "batch/sweep.h"
 #include "cli/commands.h"
 #include "config/problems.h"
 #include "scenario/load.h"
@@ -10,14 +11,21 @@ namespace mmbench {
 
 void SetupValidateCommand(CLI::App& app) {
   auto files = std::make_shared<std::vector<std::string>>();
-  CLI::App* cmd = app.add_subcommand("validate", "check scenario files without running them");
-  cmd->add_option("files", *files, "scenario files (YAML)")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "validate",
+      "check scenario and sweep files (told apart by a top-level key axes) without running them; "
+      "a sweep's every axis value is loaded with its base scenario, as mmbench sweep does");
+  cmd->add_option("files", *files, "scenario or sweep files (YAML)")->required();
   cmd->callback([files] {
     bool all_ok = true;
     for (const std::string& f : *files) {
       try {
-        LoadScenario(f);
-        std::cout << f << ": ok\n";
+        if (IsSweepFile(f)) {
+          std::cout << f << ": ok (a sweep of " << SweepRuns(LoadSweep(f)).size() << " runs)\n";
+        } else {
+          LoadScenario(f);
+          std::cout << f << ": ok\n";
+        }
       } catch (const InputError& e) {
         std::cerr << e.what();
         all_ok = false;

@@ -1,9 +1,35 @@
 #include "config/yaml_reader.h"
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 namespace mmbench {
 
+namespace {
+
+// whether key path `a` is `b` or below it ("b.c", "b[2]")
+bool Within(const std::string& a, const std::string& b) {
+  return a.compare(0, b.size(), b) == 0 &&
+         (a.size() == b.size() || a[b.size()] == '.' || a[b.size()] == '[');
+}
+
+}  // namespace
+
 Location ReadContext::Where(const std::string& key, const YAML::Node& node) const {
-  if (overridden.count(key)) return {"command line (--set " + key + ")", 0, 0};
+  std::vector<std::string> by;
+  for (const auto& [path, assignment] : overridden) {
+    if ((Within(key, path) || Within(path, key)) &&
+        std::find(by.begin(), by.end(), assignment) == by.end()) {
+      by.push_back(assignment);
+    }
+  }
+  if (!by.empty()) {
+    std::string text = "command line (--set " + by[0];
+    for (size_t i = 1; i < by.size(); ++i) text += ", --set " + by[i];
+    return {text + ")", 0, 0};
+  }
   const YAML::Mark mark = node.Mark();
   if (mark.is_null()) return {file, 0, 0};
   return {file, mark.line + 1, mark.column + 1};
@@ -114,6 +140,22 @@ YAML::Node ParseYaml(const std::string& text, const std::string& file) {
   } catch (const YAML::ParserException& e) {
     throw InputError({file, e.mark.line + 1, e.mark.column + 1}, "", "malformed YAML: " + e.msg);
   }
+}
+
+std::string ReadInputFile(const std::string& path, const std::string& what) {
+  if (std::filesystem::is_directory(path)) {
+    throw InputError({path, 0, 0}, "", "is a folder, not a " + what);
+  }
+  std::ifstream in(path);
+  if (!in) throw InputError({path, 0, 0}, "", "cannot read the " + what);
+  std::ostringstream text;
+  text << in.rdbuf();  // nothing to copy fails the stream: an empty file, reported below
+  std::istringstream lines(text.str());
+  for (std::string line; std::getline(lines, line);) {
+    const size_t first = line.find_first_not_of(" \t\r");
+    if (first != std::string::npos && line[first] != '#') return text.str();
+  }
+  throw InputError({path, 0, 0}, "", "the " + what + " is empty (nothing but blanks and comments)");
 }
 
 }  // namespace mmbench

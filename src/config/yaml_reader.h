@@ -7,7 +7,6 @@
 #include <array>
 #include <cstdint>
 #include <map>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -18,11 +17,13 @@ namespace mmbench {
 
 // State shared by the readers of one document.
 struct ReadContext {
-  std::string file;                         // the document's name in messages
-  std::set<std::string> overridden;         // key paths set on the command line
-  std::map<std::string, Location> located;  // where each key that was present was read
+  std::string file;                               // the document's name in messages
+  std::map<std::string, std::string> overridden;  // key paths set on the command line -> by what
+  std::map<std::string, Location> located;        // where each key that was present was read
   Problems problems;
 
+  // The command line when an assignment set `key`, a key above it or one below it (the
+  // assignments named), else the place of `node` in the file.
   Location Where(const std::string& key, const YAML::Node& node) const;
 };
 
@@ -148,5 +149,9 @@ class YamlReader {
 
 // Parses `text` as a YAML document; a syntax error becomes an InputError at its line.
 YAML::Node ParseYaml(const std::string& text, const std::string& file);
+
+// The text of the file `path`, a `what` (e.g. "scenario file"); an InputError naming it when it
+// is a folder, cannot be read, or holds nothing but blanks and comments.
+std::string ReadInputFile(const std::string& path, const std::string& what);
 
 }  // namespace mmbench

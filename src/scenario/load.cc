@@ -2,8 +2,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <tuple>
 
 #include "config/overrides.h"
@@ -105,7 +103,8 @@ Scenario LoadScenarioText(const std::string& text, const std::string& file, cons
   YAML::Node root = ParseYaml(text, file);
   ReadContext ctx;
   ctx.file = file;
-  ctx.overridden = ApplyOverrides(root, overrides);
+  ctx.overridden =
+      ApplyOverrides(root, overrides, [] { return YAML::Load(ToYaml(Scenario{}, "defaults")); });
 
   Scenario s;
   YamlReader reader(root, &ctx, "");
@@ -122,12 +121,9 @@ Scenario LoadScenarioText(const std::string& text, const std::string& file, cons
 }
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path);
-  if (!in) throw InputError({path, 0, 0}, "", "cannot open the scenario file");
-  std::ostringstream text;
-  text << in.rdbuf();
+  const std::string text = ReadInputFile(path, "scenario file");
   const std::string dir = fs::path(path).parent_path().string();
-  return LoadScenarioText(text.str(), path, dir.empty() ? "." : dir, overrides);
+  return LoadScenarioText(text, path, dir.empty() ? "." : dir, overrides);
 }
 
 std::string ResolvedYaml(const Scenario& scenario) {

@@ -34,6 +34,9 @@ struct ControlConfig {
   }
 };
 
+// The bound of every start joint angle, robot.initial_q (rad; m for a prismatic joint).
+constexpr double kInitialQLimit = 6.3;
+
 struct RobotConfig {
   std::string scene;         // MJCF of the simulated truth; relative paths: from the scenario
   std::string nominal_urdf;  // URDF of the controllers' nominal model
@@ -56,7 +59,8 @@ struct RobotConfig {
             "URDF of the nominal model; relative to the scenario file");
     v.Field("nominal_root_link", nominal_root_link,
             "the nominal model's link at the arm's mount (the scene's body arm_base)");
-    v.Field("initial_q", initial_q, "initial arm joint angles (rad)", Check::Range(-6.3, 6.3));
+    v.Field("initial_q", initial_q, "initial arm joint angles (rad)",
+            Check::Range(-kInitialQLimit, kInitialQLimit));
     v.Field("tool_extra_mass", tool_extra_mass,
             "payload added to the plant's tool beyond the F/T sensor; the controllers assume the "
             "tool's own mass, so they read its weight as a contact force (kg)",

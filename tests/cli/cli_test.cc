@@ -74,6 +74,29 @@ TEST(CliTest, ValidateReportsEveryFile) {
   EXPECT_NE(r.output.find("bad.yaml:1:7: seed:"), std::string::npos) << r.output;
 }
 
+TEST(CliTest, ValidateTellsSweepFilesByTheirAxesAndChecksEveryValue) {
+  const TempDir temp("validate_sweeps");
+  const fs::path& dir = temp.path();
+  const std::string sweep = "name: t\nscenario: " + kHold + "\ncontrollers: [C4, joint_pd]\n";
+  Write(dir / "good.yaml", sweep + "axes:\n  - {key: wall.stiffness, values: [1000, 5000]}\n");
+  Write(dir / "bad.yaml", sweep + "axes:\n  - {key: wall.stiffness, values: [1000, -5]}\n");
+  Write(dir / "no_scenario.yaml", "name: t\ncontrollers: [C4]\naxes: []\n");
+  const Outcome r =
+      Mmbench("validate " + kHold + " " + (dir / "good.yaml").string() + " " +
+              (dir / "bad.yaml").string() + " " + (dir / "no_scenario.yaml").string());
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.output.find("hold.yaml: ok\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("good.yaml: ok (a sweep of 4 runs)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bad.yaml:5:5: axes[0]: wall.stiffness=-5 does not load: "
+                          "wall.stiffness: must be >= 1"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("no_scenario.yaml: scenario: is required"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("no_scenario.yaml:3:7: axes: needs at least 1 axis"), std::string::npos)
+      << r.output;
+}
+
 TEST(CliTest, UsageErrorsExitTwo) {
   EXPECT_EQ(Mmbench("run").code, 2);
   EXPECT_EQ(Mmbench("frobnicate").code, 2);

@@ -55,6 +55,9 @@ INSTANTIATE_TEST_SUITE_P(
         Fault{"ElementOutOfRange", "joint_pd:\n  kp: [1, 1, 1, 1, 1, -1]\n", "joint_pd.kp", 2,
               "[5] must be >= 0"},
         Fault{"NotAnInteger", "seed: 1.5\n", "seed", 1, "must be a non-negative integer"},
+        Fault{"NegativeSeed", "seed: -1\n", "seed", 1, "must be a non-negative integer"},
+        Fault{"SeedBeyond64Bits", "seed: 18446744073709551616\n", "seed", 1,
+              "must be a non-negative integer"},
         Fault{"NameIsAPath", "duration: 1\nname: ../../escape/evil\n", "name", 2,
               "must be 1 to 100 of the characters A-Z a-z 0-9 _ . - and not start with '.'"},
         Fault{"NameIsHidden", "name: .hidden\n", "name", 1, "not start with '.'"},
@@ -88,6 +91,59 @@ TEST(ScenarioTest, OverridesAreCheckedAndNamed) {
     EXPECT_NE(std::string(e.what()).find("did you mean 'wall.stiffness'"), std::string::npos);
   }
   EXPECT_THROW(LoadScenarioText("", "x.yaml", ".", {"no_equals_sign"}), InputError);
+}
+
+// where a problem is: the assignment that set the key, a key above it or one below it
+std::string WhereOf(const std::string& yaml, const std::vector<std::string>& sets) {
+  try {
+    LoadScenarioText(yaml, "f.yaml", ".", sets);
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.problems().list().size(), 1u) << e.what();
+    const Problem& p = e.problems().list()[0];
+    return p.where.file + (p.where.line ? ":" + std::to_string(p.where.line) : "") + ": " + p.key;
+  }
+  return "accepted";
+}
+
+TEST(ScenarioTest, OverrideProblemsNameTheAssignment) {
+  const std::string file = "wall:\n  stiffness: 5000\ntask_control:\n  K_d: [1, 2, 3, 4, 5, 6]\n";
+  EXPECT_EQ(WhereOf(file, {"wall.stiffness=-1"}),
+            "command line (--set wall.stiffness=-1): wall.stiffness");
+  EXPECT_EQ(WhereOf(file, {"wall={stiffness: -1}"}),
+            "command line (--set wall={stiffness: -1}): wall.stiffness");
+  EXPECT_EQ(WhereOf(file, {"task_control.K_d[3]=-4"}),
+            "command line (--set task_control.K_d[3]=-4): task_control.K_d");
+  EXPECT_EQ(WhereOf(file, {"nosuch.key=1"}), "command line (--set nosuch.key=1): nosuch");
+  EXPECT_EQ(WhereOf(file, {"task.contact_start=1000", "duration=9"}),
+            "command line (--set task.contact_start=1000): task");
+  EXPECT_EQ(WhereOf(file, {"task_control.K_d[6]=1"}),
+            "command line (--set task_control.K_d[6]=1): task_control.K_d[6]");
+  // a problem of the file itself stays the file's
+  EXPECT_EQ(WhereOf("wall:\n  stiffness: -1\n", {"duration=9"}), "f.yaml:2: wall.stiffness");
+}
+
+TEST(ScenarioTest, OverridesSetListElements) {
+  const Scenario defaults;
+  // lists the file leaves out: the default list, one element changed
+  const Scenario a = LoadScenarioText("duration: 2\n", "a.yaml", ".",
+                                      {"task_control.K_d[2]=300", "task_control.G_f2[0].num=[12]",
+                                       "task_control.G_f2[5].den=[1, 9, 12]"});
+  Vec6 K_d = defaults.task_control.K_d;
+  K_d[2] = 300;
+  EXPECT_EQ(a.task_control.K_d, K_d);
+  EXPECT_EQ(a.task_control.G_f2[0].num, std::vector<double>{12});
+  EXPECT_EQ(a.task_control.G_f2[0].den, defaults.task_control.G_f2[0].den);
+  EXPECT_EQ(a.task_control.G_f2[5].num, defaults.task_control.G_f2[5].num);
+  EXPECT_EQ(a.task_control.G_f2[5].den, (std::vector<double>{1, 9, 12}));
+  for (int i = 1; i < 5; ++i) {
+    EXPECT_EQ(a.task_control.G_f2[i].num, defaults.task_control.G_f2[i].num);
+    EXPECT_EQ(a.task_control.G_f2[i].den, defaults.task_control.G_f2[i].den);
+  }
+  EXPECT_EQ(a.duration, 2.0);
+  // lists of the file: its list, one element changed
+  const Scenario b = LoadScenarioText("task_control:\n  K_d: [1, 2, 3, 4, 5, 6]\n", "b.yaml", ".",
+                                      {"task_control.K_d[5]=60"});
+  EXPECT_EQ(b.task_control.K_d, (Vec6{1, 2, 3, 4, 5, 60}));
 }
 
 TEST(SafeNameTest, SafeNamesAreSinglePathComponents) {

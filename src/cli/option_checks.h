@@ -1,0 +1,19 @@
+// Checks of command-line numbers for CLI11's ->check(): a value outside is a usage error that
+// names the option (exit 2), before anything runs.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <cstdint>
+
+namespace mmbench {
+
+// The most threads of --jobs.
+constexpr std::uint64_t kMaxJobs = 1024;
+
+// A whole number from `lo` to `hi`, written with digits only (no sign, fraction or exponent).
+CLI::Validator WholeIn(std::uint64_t lo, std::uint64_t hi);
+
+// A finite number from `lo` to `hi`.
+CLI::Validator NumberIn(double lo, double hi);
+
+}  // namespace mmbench

@@ -63,6 +63,7 @@ add_library(mmbench_core
   src/sim/run_scenario.cc
   src/record/timeseries.cc
   src/record/output_dir.cc
+  src/record/write_file.cc
   src/metrics/metrics.cc
   src/batch/batch.cc
   src/batch/ablation.cc

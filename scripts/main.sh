@@ -6,7 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/setup.sh
 ./scripts/build.sh
-./build/mmbench ablation --out out/ablation "$@"
+./build/mmbench ablation --out out/ablation --force "$@"  # replaces an earlier run's
 if /usr/bin/python3 -c "import matplotlib" 2>/dev/null; then
   /usr/bin/python3 scripts/plot_ablation.py out/ablation
 fi

@@ -54,3 +54,6 @@ if(Python3_FOUND)
                    $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
   set_tests_properties(plot_sweep PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# fuzz targets of the input parsers, and the replay of their seeds and regressions
+add_subdirectory(fuzz)

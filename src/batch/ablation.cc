@@ -1,13 +1,18 @@
 #include "batch/ablation.h"
 
 #include <algorithm>
+#include <cstdio>
+#include <filesystem>
 #include <fstream>
+#include <optional>
 #include <thread>
 
 #include "batch/batch.h"
+#include "batch/sweep.h"
 #include "batch/table.h"
 #include "config/problems.h"
 #include "record/output_dir.h"
+#include "record/write_file.h"
 #include "scenario/load.h"
 #include "version.h"
 
@@ -26,10 +31,26 @@ std::vector<std::string> TableOrder(const std::vector<std::string>& ids) {
   return order;
 }
 
-void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error(path + ": write failed");
+// What an interrupted ablation must have been to be resumed: the mmbench build, every run's
+// resolved scenario and folder, and the time series kept, as 16 hex digits of their hash.
+std::string Identity(const std::vector<RunSpec>& specs, const std::string& timeseries) {
+  std::string text = std::string(MMBENCH_VERSION) + " (git " + MMBENCH_GIT_COMMIT + ")\n" +
+                     "timeseries=" + timeseries + "\n";
+  for (const RunSpec& spec : specs) text += spec.dir + "\n" + ResolvedYaml(spec.scenario);
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(Fnv1a64(text)));
+  return std::string("ablation ") + hex;
+}
+
+// the metrics of a run that an interrupted ablation finished, if it did
+std::optional<RunMetrics> FinishedRun(const std::filesystem::path& metrics_json) {
+  std::ifstream in(metrics_json);
+  if (!in) return std::nullopt;
+  try {
+    return MetricsFromJson(nlohmann::json::parse(in));
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
 }
 
 }  // namespace
@@ -77,23 +98,40 @@ Ablation RunAblation(const AblationOptions& o) {
   }
 
   a.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  OutputDir out(o.out);
+  OutputDir out(o.out, {"ablation", o.force, Identity(specs, o.timeseries)});
+  // the runs that an interrupted ablation of the same identity finished are kept, not run again
+  std::vector<size_t> todo;
+  std::vector<RunSpec> todo_specs;
+  for (size_t i = 0; i < specs.size(); ++i) {
+    const std::filesystem::path dir = std::filesystem::path(out.staging()) / specs[i].dir;
+    if (const std::optional<RunMetrics> done = FinishedRun(dir / "metrics.json")) {
+      a.runs[i].metrics = *done;
+    } else {
+      std::filesystem::remove_all(dir);  // what it left of the run: a time series, a temporary
+      todo.push_back(i);
+      todo_specs.push_back(std::move(specs[i]));
+    }
+  }
+  const int resumed = static_cast<int>(specs.size() - todo.size());
+  const std::string label =
+      "ablation" + (resumed ? " (" + std::to_string(resumed) + " already done)" : "");
   const auto start = std::chrono::steady_clock::now();
   const std::vector<RunOutcome> outcomes =
-      RunBatch(scenarios, specs, a.jobs, out, StderrProgress("ablation"));
+      todo.empty() ? std::vector<RunOutcome>{}
+                   : RunBatch(scenarios, todo_specs, a.jobs, out, StderrProgress(label, resumed));
   a.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (size_t i = 0; i < outcomes.size(); ++i) {
-    a.runs[i].metrics = outcomes[i].metrics;
-    a.runs[i].wall_seconds = outcomes[i].wall_seconds;
+  for (size_t k = 0; k < outcomes.size(); ++k) {
+    a.runs[todo[k]].metrics = outcomes[k].metrics;
+    a.runs[todo[k]].wall_seconds = outcomes[k].wall_seconds;
   }
   for (size_t i = 0; i < scenarios.size(); ++i) {
-    WriteText(out.File("scenarios/" + a.scenarios[i] + ".resolved.yaml"),
-              ResolvedYaml(scenarios[i]));
+    WriteFileAtomic(out.File("scenarios/" + a.scenarios[i] + ".resolved.yaml"),
+                    ResolvedYaml(scenarios[i]));
   }
-  WriteText(out.File("summary.json"), SummaryJson(a).dump(1) + "\n");
-  WriteText(out.File("table.md"), TableMarkdown(a));
-  WriteText(out.File("table.csv"), TableCsv(a));
-  WriteText(out.File("table.tex"), TableLatex(a));
+  WriteFileAtomic(out.File("summary.json"), SummaryJson(a).dump(1) + "\n");
+  WriteFileAtomic(out.File("table.md"), TableMarkdown(a));
+  WriteFileAtomic(out.File("table.csv"), TableCsv(a));
+  WriteFileAtomic(out.File("table.tex"), TableLatex(a));
   out.Commit();
   return a;
 }

@@ -17,6 +17,7 @@ struct AblationOptions {
   int seeds = 10;                      // seeds 1..seeds
   int jobs = 0;                        // threads; 0: every core
   std::string out;                     // output directory
+  bool force = false;                  // --force: replace an existing output of mmbench
   std::string timeseries = "first";    // per-run time series kept: none | first (seed 1) | all
   std::vector<std::string> overrides;  // --set key=value, applied to every scenario
 };
@@ -41,7 +42,9 @@ struct Ablation {
 std::vector<std::string> PaperScenarios();
 
 // Runs the ablation and writes, under options.out: runs/<scenario>/<controller>/seed_<n>/,
-// summary.json, table.md, table.csv and table.tex. The directory appears when complete.
+// summary.json, table.md, table.csv and table.tex. The directory appears when complete
+// (record/output_dir.h). Resumable: after a crash or a kill the same ablation (the same build,
+// resolved scenarios, controllers, seeds and --timeseries) keeps the runs it finished.
 Ablation RunAblation(const AblationOptions& options);
 
 nlohmann::json SummaryJson(const Ablation& ablation);

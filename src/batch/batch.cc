@@ -4,13 +4,13 @@
 
 #include <atomic>
 #include <chrono>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <mutex>
 #include <thread>
 
 #include "controllers/registry.h"
+#include "record/write_file.h"
 #include "scene/scene.h"
 #include "sim/run_scenario.h"
 
@@ -81,8 +81,9 @@ std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
   const RunDone write = [&](size_t i, const RunOutcome& outcome, const Timeseries& record) {
     if (outcome.failure) return;
     const RunSpec& spec = specs[i];
-    std::ofstream(out.File(spec.dir + "/metrics.json")) << ToJson(outcome.metrics).dump(2) << '\n';
     if (spec.keep_timeseries) record.WriteCsv(out.File(spec.dir + "/timeseries.csv"));
+    // last: a run whose metrics.json is there is finished (a resumed ablation keeps it)
+    WriteFileAtomic(out.File(spec.dir + "/metrics.json"), ToJson(outcome.metrics).dump(2) + "\n");
   };
   std::vector<RunOutcome> outcomes = RunBatch(scenarios, specs, jobs, write, progress);
   for (const RunOutcome& o : outcomes) {

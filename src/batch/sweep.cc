@@ -1,7 +1,5 @@
 #include "batch/sweep.h"
 
-#include <unistd.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +16,8 @@
 #include "config/safe_name.h"
 #include "config/yaml_reader.h"
 #include "config/yaml_writer.h"
+#include "record/output_dir.h"
+#include "record/write_file.h"
 #include "scenario/load.h"
 #include "version.h"
 
@@ -37,19 +37,6 @@ std::string ReadText(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
-}
-
-// writes a temporary file beside `path`, then renames it: `path` is whole or absent
-void WriteAtomically(const std::string& path, const std::string& text) {
-  fs::create_directories(fs::path(path).parent_path());
-  std::ostringstream tmp;
-  tmp << path << ".tmp-" << getpid() << "-" << std::this_thread::get_id();
-  {
-    std::ofstream out(tmp.str());
-    out << text;
-    if (!out.flush()) throw std::runtime_error(tmp.str() + ": write failed");
-  }
-  fs::rename(tmp.str(), path);
 }
 
 Location LocationOf(const ReadContext& ctx, const std::string& key) {
@@ -102,19 +89,22 @@ nlohmann::json ReadSweepJson(const std::string& dir) {
   return j;
 }
 
-// writes sweep.json into `dir`, or checks that the one there is of the same sweep
-void ClaimDir(const std::string& dir, const nlohmann::json& sweep_json) {
+// Stages the output folder `dir` of a sweep: a folder of the same sweep there is resumed (its
+// runs carried over), one of another sweep is refused unless `force`
+OutputDir ClaimDir(const std::string& dir, const nlohmann::json& sweep_json,
+                   const std::string& command, bool force) {
   const nlohmann::json old = ReadSweepJson(dir);
-  if (old.is_null()) {
-    WriteAtomically(dir + "/sweep.json", sweep_json.dump(1) + "\n");
-  } else if (old.at("hash") != sweep_json.at("hash")) {
+  const bool same = !old.is_null() && old.at("hash") == sweep_json.at("hash");
+  if (!old.is_null() && !same && !force) {
     throw InputError({dir + "/sweep.json", 0, 0}, "hash",
                      "this directory holds another sweep (hash " +
                          old.at("hash").get<std::string>() + ", this one " +
                          sweep_json.at("hash").get<std::string>() +
                          "): the sweep file or its base scenario changed; use a new output "
-                         "directory");
+                         "directory, or pass --force to replace it");
   }
+  const std::string identity = "sweep " + sweep_json.at("hash").get<std::string>();
+  return OutputDir(dir, {command, force, identity, same && !force});
 }
 
 // every numeric leaf of `j` as "a.b" or "a.b.0" -> value, in document order
@@ -159,7 +149,7 @@ void WriteSummaries(const std::string& dir) {
       {"done", runs.size()},
       {"failed", failed},
       {"runs", runs}};
-  WriteAtomically(dir + "/summary.json", summary.dump(1) + "\n");
+  WriteFileAtomic(dir + "/summary.json", summary.dump(1) + "\n");
 
   // summary.csv: the union of the numeric metrics, in order of first appearance
   std::vector<std::string> axes;
@@ -195,9 +185,9 @@ void WriteSummaries(const std::string& dir) {
     }
     csv << '\n';
   }
-  WriteAtomically(dir + "/summary.csv", csv.str());
+  WriteFileAtomic(dir + "/summary.csv", csv.str());
   for (const TableFile& t : SweepTables(sweep_json.at("sweep"), runs)) {
-    WriteAtomically(dir + "/tables/" + t.name, t.text);
+    WriteFileAtomic(dir + "/tables/" + t.name, t.text);
   }
 }
 
@@ -381,8 +371,12 @@ void ParseShard(const std::string& text, int* shard, int* shards) {
 SweepReport RunSweep(const SweepOptions& o) {
   const Sweep sweep = LoadSweep(o.file);
   const std::vector<SweepRun> all = SweepRuns(sweep);
-  fs::create_directories(o.out);
-  ClaimDir(o.out, SweepJson(sweep, all.size()));
+  const nlohmann::json sweep_json = SweepJson(sweep, all.size());
+  OutputDir out = ClaimDir(o.out, sweep_json, "sweep", o.force);
+  const std::string dir = out.staging();
+  if (!fs::exists(dir + "/sweep.json")) {
+    WriteFileAtomic(dir + "/sweep.json", sweep_json.dump(1) + "\n");
+  }
 
   // this shard's runs that are not finished yet, one shared scenario per grid point
   SweepReport report;
@@ -390,7 +384,7 @@ SweepReport RunSweep(const SweepOptions& o) {
   for (const SweepRun& r : all) {
     if (static_cast<int>(r.index % o.shards) != o.shard - 1) continue;
     ++report.total;
-    const std::string run_dir = o.out + "/runs/" + r.id;
+    const std::string run_dir = dir + "/runs/" + r.id;
     if (fs::exists(run_dir + "/metrics.json")) {
       ++report.skipped;
     } else {
@@ -441,7 +435,7 @@ SweepReport RunSweep(const SweepOptions& o) {
       record["timing"] = {{"wall_seconds", outcome.wall_seconds},
                           {"realtime_factor", outcome.metrics.realtime_factor}};
     }
-    WriteAtomically(o.out + "/" + specs[i].dir + "/metrics.json", record.dump(1) + "\n");
+    WriteFileAtomic(dir + "/" + specs[i].dir + "/metrics.json", record.dump(1) + "\n");
   };
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   const std::string label =
@@ -455,11 +449,12 @@ SweepReport RunSweep(const SweepOptions& o) {
   for (const RunOutcome& outcome : outcomes) {
     report.failed += outcome.failure || !outcome.metrics.status.ok();
   }
-  WriteSummaries(o.out);
+  WriteSummaries(dir);
+  out.Commit();
   return report;
 }
 
-void MergeSweeps(const std::vector<std::string>& dirs, const std::string& out) {
+void MergeSweeps(const std::vector<std::string>& dirs, const std::string& out, bool force) {
   if (dirs.empty()) throw InputError({"command line", 0, 0}, "", "merge needs sweep directories");
   // every input must be of one sweep
   std::vector<nlohmann::json> sweeps;
@@ -474,21 +469,24 @@ void MergeSweeps(const std::vector<std::string>& dirs, const std::string& out) {
     }
     sweeps.push_back(std::move(j));
   }
-  fs::create_directories(out);
-  ClaimDir(out, sweeps.front());
+  OutputDir staged = ClaimDir(out, sweeps.front(), "merge", force);
+  const std::string into = staged.staging();
+  if (!fs::exists(into + "/sweep.json")) {
+    WriteFileAtomic(into + "/sweep.json", sweeps.front().dump(1) + "\n");
+  }
 
   // the finished runs of every input, each copied whole
   for (const std::string& dir : dirs) {
-    if (!fs::exists(dir + "/runs") || fs::equivalent(dir, out)) continue;
+    if (!fs::exists(dir + "/runs")) continue;
     for (const fs::directory_entry& e : fs::directory_iterator(dir + "/runs")) {
       const fs::path metrics = e.path() / "metrics.json";
       if (!fs::exists(metrics)) continue;
-      const fs::path target = fs::path(out) / "runs" / e.path().filename();
-      fs::create_directories(target);
-      WriteAtomically((target / "metrics.json").string(), ReadText(metrics.string()));
+      WriteFileAtomic(into + "/runs/" + e.path().filename().string() + "/metrics.json",
+                      ReadText(metrics.string()));
     }
   }
-  WriteSummaries(out);
+  WriteSummaries(into);
+  staged.Commit();
 }
 
 }  // namespace mmbench

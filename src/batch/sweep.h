@@ -116,6 +116,7 @@ struct SweepOptions {
   int jobs = 0;      // threads; 0: every core
   int shard = 1;     // run only the runs with index % shards == shard - 1
   int shards = 1;
+  bool force = false;  // --force: replace an output of mmbench that is not of this sweep
 };
 
 struct SweepReport {
@@ -125,17 +126,18 @@ struct SweepReport {
   int failed = 0;  // of those run now: diverged or failed
 };
 
-// Runs the sweep's runs (of one shard) that `out` does not hold yet; writes out/sweep.json at
-// the first invocation, each run's out/runs/<id>/metrics.json atomically as it ends, then
-// out/summary.csv, out/summary.json and out/tables/ (batch/sweep_table.h) from every run present.
-// Refuses an `out` of another
-// sweep (a different hash).
+// Runs the sweep's runs (of one shard) that `out` does not hold yet, in its staging folder
+// (record/output_dir.h), which keeps them after a crash or a kill: sweep.json at the first
+// invocation, each run's runs/<id>/metrics.json atomically as it ends, then summary.csv,
+// summary.json and tables/ (batch/sweep_table.h) from every run present; `out` then appears or
+// is replaced. An `out` of the same sweep is resumed; one of another sweep (a different hash)
+// is refused unless options.force.
 SweepReport RunSweep(const SweepOptions& options);
 
 // Parses "K/N" (1 <= K <= N); throws InputError naming --shard otherwise.
 void ParseShard(const std::string& text, int* shard, int* shards);
 
 // Joins the outputs of shards of one sweep (same hash) into `out`, with its summaries.
-void MergeSweeps(const std::vector<std::string>& dirs, const std::string& out);
+void MergeSweeps(const std::vector<std::string>& dirs, const std::string& out, bool force);
 
 }  // namespace mmbench

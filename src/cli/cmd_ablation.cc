@@ -26,8 +26,10 @@ void SetupAblationCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(WholeIn(1, INT_MAX));
   cmd->add_option("--jobs", o->jobs, "threads (default: every core)")->check(WholeIn(1, kMaxJobs));
-  cmd->add_option("--out", o->out, "output directory (appears when complete)")
+  cmd->add_option("--out", o->out,
+                  "output directory (appears when complete; the same command resumes a crash)")
       ->capture_default_str();
+  cmd->add_flag("--force", o->force, kForceHelp);
   cmd->add_option("--timeseries", o->timeseries, "per-run time series kept: none, first, all")
       ->capture_default_str();
   cmd->add_option("--set", o->overrides, "override a value of every scenario, key.path=value");
@@ -39,8 +41,10 @@ void SetupAblationCommand(CLI::App& app) {
     for (const AblationRun& r : a.runs) run_seconds += r.wall_seconds;
     for (const AblationRun& r : a.runs) simulated += r.metrics.realtime_factor * r.wall_seconds;
     std::cerr << "ablation: " << a.runs.size() << " runs in " << a.wall_seconds << " s on "
-              << a.jobs << " threads; mean real-time factor per run " << simulated / run_seconds
-              << "; wrote " << o->out << '\n';
+              << a.jobs << " threads";
+    // runs resumed from an interrupted ablation took no time now
+    if (run_seconds > 0) std::cerr << "; mean real-time factor per run " << simulated / run_seconds;
+    std::cerr << "; wrote " << o->out << '\n';
   });
 }
 

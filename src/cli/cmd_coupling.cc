@@ -1,6 +1,5 @@
 // mmbench coupling [SCENARIO] [--out DIR] [--seed N] [--set key=value ...]
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -12,6 +11,7 @@
 #include "cli/commands.h"
 #include "cli/option_checks.h"
 #include "record/output_dir.h"
+#include "record/write_file.h"
 #include "scenario/load.h"
 #include "sim/run_scenario.h"
 #include "studies/coupling_validation.h"
@@ -25,18 +25,13 @@ struct CouplingOptions {
   std::string out = "out/coupling";
   std::optional<std::uint64_t> seed;
   std::vector<std::string> sets;
+  bool force = false;
 };
 
 constexpr const char* kAxes[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
 
 // the second window starts this long after the base, past its start transient (s)
 constexpr double kSettle = 1.0;
-
-void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error(path + ": write failed");
-}
 
 std::string Csv(const std::vector<CouplingSample>& samples) {
   // one row per control tick: measured, predicted (s G_f1), exact-acceleration wrenches
@@ -141,11 +136,11 @@ void RunCoupling(const CouplingOptions& o) {
   const CouplingStudy study = RunCouplingStudy(scene, nominal, scenario);
   const CouplingErrors settled =
       ComputeCouplingErrors(study.samples, scenario.base.motion.start_time + kSettle);
-  OutputDir out(o.out);
-  WriteText(out.File("coupling.csv"), Csv(study.samples));
-  WriteText(out.File("coupling.json"), Json(study, settled, scenario).dump(2) + "\n");
-  WriteText(out.File("coupling.md"), Markdown(study, settled, scenario));
-  WriteText(out.File("scenario.resolved.yaml"), ResolvedYaml(scenario));
+  OutputDir out(o.out, {"coupling", o.force});
+  WriteFileAtomic(out.File("coupling.csv"), Csv(study.samples));
+  WriteFileAtomic(out.File("coupling.json"), Json(study, settled, scenario).dump(2) + "\n");
+  WriteFileAtomic(out.File("coupling.md"), Markdown(study, settled, scenario));
+  WriteFileAtomic(out.File("scenario.resolved.yaml"), ResolvedYaml(scenario));
   out.Commit();
 
   std::cout << Markdown(study, settled, scenario);
@@ -163,6 +158,7 @@ void SetupCouplingCommand(CLI::App& app) {
   cmd->add_option("scenario", o->scenario, "scenario file (YAML)")->capture_default_str();
   cmd->add_option("--out", o->out, "output directory (appears when complete)")
       ->capture_default_str();
+  cmd->add_flag("--force", o->force, kForceHelp);
   cmd->add_option("--seed", o->seed, "override the scenario's seed")->check(WholeIn(0, UINT64_MAX));
   cmd->add_option("--set", o->sets, "override a scenario value, key.path=value (repeatable)");
   cmd->callback([o] { RunCoupling(*o); });

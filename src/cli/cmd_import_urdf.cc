@@ -34,6 +34,7 @@ void SetupImportUrdfCommand(CLI::App& app) {
                          "visual meshes (docs/robot_import.md)");
   cmd->add_option("urdf", a->options.urdf, "the robot's URDF (xacro already expanded)")->required();
   cmd->add_option("--out", a->options.out, "output directory (created when complete)")->required();
+  cmd->add_flag("--force", a->options.force, kForceHelp);
   CLI::Option* tool = cmd->add_option(
       "--tool-link", a->options.tool_link,
       "link that carries mmbench's tool (default: the child of the last moving joint)");
@@ -67,8 +68,8 @@ void SetupImportUrdfCommand(CLI::App& app) {
       a->options.packages[p.substr(0, eq)] = p.substr(eq + 1);
     }
     if (!a->visuals_onto.empty()) {
-      const VisualsSummary s = ImportVisualsOnto(
-          {a->options.urdf, a->visuals_onto, a->options.out, a->options.packages});
+      const VisualsSummary s = ImportVisualsOnto({a->options.urdf, a->visuals_onto, a->options.out,
+                                                  a->options.packages, a->options.force});
       std::cout << "mmbench import-urdf: " << s.geoms << " visual geoms of " << s.robot << " ("
                 << s.mesh_files << " mesh files) onto " << a->visuals_onto << "; wrote "
                 << a->options.out << "/scene.xml (no robot.urdf or scenario.yaml: the scene's "

@@ -1,7 +1,6 @@
 // mmbench run SCENARIO --out DIR [--seed N] [--controller ID] [--set key=value ...] [--render ...]
 #include "cli/cmd_run.h"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -12,27 +11,18 @@
 #include "metrics/metrics.h"
 #include "record/output_dir.h"
 #include "record/timeseries.h"
+#include "record/write_file.h"
 #include "scenario/load.h"
 #include "sim/run_scenario.h"
 
 namespace mmbench {
-namespace {
-
-void WriteText(const std::string& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) throw std::runtime_error(path + ": write failed");
-}
-
-}  // namespace
-
 void Run(const RunOptions& o) {
   std::vector<std::string> overrides = o.sets;
   if (o.seed) overrides.push_back("seed=" + std::to_string(*o.seed));
   if (!o.controller.empty()) overrides.push_back("control.controller=" + o.controller);
   const Scenario scenario = LoadScenario(o.scenario, overrides);
   const Scene scene(scenario);
-  OutputDir out(o.out);
+  OutputDir out(o.out, {o.render.enabled ? "render" : "run", o.force});
   const std::unique_ptr<RenderSession> render = MakeRenderSession(o.render, scene, scenario, out);
 
   Timeseries record;
@@ -40,9 +30,9 @@ void Run(const RunOptions& o) {
   const std::string rendered = render ? render->Finish() : "";
 
   record.WriteCsv(out.File("timeseries.csv"));
-  WriteText(out.File("metrics.json"),
-            ToJson(ComputeMetrics(record, scenario, result)).dump(2) + "\n");
-  WriteText(out.File("scenario.resolved.yaml"), ResolvedYaml(scenario));
+  WriteFileAtomic(out.File("metrics.json"),
+                  ToJson(ComputeMetrics(record, scenario, result)).dump(2) + "\n");
+  WriteFileAtomic(out.File("scenario.resolved.yaml"), ResolvedYaml(scenario));
   out.Commit();
 
   std::cerr << "mmbench run: " << scenario.name << " (" << scenario.control.controller << ", seed "
@@ -60,6 +50,7 @@ void AddRunOptions(CLI::App* cmd, RunOptions& o) {
   cmd->add_option("scenario", o.scenario, "scenario file (YAML)")->required();
   cmd->add_option("--out", o.out, "output directory (created when the run is complete)")
       ->required();
+  cmd->add_flag("--force", o.force, kForceHelp);
   cmd->add_option("--seed", o.seed, "override the scenario's seed")->check(WholeIn(0, UINT64_MAX));
   std::string ids;
   for (const std::string& id : ControllerIds()) ids += (ids.empty() ? "" : ", ") + id;

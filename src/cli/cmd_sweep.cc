@@ -15,6 +15,7 @@ void SetupSweepCommand(CLI::App& app) {
       "sweep", "run a sweep file's grid x controllers x seeds; resumable, in shards if asked");
   cmd->add_option("file", o->file, "sweep file (YAML)")->required();
   cmd->add_option("--out", o->out, "output directory (re-running resumes it)")->required();
+  cmd->add_flag("--force", o->force, kForceHelp);
   cmd->add_option("--jobs", o->jobs, "threads (default: every core)")->check(WholeIn(1, kMaxJobs));
   cmd->add_option("--shard", *shard, "run only shard K of N: the runs with index % N == K-1")
       ->capture_default_str();
@@ -32,8 +33,10 @@ void SetupSweepCommand(CLI::App& app) {
       app.add_subcommand("merge", "join the output directories of one sweep's shards");
   merge->add_option("dirs", *dirs, "sweep output directories")->required();
   merge->add_option("--out", *out, "merged output directory")->required();
-  merge->callback([dirs, out] {
-    MergeSweeps(*dirs, *out);
+  auto force = std::make_shared<bool>(false);
+  merge->add_flag("--force", *force, kForceHelp);
+  merge->callback([dirs, out, force] {
+    MergeSweeps(*dirs, *out, *force);
     std::cerr << "merge: wrote " << *out << '\n';
   });
 }

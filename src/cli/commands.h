@@ -8,6 +8,10 @@ namespace mmbench {
 // Exit codes shared by every subcommand.
 enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitDiverged = 3 };
 
+// The help of --force, which every command that writes a folder has.
+constexpr const char* kForceHelp =
+    "replace the output directory if it exists and mmbench wrote it (never another folder)";
+
 void SetupRunCommand(CLI::App& app);
 void SetupRenderCommand(CLI::App& app);
 void SetupValidateCommand(CLI::App& app);

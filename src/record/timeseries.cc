@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
 #include <stdexcept>
 
+#include "record/write_file.h"
 #include "sim/plant_io.h"
 
 namespace mmbench {
@@ -75,20 +75,19 @@ size_t Timeseries::Column(const std::string& name) const {
 }
 
 void Timeseries::WriteCsv(const std::string& path) const {
-  std::ofstream out(path);
-  if (!out) throw std::runtime_error(path + ": cannot write");
-  for (size_t c = 0; c < columns_.size(); ++c) out << (c ? "," : "") << columns_[c];
-  out << '\n';
+  std::string out;
+  for (size_t c = 0; c < columns_.size(); ++c) out += (c ? "," : "") + columns_[c];
+  out += '\n';
   char buffer[32];
   for (size_t r = 0; r < rows(); ++r) {
     for (size_t c = 0; c < columns_.size(); ++c) {
-      if (c) out << ',';
+      if (c) out += ',';
       const auto res = std::to_chars(buffer, buffer + sizeof(buffer), at(r, c));
-      out.write(buffer, res.ptr - buffer);
+      out.append(buffer, res.ptr - buffer);
     }
-    out << '\n';
+    out += '\n';
   }
-  if (!out) throw std::runtime_error(path + ": write failed");
+  WriteFileAtomic(path, out);
 }
 
 }  // namespace mmbench

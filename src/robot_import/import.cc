@@ -4,12 +4,12 @@
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "config/problems.h"
 #include "config/safe_name.h"
 #include "config/yaml_writer.h"
 #include "record/output_dir.h"
+#include "record/write_file.h"
 #include "robot_import/link_geoms.h"
 #include "robot_import/mjcf_writer.h"
 #include "robot_import/nominal_urdf.h"
@@ -52,9 +52,7 @@ void WriteScenario(const ArmTree& arm, const std::vector<double>& initial_q,
   numbers("initial_q", q, "start configuration (rad; m for prismatic joints)");
   numbers("torque_limits", limits, "the URDF's effort limits (N m; N)");
   y << YAML::EndMap << YAML::EndMap;
-  std::ofstream out(path);
-  out << y.c_str() << '\n';
-  if (!out) throw std::runtime_error(path + ": write failed");
+  WriteFileAtomic(path, std::string(y.c_str()) + "\n");
 }
 
 }  // namespace
@@ -73,7 +71,7 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
   LoadXml(world, o.world);
   const ToolSpec tool = ReadTool(world, o.world);
 
-  OutputDir out(o.out);
+  OutputDir out(o.out, {"import-urdf", o.force});
   const fs::path staging = fs::path(out.File("scene.xml")).parent_path();
   fs::create_directories(staging / "meshes");
   ImportSummary summary;

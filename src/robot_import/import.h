@@ -15,6 +15,7 @@ namespace mmbench {
 struct ImportOptions {
   std::string urdf;
   std::string out;
+  bool force = false;     // --force: replace an existing output of mmbench
   std::string tool_link;  // "": the child link of the last moving joint
   PackagePaths packages;
   std::optional<std::array<double, 3>> base_mount;  // in the base frame; default: the world's

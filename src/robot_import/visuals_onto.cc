@@ -198,7 +198,7 @@ VisualsSummary ImportVisualsOnto(const VisualsOptions& o) {
     }
   }
 
-  OutputDir out(o.out);
+  OutputDir out(o.out, {"import-urdf", o.force});
   const fs::path staging = fs::path(out.File("scene.xml")).parent_path();
   fs::create_directories(staging / "meshes");
   VisualsSummary summary;

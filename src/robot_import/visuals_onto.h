@@ -15,6 +15,7 @@ struct VisualsOptions {
   std::string scene;  // the MJCF scene to dress
   std::string out;
   PackagePaths packages;
+  bool force = false;  // --force: replace an existing output of mmbench
 };
 
 struct VisualsSummary {

@@ -1,10 +1,10 @@
 #include "robot_import/xml_util.h"
 
 #include <sstream>
-#include <stdexcept>
 
 #include "config/problems.h"
 #include "config/yaml_writer.h"
+#include "record/write_file.h"
 
 namespace mmbench {
 
@@ -16,9 +16,9 @@ void LoadXml(tinyxml2::XMLDocument& doc, const std::string& path) {
 }
 
 void SaveXml(tinyxml2::XMLDocument& doc, const std::string& path) {
-  if (doc.SaveFile(path.c_str()) != tinyxml2::XML_SUCCESS) {
-    throw std::runtime_error(path + ": write failed");
-  }
+  tinyxml2::XMLPrinter printer;
+  doc.Print(&printer);
+  WriteFileAtomic(path, std::string(printer.CStr(), printer.CStrSize() - 1));
 }
 
 void SetHeaderComment(tinyxml2::XMLDocument& doc, const std::string& comment) {

@@ -10,7 +10,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <random>
 #include <sstream>
 #include <thread>
 
@@ -266,34 +265,25 @@ TEST(Sweep, KilledAndResumedGivesTheUninterruptedResult) {
     return std::vector<std::string>{"sweep", file, "--jobs", "2", "--out", out.string()};
   };
 
-  // killed at a random moment soon after its start, before any run ended
-  const fs::path early = dir.path() / "early";
-  std::random_device random;
-  const int delay_ms = std::uniform_int_distribution<int>(0, 200)(random);
-  SCOPED_TRACE("killed " + std::to_string(delay_ms) + " ms after its start");
-  const auto start = std::chrono::steady_clock::now();
-  KillWhen(SpawnMmbench(sweep(early)), [&] {
-    return std::chrono::steady_clock::now() - start > std::chrono::milliseconds(delay_ms);
-  });
-  EXPECT_EQ(FinishedRuns(early), 0);
-  ASSERT_EQ(RunMmbench("sweep " + file + " --jobs 2 --out " + early.string()).code, 0);
-  EXPECT_EQ(Results(early), results);
-
-  // killed once a run has ended: the finished runs are kept, nothing else counts as one
-  const fs::path mid = dir.path() / "mid";
+  // killed once a run has ended: the finished runs are kept in the staging folder (the output
+  // folder does not appear), nothing else counts as one; tests/batch/kill_test.cc kills at
+  // random moments
+  const fs::path mid = dir.path() / "mid", staging = dir.path() / ".mid.mmbench-partial";
   KillWhen(SpawnMmbench(sweep(mid)), [&] {
-    return fs::exists(mid / "runs") &&
+    return fs::exists(staging / "runs") &&
            std::any_of(
-               fs::directory_iterator(mid / "runs"), fs::directory_iterator(),
+               fs::directory_iterator(staging / "runs"), fs::directory_iterator(),
                [](const fs::directory_entry& e) { return fs::exists(e.path() / "metrics.json"); });
   });
-  const int kept = FinishedRuns(mid);
+  EXPECT_FALSE(fs::exists(mid));
+  const int kept = FinishedRuns(staging);
   ASSERT_GE(kept, 1);
   ASSERT_LT(kept, 6);
   const testing::Outcome resumed = RunMmbench("sweep " + file + " --jobs 2 --out " + mid.string());
   ASSERT_EQ(resumed.code, 0) << resumed.output;
   EXPECT_EQ(Results(mid), results);
   EXPECT_EQ(FinishedRuns(mid), 6);
+  EXPECT_FALSE(fs::exists(staging));
 
   // its progress, to a pipe: counts with the resumed runs, whole lines, at most one per 10 %
   EXPECT_NE(resumed.output.find("(" + std::to_string(kept) + " already done): 6/6 runs"),

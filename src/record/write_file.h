@@ -1,0 +1,18 @@
+// Files that are whole or absent: written beside their path, every write and the close checked,
+// then renamed into place. A full disk or any other failure throws, naming the file.
+#pragma once
+
+#include <string>
+
+namespace mmbench {
+
+// Writes `text` to `path` (its folders created) through a temporary file beside it; throws
+// std::runtime_error naming `path` and the system's reason when any step fails, leaving `path`
+// as it was.
+void WriteFileAtomic(const std::string& path, const std::string& text);
+
+// Whether `name` (a file name, without folders) is one of WriteFileAtomic's temporary files,
+// which a killed process may leave behind.
+bool IsTemporaryFile(const std::string& name);
+
+}  // namespace mmbench

@@ -10,6 +10,22 @@ endif()
 # portable code generation only: results must match across machines of the same kind
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# -DMMBENCH_SANITIZE=ON: every target with AddressSanitizer (and LeakSanitizer) and
+# UndefinedBehaviorSanitizer, any finding fatal. -DMMBENCH_FUZZ=ON (clang): the same, with
+# libFuzzer's coverage, for the fuzz targets of tests/fuzz
+option(MMBENCH_SANITIZE "build with -fsanitize=address,undefined" OFF)
+option(MMBENCH_FUZZ "build the fuzz targets with libFuzzer (clang)" OFF)
+if(MMBENCH_SANITIZE OR MMBENCH_FUZZ)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+endif()
+if(MMBENCH_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "MMBENCH_FUZZ needs clang: -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Debian packages only (scripts/setup.sh installs them)
 find_package(mujoco 2.2 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -27,7 +27,7 @@ target_link_libraries(render_test PRIVATE mmbench_render PkgConfig::LIBPNG)
 mmbench_test(robot_import_test robot_import/import_test.cc robot_import/import_errors_test.cc
              robot_import/import_names_test.cc robot_import/test_robot.cc)
 mmbench_test(controllers_test controllers/filters_test.cc controllers/task_impedance_test.cc
-             support/allocation_counter.cc)
+             controllers/update_allocation_test.cc support/allocation_counter.cc)
 
 # smoke tests of the binary itself
 add_test(NAME mmbench_help COMMAND mmbench --help)

@@ -1,7 +1,7 @@
 // C1-C4 in closed loop with the plant: they hold a pose and track a slow trajectory; the UDE
 // removes a constant unknown disturbance while C4 settles where its impedance says; C1's
 // feedforward predicts the paper's base coupling (and that coupling overstates the full
-// model's); Update never allocates; bad parameters are named.
+// model's); bad parameters are named (Update's allocations: update_allocation_test.cc).
 #include "controllers/task_impedance.h"
 
 #include <gtest/gtest.h>
@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <memory>
-#include <random>
 #include <vector>
 
 #include "config/problems.h"
@@ -18,7 +17,6 @@
 #include "sim/episode.h"
 #include "sim/plant_io.h"
 #include "sim/run_scenario.h"
-#include "support/allocation_counter.h"
 #include "support/twin.h"
 
 namespace mmbench {
@@ -181,8 +179,8 @@ TEST(TaskImpedanceTest, BandwidthScalesActAsTheScaledFilters) {
   scaled.push_back("task_control.G_f1_bandwidth_scale=0.5");
   const std::string force = "{num: [12], den: [1, 12]}", moment = "{num: [6], den: [1, 6]}";
   const std::string gf1 = "{num: [9], den: [1, 4.2425, 9]}";
-  written.push_back("task_control.G_f2=[" + force + "," + force + "," + force + "," + moment +
-                    "," + moment + "," + moment + "]");
+  written.push_back("task_control.G_f2=[" + force + "," + force + "," + force + "," + moment + "," +
+                    moment + "," + moment + "]");
   written.push_back("task_control.G_f1=[" + gf1 + "," + gf1 + "," + gf1 + "," + gf1 + "," + gf1 +
                     "," + gf1 + "]");
   const Scenario s = testing::DefaultScenario(shaking);
@@ -279,43 +277,6 @@ TEST(TaskImpedanceTest, ThePaperCouplingOverstatesTheFullModelsOne) {
   const Vector6 full_model = paper - J_inv.transpose() * M_qb_y;
   EXPECT_GT(paper(1), 5.0);                            // kg: the EE's task-space inertia along y
   EXPECT_LT(std::abs(full_model(1)), 0.5 * paper(1));  // the reaction cancels more than half
-}
-
-TEST(TaskImpedanceTest, UpdateNeverAllocates) {
-  const Scenario s = testing::DefaultScenario();
-  const Scene scene(s);
-  const NominalModel nominal = MakeNominalModel(s);
-  const ControllerContext context = MakeControllerContext(scene, nominal, s);
-  std::mt19937_64 rng(3);
-  std::normal_distribution<double> noise(0.0, 0.1);
-  for (const auto& [id, variant] : kVariants) {
-    TaskImpedanceController controller(s.task_control, variant);
-    controller.Configure(context);
-    MeasuredState state;
-    state.Resize(6);
-    state.q = context.q_initial;
-    controller.Reset(state);
-    TaskReference reference;
-    reference.p << 0.2, 0.43, 0.8;
-    reference.K_f(1) = 5.0;
-    reference.f(1) = 5.0;
-    Eigen::VectorXd tau = Eigen::VectorXd::Zero(6);
-    double sum = 0.0;
-    const long before = testing::HeapAllocations();
-    for (int k = 0; k < 1000; ++k) {
-      for (int i = 0; i < 6; ++i) {
-        state.q(i) = context.q_initial(i) + noise(rng);
-        state.qd(i) = noise(rng);
-        state.base.V_IB(i) = noise(rng);
-        state.F_S(i) = 10.0 * noise(rng);
-      }
-      state.t = 0.008 * k;
-      controller.Update(state, reference, tau);
-      sum += tau.sum();
-    }
-    EXPECT_EQ(testing::HeapAllocations() - before, 0) << id;
-    EXPECT_TRUE(std::isfinite(sum)) << id;
-  }
 }
 
 TEST(TaskImpedanceTest, BadParametersAreNamed) {

@@ -16,7 +16,7 @@ endfunction()
 
 mmbench_test(config_test scenario/config_test.cc)
 mmbench_test(model_test model/nominal_model_test.cc model/coupling_test.cc)
-mmbench_test(scene_test scene/wall_test.cc)
+mmbench_test(scene_test scene/wall_test.cc scene/wall_law_test.cc)
 mmbench_test(sim_test sim/hold_test.cc sim/experiment_test.cc)
 mmbench_test(cli_test cli/cli_test.cc cli/input_test.cc)
 mmbench_test(batch_test batch/ablation_test.cc)

@@ -1,0 +1,107 @@
+// The random base motion (src/sim/base_command.h, base.motion.random_rms and random_band): each
+// axis has the stated RMS, independently of the others, and only frequencies inside the band;
+// the same seed repeats it, another seed changes it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <vector>
+
+#include "sim/base_command.h"
+
+namespace mmbench {
+namespace {
+
+BaseMotionConfig RandomMotion() {
+  BaseMotionConfig m;
+  m.start_time = 3.0;
+  m.random_rms = {0.05, 0.03, 0.08};  // v_x, v_y (m/s), yaw rate (rad/s)
+  m.random_band = {0.15, 0.4};        // Hz
+  return m;
+}
+
+TEST(BaseMotionTest, EachAxisHasTheStatedRmsOverSeeds) {
+  // At a fixed time, over seeds, an axis is rms sqrt(2/N) sum_i sin(theta_i) with N tones whose
+  // phases theta_i are independent and uniform, so E[v^2] = rms^2 and
+  // Var(v^2) / rms^4 = (E[S^4] - E[S^2]^2) / (N/2)^2 = (3N/8 + 3N(N-1)/4 - N^2/4) / (N^2/4),
+  // 29/16 for N = 8. The mean square of S seeds is within 5 standard errors of rms^2.
+  const BaseMotionConfig m = RandomMotion();
+  const int N = BaseCommand::kRandomTones, seeds = 20000;
+  const double rel_var = (3.0 * N / 8 + 3.0 * N * (N - 1) / 4 - N * N / 4.0) / (N * N / 4.0);
+  for (double t : {m.start_time + 1.5, m.start_time + 400.0}) {
+    double sum[3] = {}, sum_sq[3] = {}, cross[3] = {};
+    for (int seed = 0; seed < seeds; ++seed) {
+      const Eigen::Vector3d v = BaseCommand(m, seed).Velocity(t);
+      for (int a = 0; a < 3; ++a) {
+        sum[a] += v(a);
+        sum_sq[a] += v(a) * v(a);
+        cross[a] += v(a) * v((a + 1) % 3);
+      }
+    }
+    for (int a = 0; a < 3; ++a) {
+      const double rms2 = m.random_rms[a] * m.random_rms[a];
+      EXPECT_NEAR(sum_sq[a] / seeds / rms2, 1.0, 5.0 * std::sqrt(rel_var / seeds))
+          << "axis " << a << " t=" << t;
+      EXPECT_NEAR(sum[a] / seeds, 0.0, 5.0 * m.random_rms[a] / std::sqrt(seeds))
+          << "axis " << a << " t=" << t;
+      // the axes are independent: their correlation is within 5 standard errors, 1/sqrt(S)
+      const int b = (a + 1) % 3;
+      EXPECT_NEAR(cross[a] / std::sqrt(sum_sq[a] * sum_sq[b]), 0.0, 5.0 / std::sqrt(seeds))
+          << "axes " << a << ", " << b << " t=" << t;
+    }
+  }
+}
+
+TEST(BaseMotionTest, OnlyFrequenciesInsideTheBand) {
+  // one seed's velocity over 1638 s at 10 Hz, Hann-windowed: the spectrum's power lies within
+  // 0.01 Hz (16 bins; the window's leakage there is below -80 dB) of the band
+  const BaseMotionConfig m = RandomMotion();
+  const BaseCommand command(m, 11);
+  const int n = 16384;
+  const double dt = 0.1, df = 1.0 / (n * dt);
+  std::vector<Eigen::Vector3d> x(n);
+  double total[3] = {};
+  for (int i = 0; i < n; ++i) {
+    const double hann = 0.5 * (1.0 - std::cos(2.0 * M_PI * i / n));
+    x[i] = hann * command.Velocity(m.start_time + 1.0 + i * dt);
+    for (int a = 0; a < 3; ++a) total[a] += x[i](a) * x[i](a);
+  }
+  const int k_lo = static_cast<int>((m.random_band[0] - 0.01) / df);
+  const int k_hi = static_cast<int>((m.random_band[1] + 0.01) / df) + 1;
+  std::vector<std::complex<double>> twiddle(n);
+  for (int i = 0; i < n; ++i) twiddle[i] = std::polar(1.0, -2.0 * M_PI * i / n);
+  double in_band[3] = {};
+  for (int k = k_lo; k <= k_hi; ++k) {
+    std::complex<double> X[3];
+    for (int i = 0; i < n; ++i) {
+      const std::complex<double> e = twiddle[(1L * k * i) % n];
+      for (int a = 0; a < 3; ++a) X[a] += x[i](a) * e;
+    }
+    // the bin and its mirror at -f (Parseval: sum |x|^2 = sum over all bins |X|^2 / n)
+    for (int a = 0; a < 3; ++a) in_band[a] += 2.0 * std::norm(X[a]) / n;
+  }
+  for (int a = 0; a < 3; ++a) {
+    ASSERT_GT(total[a], 0.0) << a;
+    EXPECT_GT(in_band[a] / total[a], 0.999) << "axis " << a;
+  }
+}
+
+TEST(BaseMotionTest, TheSameSeedRepeatsAnotherChangesIt) {
+  const BaseMotionConfig m = RandomMotion();
+  const BaseCommand a(m, 7), again(m, 7), other(m, 8);
+  double differ[3] = {};
+  for (double t = 0.0; t < 60.0; t += 0.05) {
+    const Eigen::Vector3d v = a.Velocity(t);
+    EXPECT_EQ(v, again.Velocity(t)) << t;
+    for (int k = 0; k < 3; ++k)
+      differ[k] = std::max(differ[k], std::abs(v(k) - other.Velocity(t)(k)));
+    if (t < m.start_time) {
+      EXPECT_EQ(v.norm(), 0.0) << "before the start " << t;
+    }
+  }
+  for (int k = 0; k < 3; ++k) EXPECT_GT(differ[k], 0.5 * m.random_rms[k]) << "axis " << k;
+}
+
+}  // namespace
+}  // namespace mmbench

@@ -92,7 +92,9 @@ void CheckCrossFields(const Scenario& s, ReadContext& ctx) {
   }
   for (const auto& [key, path] : {std::pair{"robot.scene", s.robot.scene},
                                   std::pair{"robot.nominal_urdf", s.robot.nominal_urdf}}) {
-    if (!fs::exists(path)) ctx.problems.Add(LocationOf(ctx, key), key, "no such file: " + path);
+    std::error_code error;  // a name the system refuses (e.g. too long) names no file either
+    if (!fs::exists(path, error))
+      ctx.problems.Add(LocationOf(ctx, key), key, "no such file: " + path);
   }
 }
 

@@ -66,7 +66,9 @@ add_library(mmbench_core
   src/config/yaml_writer.cc
   src/config/overrides.cc
   src/config/safe_name.cc
+  src/config/hash.cc
   src/scenario/load.cc
+  src/scenario/provenance.cc
   src/model/urdf_chain.cc
   src/model/nominal_model.cc
   src/model/coupling.cc

@@ -92,7 +92,8 @@ def read_table(directory):
         note(f"{path}: no such file; figures without means and confidence intervals")
         return {}
     with path.open(newline="") as f:
-        return {(r["scenario"], r["controller"], r["metric"]): r for r in csv.DictReader(f)}
+        rows = csv.DictReader(line for line in f if not line.startswith("#"))  # provenance
+        return {(r["scenario"], r["controller"], r["metric"]): r for r in rows}
 
 
 def read_task_timeline(directory, scenario):
@@ -135,8 +136,9 @@ def run_of(summary, scenario, controller, seed):
 
 
 def is_ok(run):
-    """Whether a run of the summary ended ok (a missing record counts as ok)."""
-    return run is None or run["metrics"]["status"]["state"] == "ok"
+    """Whether a run of the summary did not diverge: ok or degraded (a missing record counts as
+    ok); its metrics are scored."""
+    return run is None or run["metrics"]["status"]["state"] != "diverged"
 
 
 def force_rmse(run):
@@ -146,13 +148,14 @@ def force_rmse(run):
 
 
 def table_cell(table, scenario, controller, metric):
-    """(mean, ci95 half-width, n_ok, n_diverged) of table.csv; mean None when no run was ok."""
+    """(mean, ci95 half-width, n, n_diverged) of table.csv; mean None when no run has the
+    metric."""
     row = table.get((scenario, controller, metric))
     if row is None:
         return None, 0.0, 0, 0
-    n_ok, n_diverged = int(row["n_ok"]), int(row["n_diverged"])
-    mean = float(row["mean"]) if n_ok > 0 else None
-    return mean, float(row["ci95"]), n_ok, n_diverged
+    n, n_diverged = int(row["n"]), int(row["n_diverged"])
+    mean = float(row["mean"]) if n > 0 else None
+    return mean, float(row["ci95"]) if n > 0 else 0.0, n, n_diverged
 
 
 # ---------------------------------------------------------------------------------------------

@@ -82,7 +82,7 @@ def read_table(directory, key):
         raise InputError(f"{path}: no such file (run mmbench sweep or merge on {directory})")
     cells, units = {}, {}
     with path.open(newline="") as f:
-        reader = csv.DictReader(f)
+        reader = csv.DictReader(line for line in f if not line.startswith("#"))  # provenance
         columns = reader.fieldnames or []
         if "controller" not in columns or "metric" not in columns:
             raise InputError(f"{path}: not a sweep table")
@@ -93,7 +93,7 @@ def read_table(directory, key):
             cells[row["metric"], point, row["controller"]] = {
                 "mean": float(row["mean"]) if row["mean"] else math.nan,
                 "std": float(row["std"]) if row["std"] else 0.0,
-                "ok": int(row["n_ok"]),
+                "ok": int(row["n"]),
                 "diverged": int(row["n_diverged"]),
                 "failed": int(row["n_failed"]),
             }

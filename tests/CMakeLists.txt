@@ -20,6 +20,7 @@ mmbench_test(scene_test scene/wall_test.cc scene/wall_law_test.cc)
 mmbench_test(sim_test sim/hold_test.cc sim/experiment_test.cc sim/task_reference_test.cc
              sim/base_motion_test.cc sim/sensor_noise_test.cc)
 mmbench_test(cli_test cli/cli_test.cc cli/input_test.cc)
+mmbench_test(metrics_test metrics/metrics_test.cc)
 mmbench_test(batch_test batch/ablation_test.cc)
 mmbench_test(sweep_test batch/sweep_test.cc)
 mmbench_test(coupling_test studies/coupling_validation_test.cc)
@@ -58,3 +59,10 @@ endif()
 
 # fuzz targets of the input parsers, and the replay of their seeds and regressions
 add_subdirectory(fuzz)
+
+# the paper's table, claims and rigid-wall experiment regenerated in full (90 runs on every
+# core) and compared with results/paper/
+add_test(NAME paper_tables
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paper_tables_test.sh
+                 $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR})
+set_tests_properties(paper_tables PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE LABELS "paper;long")

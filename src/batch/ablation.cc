@@ -1,20 +1,20 @@
 #include "batch/ablation.h"
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <thread>
 
 #include "batch/batch.h"
-#include "batch/sweep.h"
 #include "batch/table.h"
+#include "config/hash.h"
 #include "config/problems.h"
+#include "controllers/registry.h"
 #include "record/output_dir.h"
 #include "record/write_file.h"
 #include "scenario/load.h"
-#include "version.h"
+#include "scenario/provenance.h"
 
 namespace mmbench {
 namespace {
@@ -34,12 +34,9 @@ std::vector<std::string> TableOrder(const std::vector<std::string>& ids) {
 // What an interrupted ablation must have been to be resumed: the mmbench build, every run's
 // resolved scenario and folder, and the time series kept, as 16 hex digits of their hash.
 std::string Identity(const std::vector<RunSpec>& specs, const std::string& timeseries) {
-  std::string text = std::string(MMBENCH_VERSION) + " (git " + MMBENCH_GIT_COMMIT + ")\n" +
-                     "timeseries=" + timeseries + "\n";
+  std::string text = SoftwareLine() + "\ntimeseries=" + timeseries + "\n";
   for (const RunSpec& spec : specs) text += spec.dir + "\n" + ResolvedYaml(spec.scenario);
-  char hex[17];
-  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(Fnv1a64(text)));
-  return std::string("ablation ") + hex;
+  return "ablation " + Hex(Fnv1a64(text));
 }
 
 // the metrics of a run that an interrupted ablation finished, if it did
@@ -51,6 +48,15 @@ std::optional<RunMetrics> FinishedRun(const std::filesystem::path& metrics_json)
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
+}
+
+std::string ProvenanceLine(const std::string& software, const std::vector<std::string>& names,
+                           const std::vector<std::string>& hashes) {
+  std::string line = software + "; scenario hashes:";
+  for (size_t i = 0; i < names.size() && i < hashes.size(); ++i) {
+    line += (i ? ", " : " ") + names[i] + " " + hashes[i];
+  }
+  return line;
 }
 
 }  // namespace
@@ -77,6 +83,12 @@ Ablation RunAblation(const AblationOptions& o) {
       throw InputError({"command line", 0, 0}, "", "two scenarios are named '" + s.name + "'");
     }
     a.scenarios.push_back(s.name);
+    a.scenario_hashes.push_back(ScenarioHash(s));
+  }
+  a.provenance = ProvenanceLine(SoftwareLine(), a.scenarios, a.scenario_hashes);
+  for (const std::string& id : o.controllers) {
+    const std::string unknown = Check::OneOf(ControllerIds()).Violation(id);
+    if (!unknown.empty()) throw InputError({"command line (--controllers)", 0, 0}, "", unknown);
   }
   a.controllers = TableOrder(o.controllers);
   std::vector<RunSpec> specs;
@@ -144,7 +156,9 @@ nlohmann::json SummaryJson(const Ablation& a) {
                     {"seed", r.seed},
                     {"metrics", ToJson(r.metrics)}});
   }
-  return {{"mmbench", std::string(MMBENCH_VERSION) + " (git " + MMBENCH_GIT_COMMIT + ")"},
+  nlohmann::json provenance = SoftwareJson();
+  provenance["scenario_hashes"] = a.scenario_hashes;
+  return {{"provenance", provenance},
           {"scenarios", a.scenarios},
           {"controllers", a.controllers},
           {"runs", runs}};
@@ -158,6 +172,12 @@ Ablation ReadSummary(const std::string& path) {
     Ablation a;
     a.scenarios = j.at("scenarios").get<std::vector<std::string>>();
     a.controllers = j.at("controllers").get<std::vector<std::string>>();
+    const nlohmann::json& p = j.at("provenance");
+    a.scenario_hashes = p.at("scenario_hashes").get<std::vector<std::string>>();
+    a.provenance = ProvenanceLine("mmbench " + p.at("mmbench").get<std::string>() + " (git " +
+                                      p.at("git").get<std::string>() + "), MuJoCo " +
+                                      p.at("mujoco").get<std::string>(),
+                                  a.scenarios, a.scenario_hashes);
     for (const auto& r : j.at("runs")) {
       a.runs.push_back({r.at("scenario"), r.at("controller"), r.at("seed"),
                         MetricsFromJson(r.at("metrics")), 0.0});

@@ -36,6 +36,9 @@ struct Ablation {
   std::vector<AblationRun> runs;
   double wall_seconds = 0.0;  // the whole batch
   int jobs = 1;
+  // "mmbench 0.1.0 (git ...), MuJoCo 2.2.2; scenario hashes: low_dynamic 1a2b..., ..."
+  std::string provenance;
+  std::vector<std::string> scenario_hashes;  // per scenario, in the order of `scenarios`
 };
 
 // The paper's scenario files in this source tree.

@@ -83,7 +83,8 @@ std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
     const RunSpec& spec = specs[i];
     if (spec.keep_timeseries) record.WriteCsv(out.File(spec.dir + "/timeseries.csv"));
     // last: a run whose metrics.json is there is finished (a resumed ablation keeps it)
-    WriteFileAtomic(out.File(spec.dir + "/metrics.json"), ToJson(outcome.metrics).dump(2) + "\n");
+    WriteFileAtomic(out.File(spec.dir + "/metrics.json"),
+                    MetricsFileJson(outcome.metrics, spec.scenario).dump(2) + "\n");
   };
   std::vector<RunOutcome> outcomes = RunBatch(scenarios, specs, jobs, write, progress);
   for (const RunOutcome& o : outcomes) {

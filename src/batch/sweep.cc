@@ -19,18 +19,12 @@
 #include "record/output_dir.h"
 #include "record/write_file.h"
 #include "scenario/load.h"
-#include "version.h"
+#include "scenario/provenance.h"
 
 namespace mmbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string Hex(std::uint64_t x) {
-  char buffer[17];
-  std::snprintf(buffer, sizeof(buffer), "%016llx", static_cast<unsigned long long>(x));
-  return buffer;
-}
 
 std::string ReadText(const std::string& path) {
   std::ifstream in(path);
@@ -139,15 +133,19 @@ void WriteSummaries(const std::string& dir) {
   });
 
   // summary.json
-  int failed = 0;
-  for (const nlohmann::json& r : runs) failed += r.at("status") != "ok";
+  int failed = 0, degraded = 0;
+  for (const nlohmann::json& r : runs) {
+    failed += r.at("status") == "failed" || r.at("status") == "diverged";
+    degraded += r.at("status") == "degraded";
+  }
   const nlohmann::json summary = {
-      {"mmbench", std::string(MMBENCH_VERSION) + " (git " + MMBENCH_GIT_COMMIT + ")"},
+      {"provenance", SoftwareJson()},
       {"sweep", sweep_json.at("sweep").at("name")},
       {"hash", sweep_json.at("hash")},
       {"total", sweep_json.at("total")},
       {"done", runs.size()},
       {"failed", failed},
+      {"degraded", degraded},
       {"runs", runs}};
   WriteFileAtomic(dir + "/summary.json", summary.dump(1) + "\n");
 
@@ -186,29 +184,22 @@ void WriteSummaries(const std::string& dir) {
     csv << '\n';
   }
   WriteFileAtomic(dir + "/summary.csv", csv.str());
-  for (const TableFile& t : SweepTables(sweep_json.at("sweep"), runs)) {
+  const std::string provenance =
+      SoftwareLine() + "; sweep hash " + sweep_json.at("hash").get<std::string>();
+  for (const TableFile& t : SweepTables(sweep_json.at("sweep"), runs, provenance)) {
     WriteFileAtomic(dir + "/tables/" + t.name, t.text);
   }
 }
 
 // what sweep.json holds
 nlohmann::json SweepJson(const Sweep& s, size_t total) {
-  return {{"mmbench", std::string(MMBENCH_VERSION) + " (git " + MMBENCH_GIT_COMMIT + ")"},
+  return {{"provenance", SoftwareJson()},
           {"hash", s.hash},
           {"total", total},
           {"sweep", s.canonical}};
 }
 
 }  // namespace
-
-std::uint64_t Fnv1a64(const std::string& text) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  for (unsigned char c : text) {
-    h ^= c;
-    h *= 0x100000001b3ull;
-  }
-  return h;
-}
 
 Sweep LoadSweep(const std::string& path) {
   YAML::Node root = ParseYaml(ReadInputFile(path, "sweep file"), path);
@@ -427,11 +418,10 @@ SweepReport RunSweep(const SweepOptions& o) {
         record["reason"] = "unknown exception";
       }
     } else {
-      nlohmann::json metrics = ToJson(outcome.metrics);
-      metrics.erase("realtime_factor");
       record["status"] = outcome.metrics.status.state;
       if (!outcome.metrics.status.ok()) record["reason"] = outcome.metrics.status.reason;
-      record["metrics"] = metrics;
+      record["metrics"] = ToJson(outcome.metrics);
+      record["provenance"] = ProvenanceJson(specs[i].scenario);
       record["timing"] = {{"wall_seconds", outcome.wall_seconds},
                           {"realtime_factor", outcome.metrics.realtime_factor}};
     }
@@ -447,7 +437,7 @@ SweepReport RunSweep(const SweepOptions& o) {
           : RunBatch(scenarios, specs, jobs, write, StderrProgress(label, report.skipped));
   report.ran = static_cast<int>(outcomes.size());
   for (const RunOutcome& outcome : outcomes) {
-    report.failed += outcome.failure || !outcome.metrics.status.ok();
+    report.failed += outcome.failure || outcome.metrics.status.diverged();
   }
   WriteSummaries(dir);
   out.Commit();

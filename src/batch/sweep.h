@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "config/fields.h"
+#include "config/hash.h"
 
 namespace mmbench {
 
@@ -90,9 +91,6 @@ struct SweepRun {
   int seed_index = 1;      // 1..seeds
   std::uint64_t seed = 0;  // derived from the sweep seed, the grid point and the seed index
 };
-
-// 64-bit FNV-1a of `text`.
-std::uint64_t Fnv1a64(const std::string& text);
 
 // Reads and validates a sweep file; throws InputError with file:line:key for every problem.
 Sweep LoadSweep(const std::string& path);

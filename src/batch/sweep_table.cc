@@ -15,60 +15,78 @@ struct Headline {
   const char* id;
   const char* title;
   const char* unit;
-  int digits;  // decimals in the markdown
-  double (*value)(const nlohmann::json& metrics);
+  int digits;                                      // decimals in the markdown
+  Metric (*value)(const nlohmann::json& metrics);  // null: the run lacks it
 };
+
+Metric Number(const nlohmann::json& j) { return j.is_null() ? Metric() : Metric(j.get<double>()); }
 
 const Headline kHeadlines[] = {
     {"force.rmse", "normal force RMSE in contact", "N", 3,
-     [](const nlohmann::json& m) { return m.at("force").at("rmse").get<double>(); }},
+     [](const nlohmann::json& m) { return Number(m.at("force").at("rmse")); }},
     {"force.mae", "normal force MAE in contact", "N", 3,
-     [](const nlohmann::json& m) { return m.at("force").at("mae").get<double>(); }},
+     [](const nlohmann::json& m) { return Number(m.at("force").at("mae")); }},
     {"force.sse", "normal force steady-state error in contact (signed)", "N", 3,
-     [](const nlohmann::json& m) { return m.at("force").at("sse").get<double>(); }},
+     [](const nlohmann::json& m) { return Number(m.at("force").at("sse")); }},
     {"motion.wipe_rmse", "tool position RMSE while wiping (norm over x, y, z)", "mm", 1,
      [](const nlohmann::json& m) {
+       const nlohmann::json& xyz = m.at("motion").at("wipe_rmse_xyz");
+       if (xyz.is_null()) return Metric();
        double ss = 0.0;
-       for (double x : m.at("motion").at("wipe_rmse_xyz")) ss += x * x;
-       return 1e3 * std::sqrt(ss);
+       for (double x : xyz) ss += x * x;
+       return Metric(1e3 * std::sqrt(ss));
      }},
 };
 
 // the runs of one grid point and controller
 struct Runs {
-  std::vector<const nlohmann::json*> ok;
+  std::vector<const nlohmann::json*> scored;  // ended ok or degraded
   int diverged = 0, failed = 0;
 };
 
 struct SweepCell {
-  CellStats stats;  // of the runs that ended ok; stats.diverged: the runs that diverged
+  CellStats stats;  // of the scored runs that have the metric; stats.diverged: runs that diverged
   int failed = 0;   // the runs that threw
 };
 
 SweepCell CellOf(const Runs& runs, const Headline& h) {
   std::vector<double> values;
-  for (const nlohmann::json* r : runs.ok) values.push_back(h.value(r->at("metrics")));
+  int degraded = 0, missing = 0;
+  for (const nlohmann::json* r : runs.scored) {
+    const Metric v = h.value(r->at("metrics"));
+    if (!v) {
+      ++missing;
+      continue;
+    }
+    values.push_back(*v);
+    degraded += r->at("status") == "degraded";
+  }
   SweepCell c{Stats(values), runs.failed};
   c.stats.diverged = runs.diverged;
+  c.stats.degraded = degraded;
+  c.stats.missing = missing;
   return c;
 }
 
-// "0.843 ± 0.021 (1/3 diverged)", "0.843" (one run ok), "diverged" (all), "-" (no run yet)
+// "0.843 ± 0.021 (1/3 diverged)", "0.843" (one run scored), "diverged" (all), "n/a" (no run has
+// the metric), "-" (no run yet); degraded runs are in the mean and counted
 std::string CellText(const SweepCell& c, int digits) {
-  const int n = c.stats.ok + c.stats.diverged + c.failed;
+  const int n = c.stats.n + c.stats.missing + c.stats.diverged + c.failed;
   if (n == 0) return "-";
   std::string notes;
   const std::pair<int, const char*> counts[] = {{c.stats.diverged, "diverged"},
-                                                {c.failed, "failed"}};
+                                                {c.failed, "failed"},
+                                                {c.stats.degraded, "degraded"},
+                                                {c.stats.missing, "n/a"}};
   for (const auto& [count, what] : counts) {
     if (count == 0) continue;
-    if (c.stats.ok == 0 && count == n) return what;
+    if (c.stats.n == 0 && count == n) return what;
     notes +=
         (notes.empty() ? "" : ", ") + std::to_string(count) + "/" + std::to_string(n) + " " + what;
   }
-  if (c.stats.ok == 0) return notes;
+  if (c.stats.n == 0) return notes;
   std::string text = Fixed(c.stats.mean, digits);
-  if (c.stats.ok > 1) text += " ± " + Fixed(c.stats.std, digits);
+  if (c.stats.n > 1) text += " ± " + Fixed(c.stats.std, digits);
   return notes.empty() ? text : text + " (" + notes + ")";
 }
 
@@ -89,7 +107,8 @@ std::vector<std::vector<std::string>> GridPoints(
 }
 
 std::vector<TableFile> SweepTables(const nlohmann::json& sweep,
-                                   const std::vector<nlohmann::json>& runs) {
+                                   const std::vector<nlohmann::json>& runs,
+                                   const std::string& provenance) {
   std::vector<std::string> keys;
   std::vector<std::vector<std::string>> values;
   for (const nlohmann::json& a : sweep.at("axes")) {
@@ -105,8 +124,8 @@ std::vector<TableFile> SweepTables(const nlohmann::json& sweep,
     for (const std::string& k : keys) point.push_back(r.at("axes").at(k));
     Runs& c = cells[{point, r.at("controller")}];
     const std::string status = r.at("status");
-    if (status == "ok") {
-      c.ok.push_back(&r);
+    if (status == "ok" || status == "degraded") {
+      c.scored.push_back(&r);
     } else {
       ++(status == "failed" ? c.failed : c.diverged);
     }
@@ -132,12 +151,14 @@ std::vector<TableFile> SweepTables(const nlohmann::json& sweep,
 
     std::ostringstream md, csv;
     md << "# " << sweep.at("name").get<std::string>() << ": " << keys[axis]
-       << "\n\nMean ± standard deviation over the seeds of the runs that ended ok (the mean alone "
-          "when one did); runs that diverged or failed are counted in their cell, never averaged "
-          "into it; `-`: no run of the cell in this folder.\n";
+       << "\n\nMean ± standard deviation over the seeds of the runs that did not diverge and have "
+          "the metric (the mean alone when one did); runs that diverged or failed are counted in "
+          "their cell, never averaged into it; degraded runs are averaged and counted; `n/a`: "
+          "the metric is null (its window not recorded); `-`: no run of the cell in this "
+          "folder.\n";
     csv << "metric,unit";
     for (size_t a : order) csv << ',' << CsvField(keys[a]);
-    csv << ",controller,mean,std,n_ok,n_diverged,n_failed\n";
+    csv << ",controller,mean,std,n,n_diverged,n_failed,n_degraded,n_missing\n";
     for (const Headline& h : kHeadlines) {
       md << "\n## " << h.id << ": " << h.title << " (" << h.unit << ")\n\n|";
       for (size_t a : order) md << ' ' << keys[a] << " |";
@@ -154,13 +175,16 @@ std::vector<TableFile> SweepTables(const nlohmann::json& sweep,
           md << ' ' << CellText(cell, h.digits) << " |";
           csv << h.id << ',' << h.unit;
           for (size_t a : order) csv << ',' << CsvField(point[a]);
-          csv << ',' << CsvField(c) << ',' << (cell.stats.ok ? FormatDouble(cell.stats.mean) : "")
-              << ',' << (cell.stats.ok > 1 ? FormatDouble(cell.stats.std) : "") << ','
-              << cell.stats.ok << ',' << cell.stats.diverged << ',' << cell.failed << '\n';
+          csv << ',' << CsvField(c) << ',' << (cell.stats.n ? FormatDouble(cell.stats.mean) : "")
+              << ',' << (cell.stats.n > 1 ? FormatDouble(cell.stats.std) : "") << ','
+              << cell.stats.n << ',' << cell.stats.diverged << ',' << cell.failed << ','
+              << cell.stats.degraded << ',' << cell.stats.missing << '\n';
         }
         md << '\n';
       }
     }
+    md << '\n' << provenance << '\n';
+    csv << "# " << provenance << '\n';
     // axis keys are scenario key paths (letters, digits, '_' and '.'): safe as file names
     files.push_back({keys[axis] + ".md", md.str()});
     files.push_back({keys[axis] + ".csv", csv.str()});

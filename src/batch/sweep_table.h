@@ -19,8 +19,10 @@ struct TableFile {
 std::vector<std::vector<std::string>> GridPoints(const std::vector<std::vector<std::string>>& axes);
 
 // `sweep`: the canonical sweep (sweep.json's "sweep"); `runs`: the records of the runs present
-// (runs/*/metrics.json), in run order. The same records give the same bytes.
+// (runs/*/metrics.json), in run order; `provenance`: the line that ends each table (software
+// versions and the sweep's hash). The same records give the same bytes.
 std::vector<TableFile> SweepTables(const nlohmann::json& sweep,
-                                   const std::vector<nlohmann::json>& runs);
+                                   const std::vector<nlohmann::json>& runs,
+                                   const std::string& provenance);
 
 }  // namespace mmbench

@@ -12,10 +12,10 @@ const std::vector<std::string> kMetrics = {"rmse", "mae", "sse"};
 const std::vector<std::string> kCsvMetrics = {"rmse", "mae", "sse", "sse_abs"};
 const std::vector<std::string> kHeadings = {"RMSE", "MAE", "SSE"};
 
-double Value(const RunMetrics& m, const std::string& metric) {
+Metric Value(const RunMetrics& m, const std::string& metric) {
   if (metric == "rmse") return m.force_rmse;
   if (metric == "mae") return m.force_mae;
-  if (metric == "sse_abs") return std::abs(m.force_sse);
+  if (metric == "sse_abs" && m.force_sse) return std::abs(*m.force_sse);
   return m.force_sse;
 }
 
@@ -31,18 +31,40 @@ std::string Baseline(const Ablation& a) {
   return a.controllers.empty() ? "" : a.controllers.front();
 }
 
-// "1.234 (38.4%)" or "1.234" for the baseline; diverged runs marked
+// " [2 diverged, 1 degraded, 3 n/a]": the runs of a cell left out of its mean or marked in it
+std::string Notes(const CellStats& c) {
+  std::string notes;
+  for (const auto& [count, what] :
+       {std::pair{c.diverged, "diverged"}, std::pair{c.degraded, "degraded"},
+        std::pair{c.missing, "n/a"}}) {
+    if (count) notes += (notes.empty() ? "" : ", ") + std::to_string(count) + " " + what;
+  }
+  return notes.empty() ? "" : " [" + notes + "]";
+}
+
+// "1.234 (38.4%)" or "1.234" for the baseline, "n/a" without a value; runs left out or degraded
+// marked
 std::string MeanCell(const Ablation& a, const std::string& scenario, const std::string& id,
                      const std::string& metric) {
   const CellStats c = Cell(a, scenario, id, metric);
-  std::string text = c.ok ? Fixed(c.mean, 3) : "-";
+  std::string text = c.n ? Fixed(c.mean, 3) : "n/a";
   const std::string base = Baseline(a);
-  if (c.ok && id != base) {
+  if (c.n && id != base) {
     const CellStats b = Cell(a, scenario, base, metric);
-    if (b.ok) text += " (" + Fixed(Improvement(c.mean, b.mean), 1) + "%)";
+    if (b.n) text += " (" + Fixed(Improvement(c.mean, b.mean), 1) + "%)";
   }
-  if (c.diverged) text += " [" + std::to_string(c.diverged) + " diverged]";
-  return text;
+  return text + Notes(c);
+}
+
+// the mean of one metric over the runs of a cell that have it, "n/a" when none does
+std::string MeanOf(const Ablation& a, const std::string& scenario, const std::string& id,
+                   double scale, Metric (*metric)(const RunMetrics&)) {
+  std::vector<double> values;
+  for (const AblationRun& r : a.runs) {
+    if (r.scenario != scenario || r.controller != id || r.metrics.status.diverged()) continue;
+    if (const Metric v = metric(r.metrics)) values.push_back(scale * *v);
+  }
+  return values.empty() ? "n/a" : Fixed(Stats(values).mean, 1);
 }
 
 }  // namespace
@@ -50,30 +72,36 @@ std::string MeanCell(const Ablation& a, const std::string& scenario, const std::
 CellStats Cell(const Ablation& a, const std::string& scenario, const std::string& controller,
                const std::string& metric) {
   std::vector<double> values;
-  int diverged = 0;
+  int diverged = 0, degraded = 0, missing = 0;
   for (const AblationRun& r : a.runs) {
     if (r.scenario != scenario || r.controller != controller) continue;
-    if (!r.metrics.status.ok()) {
+    const Metric v = Value(r.metrics, metric);
+    if (r.metrics.status.diverged()) {
       ++diverged;
-      continue;
+    } else if (!v) {
+      ++missing;
+    } else {
+      values.push_back(*v);
+      degraded += r.metrics.status.state == "degraded";
     }
-    values.push_back(Value(r.metrics, metric));
   }
   CellStats c = Stats(values);
   c.diverged = diverged;
+  c.degraded = degraded;
+  c.missing = missing;
   return c;
 }
 
 CellStats Stats(const std::vector<double>& values) {
   CellStats c;
-  c.ok = static_cast<int>(values.size());
+  c.n = static_cast<int>(values.size());
   if (values.empty()) return c;
-  for (double v : values) c.mean += v / c.ok;
-  if (c.ok > 1) {
+  for (double v : values) c.mean += v / c.n;
+  if (c.n > 1) {
     double ss = 0.0;
     for (double v : values) ss += (v - c.mean) * (v - c.mean);
-    c.std = std::sqrt(ss / (c.ok - 1));
-    c.ci95 = T975(c.ok - 1) * c.std / std::sqrt(c.ok);
+    c.std = std::sqrt(ss / (c.n - 1));
+    c.ci95 = T975(c.n - 1) * c.std / std::sqrt(c.n);
   }
   return c;
 }
@@ -121,16 +149,20 @@ std::string TableMarkdown(const Ablation& a) {
     md << '\n';
   }
   md << "\nThe same: mean +- standard deviation [95 % confidence interval] over the runs that "
-        "ended ok (n).\n\n";
+        "did not diverge and have the metric (n).\n\n";
   header();
   for (const std::string& id : a.controllers) {
     md << "| " << id << " |";
     for (const std::string& s : a.scenarios) {
       for (const std::string& m : kMetrics) {
         const CellStats c = Cell(a, s, id, m);
+        if (c.n == 0) {
+          md << " n/a (n=0)" << Notes(c) << " |";
+          continue;
+        }
         md << ' ' << Fixed(c.mean, 3) << " +- " << Fixed(c.std, 3) << " ["
-           << Fixed(c.mean - c.ci95, 3) << ", " << Fixed(c.mean + c.ci95, 3) << "] (n=" << c.ok
-           << ") |";
+           << Fixed(c.mean - c.ci95, 3) << ", " << Fixed(c.mean + c.ci95, 3) << "] (n=" << c.n
+           << ")" << Notes(c) << " |";
       }
     }
     md << '\n';
@@ -138,62 +170,70 @@ std::string TableMarkdown(const Ablation& a) {
   // motion tracking in the final full-motion phase, and the steady-state error
   md << "\nMotion tracking in full motion control (after task.release_end): position RMSE per axis "
         "(mm), orientation RMSE (mrad), and the steady-state position error (mm, mean over the "
-        "last metrics.final_window); mean over the runs that ended ok.\n\n| Controller |";
+        "last metrics.final_window); mean over the runs that did not diverge and have the metric."
+        "\n\n| Controller |";
   for (const std::string& s : a.scenarios) md << ' ' << s << " x, y, z | rotation | steady |";
   md << "\n|---|";
   for (size_t i = 0; i < a.scenarios.size(); ++i) md << "---|---|---|";
   md << '\n';
+  using Getter = Metric (*)(const RunMetrics&);
+  const Getter axes[] = {
+      [](const RunMetrics& m) { return m.final_rmse ? Metric((*m.final_rmse)[0]) : Metric(); },
+      [](const RunMetrics& m) { return m.final_rmse ? Metric((*m.final_rmse)[1]) : Metric(); },
+      [](const RunMetrics& m) { return m.final_rmse ? Metric((*m.final_rmse)[2]) : Metric(); }};
   for (const std::string& id : a.controllers) {
     md << "| " << id << " |";
     for (const std::string& s : a.scenarios) {
-      Vec3 xyz{};
-      double rotation = 0.0, steady = 0.0;
-      int n = 0;
-      for (const AblationRun& r : a.runs) {
-        if (r.scenario != s || r.controller != id || !r.metrics.status.ok()) continue;
-        for (int k = 0; k < 3; ++k) xyz[k] += r.metrics.final_rmse[k];
-        rotation += r.metrics.final_rmse_rotation;
-        steady += r.metrics.steady_error_norm;
-        ++n;
-      }
-      if (n == 0) {
-        md << " - | - | - |";
-        continue;
-      }
-      md << ' ' << Fixed(1e3 * xyz[0] / n, 1) << ", " << Fixed(1e3 * xyz[1] / n, 1) << ", "
-         << Fixed(1e3 * xyz[2] / n, 1) << " | " << Fixed(1e3 * rotation / n, 1) << " | "
-         << Fixed(1e3 * steady / n, 1) << " |";
+      md << ' ' << MeanOf(a, s, id, 1e3, axes[0]) << ", " << MeanOf(a, s, id, 1e3, axes[1]) << ", "
+         << MeanOf(a, s, id, 1e3, axes[2]) << " | "
+         << MeanOf(a, s, id, 1e3, [](const RunMetrics& m) { return m.final_rmse_rotation; })
+         << " | " << MeanOf(a, s, id, 1e3, [](const RunMetrics& m) { return m.steady_error_norm; })
+         << " |";
     }
     md << '\n';
   }
 
-  // runs that did not end ok are listed, never averaged
-  bool any = false;
-  for (const AblationRun& r : a.runs) {
-    if (r.metrics.status.ok()) continue;
-    if (!any) md << "\nDiverged runs (left out of the means):\n\n";
-    any = true;
-    md << "- " << r.scenario << ' ' << r.controller << " seed " << r.seed
-       << ": at t = " << Fixed(r.metrics.status.time, 3) << " s, " << r.metrics.status.reason
-       << '\n';
+  // runs that did not end ok are listed: diverged ones are never averaged, degraded ones marked
+  for (const char* state : {"diverged", "degraded"}) {
+    bool any = false;
+    for (const AblationRun& r : a.runs) {
+      if (r.metrics.status.state != state) continue;
+      if (!any) {
+        md << (std::string(state) == "diverged"
+                   ? "\nDiverged runs (left out of the means):\n\n"
+                   : "\nDegraded runs (in the means, their cells marked):\n\n");
+      }
+      any = true;
+      md << "- " << r.scenario << ' ' << r.controller << " seed " << r.seed << ": ";
+      if (r.metrics.status.diverged()) md << "at t = " << Fixed(r.metrics.status.time, 3) << " s, ";
+      md << r.metrics.status.reason << '\n';
+    }
   }
+  md << "\n" << a.provenance << '\n';
   return md.str();
 }
 
 std::string TableCsv(const Ablation& a) {
   std::ostringstream csv;
-  csv << "scenario,controller,metric,mean,std,ci95,n_ok,n_diverged,improvement_pct\n";
+  csv << "scenario,controller,metric,mean,std,ci95,n,n_diverged,n_degraded,n_missing,"
+         "improvement_pct\n";
   for (const std::string& s : a.scenarios) {
     for (const std::string& id : a.controllers) {
       for (const std::string& m : kCsvMetrics) {
         const CellStats c = Cell(a, s, id, m);
         const CellStats b = Cell(a, s, Baseline(a), m);
-        csv << s << ',' << id << ',' << m << ',' << c.mean << ',' << c.std << ',' << c.ci95 << ','
-            << c.ok << ',' << c.diverged << ','
-            << (b.ok && c.ok ? Improvement(c.mean, b.mean) : 0.0) << '\n';
+        csv << CsvField(s) << ',' << CsvField(id) << ',' << m << ',';
+        if (c.n)
+          csv << c.mean << ',' << c.std << ',' << c.ci95;
+        else
+          csv << ",,";
+        csv << ',' << c.n << ',' << c.diverged << ',' << c.degraded << ',' << c.missing << ',';
+        if (b.n && c.n) csv << Improvement(c.mean, b.mean);
+        csv << '\n';
       }
     }
   }
+  csv << "# " << a.provenance << '\n';
   return csv.str();
 }
 
@@ -217,7 +257,7 @@ std::string TableLatex(const Ablation& a) {
     }
     tex << " \\\\\n";
   }
-  tex << "\\bottomrule\n\\end{tabular}\n";
+  tex << "\\bottomrule\n\\end{tabular}\n% " << a.provenance << '\n';
   return tex.str();
 }
 

@@ -1,7 +1,8 @@
 // The ablation's tables in the paper's layout: rows C4, C3, C2, C1; per scenario the force
 // tracking RMSE, MAE and SSE, mean over the seeds, with the improvement over C4 in brackets; and
 // the same with mean +- std and 95 % confidence intervals. Diverged runs are left out of every
-// mean and counted in the table.
+// mean and counted in the table; degraded runs are averaged and their cells marked; a run whose
+// metric is null (too little of its window recorded) is counted as n/a.
 #pragma once
 
 #include <string>
@@ -11,13 +12,16 @@
 
 namespace mmbench {
 
-// Statistics of one metric over one cell's runs that ended ok.
+// Statistics of one metric over one cell's runs that did not diverge and have the metric.
 struct CellStats {
-  int ok = 0, diverged = 0;
+  int n = 0;                                 // values averaged
+  int diverged = 0;                          // runs left out: diverged
+  int degraded = 0;                          // of the n, runs that ended degraded
+  int missing = 0;                           // runs left out: the metric is null
   double mean = 0.0, std = 0.0, ci95 = 0.0;  // ci95: half-width of the 95 % interval (Student t)
 };
 
-// The statistics of `values` (the runs that ended ok): ok, mean, std and ci95; diverged is 0.
+// The statistics of `values`: n, mean, std and ci95; the counts of runs left out are 0.
 CellStats Stats(const std::vector<double>& values);
 
 // metric: "rmse", "mae", "sse" (signed) or "sse_abs" (|SSE| per run) of the normal force

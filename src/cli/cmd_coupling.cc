@@ -13,6 +13,7 @@
 #include "record/output_dir.h"
 #include "record/write_file.h"
 #include "scenario/load.h"
+#include "scenario/provenance.h"
 #include "sim/run_scenario.h"
 #include "studies/coupling_validation.h"
 
@@ -82,6 +83,7 @@ nlohmann::json Json(const CouplingStudy& study, const CouplingErrors& settled,
   j["after_start_transient"] = WindowJson(settled);
   j["paper"] = {{"text", "RMSE and MAE ... 2.71, 3.38, and 6.77, 8.19 for x and y directions"},
                 {"numbers", {2.71, 3.38, 6.77, 8.19}}};
+  j["provenance"] = ProvenanceJson(scenario);
   return j;
 }
 
@@ -120,7 +122,8 @@ std::string Markdown(const CouplingStudy& study, const CouplingErrors& settled,
        "with the base, base accelerations from the odometry's twist through s G_f1, G_f1 = "
        "36/(s^2 + 8.485 s + 36), discretized at the control period ("
     << scenario.task_control.discretization
-    << "); the exact column uses MuJoCo's base qacc instead.\n";
+    << "); the exact column uses MuJoCo's base qacc instead.\n\n"
+    << SoftwareLine() << "; scenario hash " << ScenarioHash(scenario) << "\n";
   return s.str();
 }
 

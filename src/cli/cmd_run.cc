@@ -21,6 +21,7 @@ void Run(const RunOptions& o) {
   if (o.seed) overrides.push_back("seed=" + std::to_string(*o.seed));
   if (!o.controller.empty()) overrides.push_back("control.controller=" + o.controller);
   const Scenario scenario = LoadScenario(o.scenario, overrides);
+  for (const std::string& w : WindowWarnings(scenario)) std::cerr << "warning: " << w << '\n';
   const Scene scene(scenario);
   OutputDir out(o.out, {o.render.enabled ? "render" : "run", o.force});
   const std::unique_ptr<RenderSession> render = MakeRenderSession(o.render, scene, scenario, out);
@@ -29,21 +30,21 @@ void Run(const RunOptions& o) {
   const EpisodeResult result = RunScenario(scene, scenario, &record, render.get());
   const std::string rendered = render ? render->Finish() : "";
 
+  const RunMetrics metrics = ComputeMetrics(record, scenario, result);
   record.WriteCsv(out.File("timeseries.csv"));
-  WriteFileAtomic(out.File("metrics.json"),
-                  ToJson(ComputeMetrics(record, scenario, result)).dump(2) + "\n");
+  WriteFileAtomic(out.File("metrics.json"), MetricsFileJson(metrics, scenario).dump(2) + "\n");
   WriteFileAtomic(out.File("scenario.resolved.yaml"), ResolvedYaml(scenario));
   out.Commit();
 
   std::cerr << "mmbench run: " << scenario.name << " (" << scenario.control.controller << ", seed "
-            << scenario.seed << "): " << result.status.state;
-  if (!result.status.ok()) {
-    std::cerr << " at t = " << result.status.time << " s: " << result.status.reason;
-  }
+            << scenario.seed << "): " << metrics.status.state;
+  if (metrics.status.diverged()) std::cerr << " at t = " << metrics.status.time << " s";
+  if (!metrics.status.ok()) std::cerr << ": " << metrics.status.reason;
   std::cerr << "; " << result.physics_steps << " steps in " << result.wall_seconds << " s ("
             << result.realtime_factor << "x real time); wrote " << o.out << '\n'
             << rendered;
-  if (!result.status.ok()) throw CLI::RuntimeError(kExitDiverged);
+  if (metrics.status.diverged()) throw CLI::RuntimeError(kExitDiverged);
+  if (!metrics.status.ok()) throw CLI::RuntimeError(kExitDegraded);
 }
 
 void AddRunOptions(CLI::App* cmd, RunOptions& o) {

@@ -5,6 +5,7 @@
 #include "batch/sweep.h"
 #include "cli/commands.h"
 #include "config/problems.h"
+#include "metrics/metrics.h"
 #include "scenario/load.h"
 
 namespace mmbench {
@@ -23,8 +24,11 @@ void SetupValidateCommand(CLI::App& app) {
         if (IsSweepFile(f)) {
           std::cout << f << ": ok (a sweep of " << SweepRuns(LoadSweep(f)).size() << " runs)\n";
         } else {
-          LoadScenario(f);
+          const Scenario s = LoadScenario(f);
           std::cout << f << ": ok\n";
+          for (const std::string& w : WindowWarnings(s)) {
+            std::cerr << f << ": warning: " << w << '\n';
+          }
         }
       } catch (const InputError& e) {
         std::cerr << e.what();

@@ -5,8 +5,16 @@
 
 namespace mmbench {
 
-// Exit codes shared by every subcommand.
-enum ExitCode { kExitOk = 0, kExitFailure = 1, kExitBadInput = 2, kExitDiverged = 3 };
+// Exit codes shared by every subcommand. kExitDiverged and kExitDegraded: the outputs are
+// written; kExitNotEvaluable: check-claims found no claim failing but some it cannot evaluate.
+enum ExitCode {
+  kExitOk = 0,
+  kExitFailure = 1,
+  kExitBadInput = 2,
+  kExitDiverged = 3,
+  kExitDegraded = 4,
+  kExitNotEvaluable = 5
+};
 
 // The help of --force, which every command that writes a folder has.
 constexpr const char* kForceHelp =

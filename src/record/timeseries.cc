@@ -67,6 +67,14 @@ void Timeseries::Record(const Scene& scene, const WallContactState& wall,
   *row++ = reference.K_f(1);
 }
 
+void Timeseries::Append(const std::vector<double>& row) {
+  if (row.size() != columns_.size()) {
+    throw std::invalid_argument("a row of " + std::to_string(row.size()) + " values for " +
+                                std::to_string(columns_.size()) + " columns");
+  }
+  data_.insert(data_.end(), row.begin(), row.end());
+}
+
 size_t Timeseries::Column(const std::string& name) const {
   for (size_t c = 0; c < columns_.size(); ++c) {
     if (columns_[c] == name) return c;

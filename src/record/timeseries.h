@@ -21,6 +21,10 @@ class Timeseries {
   void Record(const Scene& scene, const WallContactState& wall, const TaskReference& reference,
               const mjData* d);
 
+  // Appends a row given column by column (a replay, a hand-made series); throws
+  // std::invalid_argument unless it has one value per column.
+  void Append(const std::vector<double>& row);
+
   const std::vector<std::string>& columns() const { return columns_; }
   size_t rows() const { return columns_.empty() ? 0 : data_.size() / columns_.size(); }
   // value of column `c` in row `r`

@@ -9,6 +9,7 @@
 #include "config/yaml_writer.h"
 #include "controllers/filters.h"
 #include "controllers/registry.h"
+#include "scenario/provenance.h"
 
 namespace mmbench {
 namespace {
@@ -129,7 +130,8 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 }
 
 std::string ResolvedYaml(const Scenario& scenario) {
-  return ToYaml(scenario, "mmbench resolved scenario: every value this run used");
+  return ToYaml(scenario, "mmbench resolved scenario: every value this run used\n" +
+                              SoftwareLine() + "; scenario hash " + ScenarioHash(scenario));
 }
 
 int StepsPerControl(const Scenario& s) {

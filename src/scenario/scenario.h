@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -319,11 +320,21 @@ struct TaskControlConfig {
   }
 };
 
-// How a run is scored (docs/metrics.md).
+// How a run is scored and what makes it degraded (docs/metrics.md).
 struct MetricsConfig {
   double steady_fraction = 0.5;  // the steady part of each constant-force segment: its last half
   double final_window = 5.0;     // steady-state motion error: mean over the run's last 5 s
   double runaway_error = 0.5;    // a tool this far from its reference has diverged (m)
+  double min_coverage = 0.95;    // a metric whose window is recorded less than this is null
+  double settling_time = 2.0;    // excluded after contact onset and each force step (s)
+  double settling_band = 1.0;    // the force has settled within this of the desired one (N)
+  double saturation_time = 0.1;  // degraded: any joint torque at its limit longer than this (s)
+  // degraded: any joint faster than its rated maximum; UR5e: 180 deg/s on every joint
+  Vec6 joint_speed_limits{M_PI, M_PI, M_PI, M_PI, M_PI, M_PI};
+  double contact_loss_time = 0.1;  // degraded: off the wall longer than this in the force
+                                   // segments, settling excluded (s)
+  double force_peak_factor = 3.0;  // degraded: a force in the force segments, settling excluded,
+                                   // over this times the largest desired force (-)
 
   template <class V>
   void Visit(V& v) {
@@ -336,6 +347,29 @@ struct MetricsConfig {
     v.Field("runaway_error", runaway_error,
             "a tool this far from its reference ends the run as diverged (m)",
             Check::Range(0.01, 10.0));
+    v.Field("min_coverage", min_coverage,
+            "a metric whose window the run recorded less of than this fraction is null (-)",
+            Check::Range(0.01, 1.0));
+    v.Field("settling_time", settling_time,
+            "left out of the tracking metrics after contact onset and each force step, after "
+            "the step's ramp (s)",
+            Check::Range(0.0, 100.0));
+    v.Field("settling_band", settling_band,
+            "the force has settled once |f - f_d| stays within this (N)", Check::Range(0.0, 100.0));
+    v.Field("saturation_time", saturation_time,
+            "the run is degraded when a joint torque sits at its limit longer than this (s)",
+            Check::Range(0.0, 3600.0));
+    v.Field("joint_speed_limits", joint_speed_limits,
+            "rated maximum speed of each arm joint; faster degrades the run (rad/s)",
+            Check::Range(0.01, 100.0));
+    v.Field("contact_loss_time", contact_loss_time,
+            "the run is degraded when the tool is off the wall longer than this in the force "
+            "segments, settling excluded (s)",
+            Check::Range(0.0, 3600.0));
+    v.Field("force_peak_factor", force_peak_factor,
+            "the run is degraded when the normal force in the force segments, settling "
+            "excluded, exceeds this times the largest desired force (-)",
+            Check::Range(1.0, 1000.0));
   }
 };
 

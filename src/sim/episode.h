@@ -13,12 +13,14 @@
 
 namespace mmbench {
 
-// How a run ended: "ok", or "diverged" at `time` for `reason`.
+// How a run ended: "ok", "diverged" at `time` for `reason`, or (set by the metrics' health
+// checks) "degraded" for `reason`.
 struct RunStatus {
   std::string state = "ok";
   double time = 0.0;
   std::string reason;
   bool ok() const { return state == "ok"; }
+  bool diverged() const { return state == "diverged"; }
 };
 
 struct EpisodeResult {

@@ -307,7 +307,7 @@ nlohmann::json Record(const std::string& stiffness, const std::string& damping,
   return r;
 }
 
-TEST(SweepTable, CellsCountDivergedAndFailedRunsNeverAveragingThem) {
+TEST(SweepTable, CellsCountDivergedAndFailedRunsNeverAveragingThemDegradedAndNullMarked) {
   const nlohmann::json sweep = {{"name", "t"},
                                 {"controllers", {"C1", "C4"}},
                                 {"axes",
@@ -319,8 +319,11 @@ TEST(SweepTable, CellsCountDivergedAndFailedRunsNeverAveragingThem) {
       Record("1000", "50", "C4", "diverged", 9.0),  Record("5000", "50", "C1", "ok", 3.0),
       Record("5000", "50", "C4", "failed", 0.0),    Record("5000", "50", "C4", "diverged", 9.0),
       Record("5000", "100", "C1", "ok", 4.0),       Record("5000", "100", "C1", "failed", 0.0),
+      Record("1000", "100", "C4", "degraded", 5.0), Record("1000", "100", "C1", "ok", 0.0),
   };
-  const std::vector<TableFile> files = SweepTables(sweep, runs);
+  std::vector<nlohmann::json> with_null = runs;
+  with_null.back()["metrics"]["force"]["rmse"] = nullptr;  // too little of its window recorded
+  const std::vector<TableFile> files = SweepTables(sweep, with_null, "provenance line");
   ASSERT_EQ(files.size(), 4u);
   EXPECT_EQ(files[0].name, "wall.stiffness.md");
   EXPECT_EQ(files[1].name, "wall.stiffness.csv");
@@ -331,7 +334,7 @@ TEST(SweepTable, CellsCountDivergedAndFailedRunsNeverAveragingThem) {
            "| wall.damping | wall.stiffness | C1 | C4 |\n|---|---|---|---|\n"
            "| 50 | 1000 | 1.500 ± 0.707 (1/3 diverged) | diverged |\n"
            "| 50 | 5000 | 3.000 | 1/2 diverged, 1/2 failed |\n"
-           "| 100 | 1000 | - | - |\n"
+           "| 100 | 1000 | n/a | 5.000 (1/1 degraded) |\n"
            "| 100 | 5000 | 4.000 (1/2 failed) | - |\n",
            "## motion.wipe_rmse: tool position RMSE while wiping (norm over x, y, z) (mm)",
            "| 50 | 1000 | 5.0 ± 0.0 (1/3 diverged) | diverged |",
@@ -340,16 +343,22 @@ TEST(SweepTable, CellsCountDivergedAndFailedRunsNeverAveragingThem) {
   }
   const std::string& csv = files[1].text;
   for (const char* line : {
-           "metric,unit,wall.damping,wall.stiffness,controller,mean,std,n_ok,n_diverged,n_failed\n",
-           "force.rmse,N,50,1000,C1,1.5,0.7071067811865476,2,1,0\n",
-           "force.rmse,N,50,1000,C4,,,0,2,0\n",
-           "force.mae,N,50,5000,C1,1.5,,1,0,0\n",
-           "force.sse,N,100,5000,C4,,,0,0,0\n",
+           "metric,unit,wall.damping,wall.stiffness,controller,mean,std,n,n_diverged,n_failed,"
+           "n_degraded,n_missing\n",
+           "force.rmse,N,50,1000,C1,1.5,0.7071067811865476,2,1,0,0,0\n",
+           "force.rmse,N,50,1000,C4,,,0,2,0,0,0\n",
+           "force.mae,N,50,5000,C1,1.5,,1,0,0,0,0\n",
+           "force.sse,N,100,5000,C4,,,0,0,0,0,0\n",
+           "force.rmse,N,100,1000,C1,,,0,0,0,0,1\n",
+           "force.rmse,N,100,1000,C4,5,,1,0,0,1,0\n",
+           "force.mae,N,100,1000,C1,0,,1,0,0,0,0\n",
+           "# provenance line\n",
        }) {
     EXPECT_NE(csv.find(line), std::string::npos) << line << "not in:\n" << csv;
   }
   EXPECT_NE(files[2].text.find("| 5000 | 100 | 4.000 (1/2 failed) | - |"), std::string::npos)
       << files[2].text;
+  EXPECT_EQ(md.substr(md.size() - 17), "\nprovenance line\n");
 }
 
 }  // namespace

@@ -1,0 +1,24 @@
+// What produced an output: the mmbench version and git commit, the MuJoCo version, and the hash
+// of the resolved scenario. Every metrics.json, resolved scenario, table and summary names them.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "scenario/scenario.h"
+
+namespace mmbench {
+
+// "mmbench 0.1.0 (git 1a2b3c4d5e6f), MuJoCo 2.2.2"
+std::string SoftwareLine();
+
+// 16 hex digits of the resolved scenario's content (its YAML without the header comment).
+std::string ScenarioHash(const Scenario& scenario);
+
+// {"mmbench": version, "git": commit, "mujoco": version}
+nlohmann::json SoftwareJson();
+
+// SoftwareJson() with "scenario_hash".
+nlohmann::json ProvenanceJson(const Scenario& scenario);
+
+}  // namespace mmbench

@@ -236,7 +236,7 @@ TEST(RenderTest, RenderingNeverChangesTheSimulation) {
   RunScenario(scene, s, &plain);
   {
     const TempDir temp("unchanged");
-    const OutputDir out(temp.path().string());  // never committed: leaves nothing
+    const OutputDir out((temp.path() / "out").string(), {"render", false});  // never committed
     RenderSettings settings;
     settings.frames.schedule = {30, 0, 0.5};
     settings.frames.width = 64;

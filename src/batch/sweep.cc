@@ -183,9 +183,10 @@ void WriteSummaries(const std::string& dir) {
     }
     csv << '\n';
   }
-  WriteFileAtomic(dir + "/summary.csv", csv.str());
   const std::string provenance =
       SoftwareLine() + "; sweep hash " + sweep_json.at("hash").get<std::string>();
+  csv << "# " << provenance << '\n';
+  WriteFileAtomic(dir + "/summary.csv", csv.str());
   for (const TableFile& t : SweepTables(sweep_json.at("sweep"), runs, provenance)) {
     WriteFileAtomic(dir + "/tables/" + t.name, t.text);
   }

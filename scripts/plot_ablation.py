@@ -141,6 +141,11 @@ def is_ok(run):
     return run is None or run["metrics"]["status"]["state"] != "diverged"
 
 
+def is_degraded(run):
+    """Whether a run of the summary finished but broke a health check."""
+    return run is not None and run["metrics"]["status"]["state"] == "degraded"
+
+
 def force_rmse(run):
     """The run's force RMSE (N), NaN when it has none (JSON null for a non-finite value)."""
     value = run["metrics"]["force"].get("rmse")
@@ -392,17 +397,20 @@ def plot_rmse_by_seed(summary, table, colours):
     fig, axes = plt.subplots(1, len(scenarios), sharey=True, squeeze=False,
                              figsize=(max(FIGURE_WIDTH * 0.5, 2.6 * len(scenarios)), 3.2))
     offsets = seed_offsets(sorted({run["seed"] for run in summary["runs"]}))
-    any_diverged = False
+    any_diverged = any_degraded = False
     for ax, scenario in zip(axes[0], scenarios):
         for i, controller in enumerate(controllers):
             for run in summary["runs"]:
                 if (run["scenario"], run["controller"]) != (scenario, controller):
                     continue
-                draw_seed_dot(ax, i + offsets[run["seed"]], force_rmse(run), is_ok(run),
-                              colours[controller])
+                x, degraded = i + offsets[run["seed"]], is_degraded(run)
+                draw_seed_dot(ax, x, force_rmse(run), is_ok(run), colours[controller])
+                if degraded and math.isfinite(force_rmse(run)):
+                    ax.plot(x, force_rmse(run), marker="x", color="k", markersize=4, ls="none")
                 any_diverged |= not is_ok(run)
+                any_degraded |= degraded
             mean = table_cell(table, scenario, controller, "rmse")[0]
-            if mean is not None:  # table.csv: over the ok runs only
+            if mean is not None:  # table.csv: over the runs that did not diverge
                 ax.hlines(mean, i - 0.3, i + 0.3, color="k", lw=1.2)
         ax.set_xticks(range(len(controllers)), controllers)
         ax.set_xlim(-0.6, len(controllers) - 0.4)
@@ -410,8 +418,10 @@ def plot_rmse_by_seed(summary, table, colours):
         ax.set_title(scenario)
         ax.set_xlabel("controller")
     axes[0][0].set_ylabel("force RMSE (N)")
-    axes[0][0].set_ylim(bottom=0.0)
-    axes[0][-1].legend(handles=seed_legend_handles(any_diverged, bool(table)), loc="best")
+    finite = [force_rmse(r) for r in summary["runs"] if math.isfinite(force_rmse(r))]
+    axes[0][0].set_ylim(0.0, 1.45 * max(finite, default=1.0))  # room for the legend above
+    axes[0][-1].legend(handles=seed_legend_handles(any_diverged, any_degraded, bool(table)),
+                       loc="upper right")
     fig.suptitle(f"Force RMSE of every seed, {controller_list(controllers)} "
                  f"({len(offsets)} seeds)", fontsize=9.5)
     return fig
@@ -428,14 +438,18 @@ def draw_seed_dot(ax, x, rmse, ok, colour):
         ax.plot(x, 0.97, transform=top, clip_on=False, **{**style, "marker": "^"})
 
 
-def seed_legend_handles(any_diverged, with_mean):
-    """Legend entries of the seed figure: an ok run, a diverged run if any, the mean if shown."""
+def seed_legend_handles(any_diverged, any_degraded, with_mean):
+    """Legend entries of the seed figure: a run, a degraded and a diverged run if any, the mean
+    if shown."""
     handles = [plt.Line2D([], [], marker="o", color="0.3", ls="none", label="run, ended ok")]
+    if any_degraded:
+        handles.append(plt.Line2D([], [], marker="x", color="k", ls="none",
+                                  label="run, degraded (in mean)"))
     if any_diverged:
         handles.append(plt.Line2D([], [], marker="o", color="0.3", mfc="none", ls="none",
                                   label="run, diverged (not in mean)"))
     if with_mean:
-        handles.append(plt.Line2D([], [], color="k", lw=1.2, label="mean of ok runs"))
+        handles.append(plt.Line2D([], [], color="k", lw=1.2, label="mean of scored runs"))
     return handles
 
 

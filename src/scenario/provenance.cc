@@ -1,6 +1,7 @@
 #include "scenario/provenance.h"
 
 #include <mujoco/mujoco.h>
+#include <yaml-cpp/yaml.h>
 
 #include "config/hash.h"
 #include "config/yaml_writer.h"

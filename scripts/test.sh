@@ -1,7 +1,30 @@
 #!/usr/bin/env bash
-# Install, build and run every test (GoogleTest under ctest).
+# Install, build and run every test (GoogleTest under ctest); then the same suite built with
+# AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer (gcc, build-asan/); then each
+# fuzz target of tests/fuzz for FUZZ_SECONDS (default 60) under libFuzzer (clang, build-fuzz/).
+# Any failing test, crash, leak or undefined behaviour fails the script. Each stage's time is
+# printed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
+stage() {  # NAME COMMAND...: runs the command, then prints how long it took
+  local name=$1 start=$SECONDS
+  shift
+  "$@"
+  echo "test.sh: $name: $((SECONDS - start)) s" >&2
+}
 ./scripts/setup.sh
-./scripts/build.sh
-ctest --test-dir build --output-on-failure -j "$(nproc)"
+jobs=$(nproc)
+stage build ./scripts/build.sh
+stage tests ctest --test-dir build --output-on-failure -j "$jobs"
+
+# asserts on (no NDEBUG), line tables for the sanitizers' reports
+checked=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1")
+export UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp
+cmake -S . -B build-asan "${checked[@]}" -DMMBENCH_SANITIZE=ON >/dev/null
+stage "sanitized build" cmake --build build-asan -j "$jobs"
+stage "sanitized tests" ctest --test-dir build-asan --output-on-failure -j "$jobs"
+
+cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ "${checked[@]}" -DMMBENCH_FUZZ=ON >/dev/null
+stage "fuzz build" cmake --build build-fuzz -j "$jobs" --target fuzz_scenario fuzz_overrides \
+  fuzz_sweep fuzz_import_urdf fuzz_urdf_seeds
+stage fuzzing tests/fuzz/run_fuzz.sh build-fuzz "${FUZZ_SECONDS:-60}"

@@ -1,5 +1,6 @@
 # mmbench resolved scenario: every value this run used
-name: "high_dynamic"  # scenario name
+# mmbench 0.1.0 (git 70028d4aaecf-dirty), MuJoCo 2.2.2; scenario hash a39859aa988166fb
+name: "high_dynamic"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "low-dynamic plus a lateral sinusoid (8 s) and a yaw oscillation of the base"  # what the scenario is for
 duration: 65  # simulated time (s)
 seed: 1  # seed of every random source (noise, random base motion)
@@ -11,6 +12,7 @@ control:  # the control loop
 robot:  # the simulated robot
   scene: "/work/main/models/scene.xml"  # MJCF scene of the plant; relative to the scenario file
   nominal_urdf: "/work/main/models/ur5e_nominal.urdf"  # URDF of the nominal model; relative to the scenario file
+  nominal_root_link: "base_link"  # the nominal model's link at the arm's mount (the scene's body arm_base)
   initial_q: [0.6051, -1.5177, 2.1652, 2.494, -0.6051, 0]  # initial arm joint angles (rad)
   tool_extra_mass: 0  # payload added to the plant's tool beyond the F/T sensor; the controllers assume the tool's own mass, so they read its weight as a contact force (kg)
   joint_torque_disturbance: [0, 0, 0, 0, 0, 0]  # constant torque on the arm joints, unknown to the controllers (N m)
@@ -81,6 +83,8 @@ task_control:  # the task-space controllers C1-C4
     - {num: [36], den: [1, 8.485, 36]}
     - {num: [36], den: [1, 8.485, 36]}
   G_f1_factor: 1  # gain on the s G_f1 branch: 1 = theory, 3 = the paper's printed filter (-)
+  G_f2_bandwidth_scale: 1  # multiplies the bandwidth of every G_f2: G_f2(s) becomes G_f2(s / scale) (-)
+  G_f1_bandwidth_scale: 1  # multiplies the bandwidth of every G_f1: G_f1(s) becomes G_f1(s / scale) (-)
   discretization: "tustin"  # continuous-to-discrete method of every filter
   dls_threshold: 0.01  # singular value of J_hat below which damped least squares starts (-)
   dls_damping: 0.05  # damping of the least squares at a singularity (-)
@@ -88,5 +92,12 @@ metrics:  # how a run is scored
   steady_fraction: 0.5  # fraction at the end of each constant-force segment that counts as steady (-)
   final_window: 5  # the steady-state motion error is the mean error over this last part of the run (s)
   runaway_error: 0.5  # a tool this far from its reference ends the run as diverged (m)
+  min_coverage: 0.95  # a metric whose window the run recorded less of than this fraction is null (-)
+  settling_time: 2  # left out of the tracking metrics after contact onset and each force step, after the step's ramp (s)
+  settling_band: 1  # the force has settled once |f - f_d| stays within this (N)
+  saturation_time: 0.1  # the run is degraded when a joint torque sits at its limit longer than this (s)
+  joint_speed_limits: [3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793]  # rated maximum speed of each arm joint; faster degrades the run (rad/s)
+  contact_loss_time: 0.1  # the run is degraded when the tool is off the wall longer than this in the force segments, settling excluded (s)
+  force_peak_factor: 3  # the run is degraded when the normal force in the force segments, settling excluded, exceeds this times the largest desired force (-)
 output:  # what a run records
   record_period: 0.008  # time between rows of timeseries.csv (s)

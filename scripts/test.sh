@@ -22,7 +22,8 @@ checked=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2
 export UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$PWD/tests/fuzz/lsan.supp
 cmake -S . -B build-asan "${checked[@]}" -DMMBENCH_SANITIZE=ON >/dev/null
 stage "sanitized build" cmake --build build-asan -j "$jobs"
-stage "sanitized tests" ctest --test-dir build-asan --output-on-failure -j "$jobs"
+# label long: paper_tables' 90 full-length runs, whose code the sanitized ablation tests cover
+stage "sanitized tests" ctest --test-dir build-asan --output-on-failure -j "$jobs" -LE long
 
 cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ "${checked[@]}" -DMMBENCH_FUZZ=ON >/dev/null
 stage "fuzz build" cmake --build build-fuzz -j "$jobs" --target fuzz_scenario fuzz_overrides \

@@ -185,7 +185,8 @@ std::vector<TableFile> SweepTables(const nlohmann::json& sweep,
     }
     md << '\n' << provenance << '\n';
     csv << "# " << provenance << '\n';
-    // axis keys are scenario key paths (letters, digits, '_' and '.'): safe as file names
+    // axis keys are scenario key paths (letters, digits, '_', '.', and [i] for a list element),
+    // checked when the sweep loads: safe as file names
     files.push_back({keys[axis] + ".md", md.str()});
     files.push_back({keys[axis] + ".csv", csv.str()});
   }

@@ -12,8 +12,9 @@ namespace mmbench {
 // "mmbench 0.1.0 (git 1a2b3c4d5e6f), MuJoCo 2.2.2"
 std::string SoftwareLine();
 
-// 16 hex digits of the resolved scenario's values: its YAML without any comment, so that the
-// wording of a key's help or unit does not change it.
+// 16 hex digits of the resolved scenario's values: its YAML without any comment (the wording of a
+// key's help does not change it), the model files robot.scene and robot.nominal_urdf named by
+// the hash of their content (the same in any checkout).
 std::string ScenarioHash(const Scenario& scenario);
 
 // {"mmbench": version, "git": commit, "mujoco": version}

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git 70028d4aaecf-dirty), MuJoCo 2.2.2; scenario hash bd59556c86d3ca37
+# mmbench 0.1.0 (git 5634df0e1694-dirty), MuJoCo 2.2.2; scenario hash b2092aa50c21dae4
 name: "coupling_validation"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "arm held at the paper's joint position while the base runs the high-dynamic motion"  # what the scenario is for
 duration: 40  # simulated time (s)

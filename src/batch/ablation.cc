@@ -129,8 +129,7 @@ Ablation RunAblation(const AblationOptions& o) {
       "ablation" + (resumed ? " (" + std::to_string(resumed) + " already done)" : "");
   const auto start = std::chrono::steady_clock::now();
   const std::vector<RunOutcome> outcomes =
-      todo.empty() ? std::vector<RunOutcome>{}
-                   : RunBatch(scenarios, todo_specs, a.jobs, out, StderrProgress(label, resumed));
+      RunBatch(scenarios, todo_specs, a.jobs, out, StderrProgress(label, resumed));
   a.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (size_t k = 0; k < outcomes.size(); ++k) {
     a.runs[todo[k]].metrics = outcomes[k].metrics;

@@ -19,6 +19,10 @@ namespace mmbench {
 std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
                                  const std::vector<RunSpec>& specs, int jobs, const RunDone& done,
                                  const Progress& progress) {
+  if (specs.empty()) {  // a resumed batch with every run done: say so, build nothing
+    if (progress) progress(0, 0, 0, 0.0);
+    return {};
+  }
   // the constant parts, built once and shared read-only by every worker
   std::vector<std::unique_ptr<Scene>> scenes;
   std::vector<std::unique_ptr<NominalModel>> nominals;

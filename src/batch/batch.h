@@ -36,7 +36,8 @@ using Progress = std::function<void(int, int, int, double)>;
 using RunDone = std::function<void(size_t, const RunOutcome&, const Timeseries&)>;
 
 // Runs every spec on `jobs` threads. `scenarios[i]` builds the scene that specs with scene == i
-// share. A run that throws is recorded in its outcome's `failure` and the others go on.
+// share. A run that throws is recorded in its outcome's `failure` and the others go on. With no
+// spec, `progress` is called once with (0, 0, 0, 0) and nothing is built.
 std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
                                  const std::vector<RunSpec>& specs, int jobs, const RunDone& done,
                                  const Progress& progress);

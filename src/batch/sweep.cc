@@ -433,9 +433,7 @@ SweepReport RunSweep(const SweepOptions& o) {
       "sweep " + sweep.name +
       (report.skipped ? " (" + std::to_string(report.skipped) + " already done)" : "");
   const std::vector<RunOutcome> outcomes =
-      specs.empty()
-          ? std::vector<RunOutcome>{}
-          : RunBatch(scenarios, specs, jobs, write, StderrProgress(label, report.skipped));
+      RunBatch(scenarios, specs, jobs, write, StderrProgress(label, report.skipped));
   report.ran = static_cast<int>(outcomes.size());
   for (const RunOutcome& outcome : outcomes) {
     report.failed += outcome.failure || outcome.metrics.status.diverged();

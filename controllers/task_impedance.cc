@@ -72,7 +72,7 @@ void TaskImpedanceController::Configure(const ControllerContext& context) {
 void TaskImpedanceController::Reset(const MeasuredState&) {
   for (FilterBank6* bank : {&s_gf2_, &gf2_, &s_gf1_, &gf1_}) bank->Reset();
   s_hat_.setZero();
-  mu_c_hat_.setZero();
+  last_ = TaskTerms();
 }
 
 void TaskImpedanceController::Invert(const Matrix6& J) {
@@ -95,40 +95,37 @@ void TaskImpedanceController::Update(const MeasuredState& state, const TaskRefer
   const Vector6 qd = state.qd;
   const Matrix6 M_q = terms_.M, C_q = terms_.C, J_A = terms_.J, J_A_dot = terms_.Jdot;
   const Vector6 G_q = terms_.G;
+  TaskTerms& t = last_;
 
   // the controller's frame F: {I} with the coupling model, else the arm's mount {A}
-  Matrix6 J, J_dot;
   Eigen::Matrix3d R_FI, R_FT;
   Eigen::Vector3d p_FT;
-  Vector6 x_dot;
   if (variant_.coupling_model) {
     ComputeCoupling(context_.X_BA, state.base, terms_, state.qd, coupling_);
     const Eigen::Matrix3d R_IA = X_IA.linear();
     const Matrix6 B = BlockRotation(R_IA);
     const Matrix6 B_dot = BlockRotation(Skew(state.base.V_IB.tail<3>()) * R_IA);
-    J = coupling_.J_hat;  // diag(R_IA, R_IA) J_A, already formed by eq. (kine7)
-    J_dot = B_dot * J_A + B * J_A_dot;
+    t.J = coupling_.J_hat;  // diag(R_IA, R_IA) J_A, already formed by eq. (kine7)
+    t.J_dot = B_dot * J_A + B * J_A_dot;
     R_FI.setIdentity();
     R_FT = coupling_.X_IT.linear();
     p_FT = coupling_.X_IT.translation();
-    x_dot = coupling_.x_dot;
+    t.x_dot = coupling_.x_dot;
   } else {
-    J = J_A;
-    J_dot = J_A_dot;
+    t.J = J_A;
+    t.J_dot = J_A_dot;
     R_FI = X_IA.linear().transpose();
     R_FT = terms_.X_AT.linear();
     p_FT = terms_.X_AT.translation();
-    x_dot = J * qd;
+    t.x_dot = t.J * qd;
   }
   const Matrix6 B_FI = BlockRotation(R_FI);
 
   // nominal task-space model, eq. (dynamics2.5)
-  Invert(J);
-  M0_ = jinv_.transpose() * M_q * jinv_;
-  C0_ = jinv_.transpose() * (C_q - M_q * jinv_ * J_dot) * jinv_;
-  const Matrix6& M0 = M0_;
-  const Matrix6& C0 = C0_;
-  const Vector6 G0 = jinv_.transpose() * G_q;
+  Invert(t.J);
+  t.M0 = jinv_.transpose() * M_q * jinv_;
+  t.C0 = jinv_.transpose() * (C_q - M_q * jinv_ * t.J_dot) * jinv_;
+  t.G0 = jinv_.transpose() * G_q;
 
   // the reference in F
   const Eigen::Vector3d p_d =
@@ -138,11 +135,10 @@ void TaskImpedanceController::Update(const MeasuredState& state, const TaskRefer
   const Vector6 xdd_d = B_FI * ref.A;
 
   // pose and velocity errors; orientation: the rotation vector of R R_d^T
-  Vector6 e, e_dot;
-  e.head<3>() = p_FT - p_d;
+  t.e.head<3>() = p_FT - p_d;
   const Eigen::AngleAxisd e_r(R_FT * R_d.transpose());
-  e.tail<3>() = e_r.angle() * e_r.axis();
-  e_dot = x_dot - xd_d;
+  t.e.tail<3>() = e_r.angle() * e_r.axis();
+  t.e_dot = t.x_dot - xd_d;
 
   // the environment's wrench on the tool, about the tool point, from the flange sensor: the
   // flange wrench on the tool plus the tool's weight, balanced by the contact
@@ -150,29 +146,28 @@ void TaskImpedanceController::Update(const MeasuredState& state, const TaskRefer
   const Eigen::Vector3d t_flange =
       R_FT * state.F_S.tail<3>() + (R_FT * context_.p_TS).cross(f_flange);
   const Eigen::Vector3d weight = context_.tool_mass * (R_FI * Eigen::Vector3d(0.0, 0.0, -9.81));
-  Vector6 f_e;
-  f_e.head<3>() = -(f_flange + weight);
-  f_e.tail<3>() = -t_flange;
+  t.f_e.head<3>() = -(f_flange + weight);
+  t.f_e.tail<3>() = -t_flange;
   const Vector6 f_e_d = -(B_FI * ref.f);
   const Matrix6 K_f = B_FI * ref.K_f.asDiagonal() * B_FI.transpose();
 
   // impedance, feedforward, and the estimates
-  const Vector6 u =
-      M0 * xdd_d - (D_d_.cwiseProduct(e_dot) + K_d_.cwiseProduct(e) - K_f * (f_e - f_e_d));
-  Vector6 f_ff = C0 * xd_d + G0 - f_e;
+  t.u =
+      t.M0 * xdd_d - (D_d_.cwiseProduct(t.e_dot) + K_d_.cwiseProduct(t.e) - K_f * (t.f_e - f_e_d));
+  t.f_ff = t.C0 * xd_d + t.G0 - t.f_e;
+  t.mu_c_hat.setZero();
   if (variant_.extended_ude) {
-    const Vector6 v = x_dot - J * qd;  // eta_dot + d
-    mu_c_hat_ = config_.G_f1_factor * s_gf1_.Step(M0 * v) + gf1_.Step(C0 * v);
-    f_ff -= mu_c_hat_;
+    const Vector6 v = t.x_dot - t.J * qd;  // eta_dot + d
+    t.mu_c_hat = config_.G_f1_factor * s_gf1_.Step(t.M0 * v) + gf1_.Step(t.C0 * v);
+    t.f_ff -= t.mu_c_hat;
   }
-  const Vector6 f = f_ff + u - s_hat_;
+  t.s_hat = s_hat_;
+  t.f = t.f_ff + t.u - t.s_hat;
 
   // joint torques within the limits, and the feedback force that was really applied
-  tau = (J.transpose() * f).cwiseMax(-context_.torque_limit).cwiseMin(context_.torque_limit);
-  if (variant_.ude) {
-    const Vector6 f_fb = jinv_.transpose() * tau - f_ff;
-    s_hat_ = s_gf2_.Step(M0 * x_dot) - gf2_.Step(f_fb);
-  }
+  tau = (t.J.transpose() * t.f).cwiseMax(-context_.torque_limit).cwiseMin(context_.torque_limit);
+  t.f_fb = jinv_.transpose() * tau - t.f_ff;
+  if (variant_.ude) s_hat_ = s_gf2_.Step(t.M0 * t.x_dot) - gf2_.Step(t.f_fb);
 }
 
 }  // namespace mmbench

@@ -35,6 +35,23 @@ struct TaskControllerVariant {
   bool extended_ude = false;    // C1: the coupling predicted from the base twist, feedforward
 };
 
+// Every intermediate term of one update, in the controller's frame F (docs/controllers.md).
+struct TaskTerms {
+  // tool Jacobian and its derivative; nominal task-space inertia, Coriolis matrix and gravity
+  Matrix6 J = Matrix6::Zero(), J_dot = Matrix6::Zero();
+  Matrix6 M0 = Matrix6::Zero(), C0 = Matrix6::Zero();
+  Vector6 G0 = Vector6::Zero();
+  Vector6 x_dot = Vector6::Zero();                       // measured tool twist
+  Vector6 e = Vector6::Zero(), e_dot = Vector6::Zero();  // pose and twist errors
+  Vector6 f_e = Vector6::Zero();       // the environment's wrench on the tool (flange sensor)
+  Vector6 u = Vector6::Zero();         // impedance law
+  Vector6 mu_c_hat = Vector6::Zero();  // predicted base coupling (zero but for C1)
+  Vector6 f_ff = Vector6::Zero();      // model feedforward, the coupling prediction taken off
+  Vector6 s_hat = Vector6::Zero();     // feedback UDE estimate applied (the previous update's)
+  Vector6 f = Vector6::Zero();         // commanded task wrench, before the torque limits
+  Vector6 f_fb = Vector6::Zero();      // feedback part of the wrench the limited torques apply
+};
+
 class TaskImpedanceController final : public Controller {
  public:
   TaskImpedanceController(const TaskControlConfig& config, TaskControllerVariant variant);
@@ -44,13 +61,11 @@ class TaskImpedanceController final : public Controller {
   void Update(const MeasuredState& state, const TaskReference& reference,
               Eigen::VectorXd& tau) noexcept override;
 
-  // the estimates of the last update, in the controller's frame: the feedback UDE's lumped
-  // uncertainty s_hat (zero without UDE) and the predicted coupling mu_c_hat (zero but for C1)
+  // the terms of the last update
+  const TaskTerms& terms() const { return last_; }
+  // the feedback UDE's lumped uncertainty estimated at the last update, applied at the next one
+  // (zero without UDE), in the controller's frame
   const Vector6& uncertainty_estimate() const { return s_hat_; }
-  const Vector6& coupling_estimate() const { return mu_c_hat_; }
-  // the nominal task-space inertia and Coriolis matrices of the last update, in its frame
-  const Matrix6& task_inertia() const { return M0_; }
-  const Matrix6& task_coriolis() const { return C0_; }
 
  private:
   // damped least-squares inverse of J_hat into jinv_
@@ -64,9 +79,9 @@ class TaskImpedanceController final : public Controller {
   CouplingTerms coupling_;
   Vector6 K_d_, D_d_;
   FilterBank6 s_gf2_, gf2_, s_gf1_, gf1_;
-  Matrix6 jinv_, M0_, C0_;
+  Matrix6 jinv_;
+  TaskTerms last_;
   Vector6 s_hat_ = Vector6::Zero();
-  Vector6 mu_c_hat_ = Vector6::Zero();
 };
 
 }  // namespace mmbench

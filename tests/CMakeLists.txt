@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_library(mmbench_test_support STATIC support/twin.cc support/cli.cc support/plant_terms.cc)
+add_library(mmbench_test_support STATIC support/twin.cc support/cli.cc support/plant_terms.cc
+            support/synthetic_ablation.cc)
 target_link_libraries(mmbench_test_support PUBLIC mmbench_core GTest::gtest)
 target_compile_definitions(mmbench_test_support PRIVATE MMBENCH_BINARY="$<TARGET_FILE:mmbench>")
 target_include_directories(mmbench_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -38,7 +39,8 @@ target_link_libraries(render_test PRIVATE mmbench_render PkgConfig::LIBPNG)
 mmbench_test(robot_import_test robot_import/import_test.cc robot_import/import_errors_test.cc
              robot_import/import_names_test.cc robot_import/test_robot.cc)
 mmbench_test(controllers_test controllers/filters_test.cc controllers/task_impedance_test.cc
-             controllers/update_allocation_test.cc support/allocation_counter.cc)
+             controllers/task_terms_test.cc controllers/update_allocation_test.cc
+             support/allocation_counter.cc)
 
 # smoke tests of the binary itself
 add_test(NAME mmbench_help COMMAND mmbench --help)

@@ -1,7 +1,8 @@
 // C1-C4 in closed loop with the plant: they hold a pose and track a slow trajectory; the UDE
-// removes a constant unknown disturbance while C4 settles where its impedance says; C1's
-// feedforward predicts the paper's base coupling (and that coupling overstates the full
-// model's); bad parameters are named (Update's allocations: update_allocation_test.cc).
+// removes a constant unknown disturbance while C4 settles where its impedance says; each presses
+// a soft wall to its impedance equilibrium; C1's feedforward predicts the paper's base coupling
+// (and that coupling overstates the full model's); bad parameters are named (each term of one
+// update: task_terms_test.cc; Update's allocations: update_allocation_test.cc).
 #include "controllers/task_impedance.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +13,7 @@
 #include <vector>
 
 #include "config/problems.h"
+#include "model/urdf_chain.h"
 #include "scenario/load.h"
 #include "scene/scene.h"
 #include "sim/episode.h"
@@ -169,6 +171,79 @@ TEST(TaskImpedanceTest, UdeRemovesAnUnknownTorqueAndC4SettlesAtItsImpedance) {
   }
 }
 
+// from the start pose to `target` in `time` by a quintic (at rest at both ends), pressing with
+// `force` along +y (into the wall) under the force gain `K_f` on y throughout
+class Press final : public ReferenceSource {
+ public:
+  Press(const Eigen::Isometry3d& X0, const Eigen::Vector3d& target, double time, double force,
+        double K_f)
+      : X0_(X0), target_(target), time_(time), force_(force), K_f_(K_f) {}
+  void At(double t, TaskReference& out) const override {
+    const double r = std::min(t / time_, 1.0);
+    const double s = r * r * r * (10.0 - 15.0 * r + 6.0 * r * r);
+    const double ds = 30.0 * r * r * (1.0 - r) * (1.0 - r) / time_;
+    const double dds = 60.0 * r * (1.0 - r) * (1.0 - 2.0 * r) / (time_ * time_);
+    const Eigen::Vector3d delta = target_ - X0_.translation();
+    out = TaskReference();
+    out.R = X0_.linear();
+    out.p = X0_.translation() + s * delta;
+    out.V.head<3>() = ds * delta;
+    out.A.head<3>() = dds * delta;
+    out.f(1) = force_;
+    out.K_f(1) = K_f_;
+  }
+
+ private:
+  Eigen::Isometry3d X0_;
+  Eigen::Vector3d target_;
+  double time_, force_, K_f_;
+};
+
+TEST(TaskImpedanceTest, EveryControllerPressesTheWallToItsImpedanceEquilibrium) {
+  // the reference puts the tool's surface on the wall face and asks for f_d; at rest the
+  // impedance u = 0 holds along the normal, K_d e = K_f (f_d - k e), so the wall carries
+  // f_d K_f k / (K_d + K_f k). A soft wall and a small K_f put it well below f_d. The plant's
+  // exact model (C4 has no UDE to take up an error) and no joint friction (no stiction)
+  const double k = 2000.0, K_f = 0.25, f_d = 20.0;
+  const Scenario s = testing::DefaultScenario(
+      {"duration=14", "robot.joint_friction=0", "wall.stiffness=" + std::to_string(k)});
+  const Scene scene(s);
+  const NominalModel twin(
+      ChainFromUrdf(testing::TwinUrdf(scene), "twin", "base_link", "tool_center"),
+      testing::TwinOptions(scene));
+  const Eigen::Isometry3d X0 = StartPose(scene, s);
+  const Eigen::Vector3d on_wall(X0.translation().x(), s.wall.face_y - scene.ToolRadius(),
+                                X0.translation().z());
+  ASSERT_GT(on_wall.y() - X0.translation().y(), 0.02) << "the tool starts off the wall";
+  const Press press(X0, on_wall, 3.0, f_d, K_f);
+  const double K_d = s.task_control.K_d[1];
+  const double expected = f_d * K_f * k / (K_d + K_f * k);
+  ASSERT_LT(expected, 0.8 * f_d);  // the equilibrium is not the desired force
+
+  // the wall's normal force on the tool over the last 4 s: mean, and smallest sample
+  struct WallForce final : EpisodeObserver {
+    int body = -1;
+    double sum = 0.0, least = 1e9;
+    long n = 0;
+    void OnStep(const mjData* d, const TaskReference&) override {
+      if (d->time < 10.0) return;
+      const double normal = -d->xfrc_applied[6 * body + 1];  // the wall pushes along -y
+      sum += normal;
+      least = std::min(least, normal);
+      ++n;
+    }
+  };
+  for (const auto& [id, variant] : kVariants) {
+    TaskImpedanceController controller(s.task_control, variant);
+    WallForce wall;
+    wall.body = scene.index().body_tool;
+    const EpisodeResult result = RunEpisode(scene, twin, s, controller, nullptr, &wall, &press);
+    ASSERT_TRUE(result.status.ok()) << id;
+    EXPECT_GT(wall.least, 0.0) << id << ": the tool left the wall";
+    EXPECT_NEAR(wall.sum / wall.n, expected, 0.02 * expected) << id;
+  }
+}
+
 TEST(TaskImpedanceTest, BandwidthScalesActAsTheScaledFilters) {
   // C1 on a shaking base: scale 2 on G_f2 and 0.5 on G_f1, against those filters written out
   const std::vector<std::string> shaking = {"duration=6", "base.motion.start_time=1",
@@ -220,9 +295,9 @@ TEST(TaskImpedanceTest, ExtendedUdePredictsTheBaseCoupling) {
         eta_dot(i) = d->qvel[x.base_dof[i]];
         eta_ddot(i) = d->qacc[x.base_dof[i]];
       }
-      const Vector6 mu_c =
-          controller->task_inertia() * eta_ddot + controller->task_coriolis() * eta_dot;
-      predicted.push_back(controller->coupling_estimate()(1));
+      const TaskTerms& terms = controller->terms();
+      const Vector6 mu_c = terms.M0 * eta_ddot + terms.C0 * eta_dot;
+      predicted.push_back(terms.mu_c_hat(1));
       actual.push_back(mu_c(1));
     }
   } coupling;

@@ -1,0 +1,358 @@
+// C1-C4's every intermediate term at one measured state (the base translating and yawing, the arm
+// moving, the flange sensor loaded), against the same terms formed here from MuJoCo alone: the
+// arm block of mj_fullM, mj_rne (C by polarisation of the velocity product), the tool site's
+// Jacobian and velocity, J_dot by central differences along the motion, and the filters' first
+// output from rest, G(2/T) for Tustin. The controllers get the plant's exact parameters (a URDF
+// twin), so the two must agree to rounding.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <cmath>
+#include <functional>
+#include <vector>
+
+#include "controllers/task_impedance.h"
+#include "model/urdf_chain.h"
+#include "scene/scene.h"
+#include "sim/episode.h"
+#include "sim/plant_io.h"
+#include "support/plant_terms.h"
+#include "support/twin.h"
+
+namespace mmbench {
+namespace {
+
+constexpr int kN = SceneIndex::kArmDof;
+
+const std::vector<std::pair<const char*, TaskControllerVariant>> kVariants = {
+    {"C1", {true, true, true}},
+    {"C2", {true, true, false}},
+    {"C3", {true, false, false}},
+    {"C4", {false, false, false}}};
+
+Matrix6 Blocks(const Eigen::Matrix3d& R) {
+  Matrix6 B = Matrix6::Zero();
+  B.topLeftCorner<3, 3>() = B.bottomRightCorner<3, 3>() = R;
+  return B;
+}
+
+// the rotation vector of R by the matrix logarithm (rotations below pi)
+Eigen::Vector3d Log(const Eigen::Matrix3d& R) {
+  const double angle = std::acos(std::clamp((R.trace() - 1.0) / 2.0, -1.0, 1.0));
+  const Eigen::Vector3d vee(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+  return angle < 1e-12 ? Eigen::Vector3d(vee / 2.0)
+                       : Eigen::Vector3d(vee * angle / (2.0 * std::sin(angle)));
+}
+
+// G(s) at a real s, coefficients in descending powers
+double Evaluate(const std::vector<double>& c, double s) {
+  double v = 0.0;
+  for (double a : c) v = v * s + a;
+  return v;
+}
+
+// each axis' filter G(s / scale) at s0, times s0 when `times_s`: the first output from rest of
+// its Tustin discretisation per unit input
+Vector6 FirstOutput(const std::array<TransferFunctionConfig, 6>& g, double scale, double period,
+                    bool times_s) {
+  const double s0 = 2.0 / period;
+  Vector6 out;
+  for (int i = 0; i < 6; ++i) {
+    out(i) = Evaluate(g[i].num, s0 / scale) / Evaluate(g[i].den, s0 / scale) * (times_s ? s0 : 1.0);
+  }
+  return out;
+}
+
+// The plant at one state of base (x, y, yaw) and arm, and its rates.
+struct PlantState {
+  Eigen::Vector3d base, base_rate;
+  Vector6 q, qd;
+};
+
+void Put(const Scene& scene, const PlantState& x, mjData* d) {
+  const SceneIndex& i = scene.index();
+  mj_resetData(scene.model(), d);
+  for (int k = 0; k < 3; ++k) {
+    d->qpos[i.base_qpos[k]] = x.base(k);
+    d->qvel[i.base_dof[k]] = x.base_rate(k);
+  }
+  for (int k = 0; k < kN; ++k) {
+    d->qpos[i.arm_qpos[k]] = x.q(k);
+    d->qvel[i.arm_dof[k]] = x.qd(k);
+  }
+  mj_forward(scene.model(), d);
+}
+
+// the tool site's Jacobian, rows [v; w] in {I}, arm columns
+Matrix6 WorldJacobian(const Scene& scene, const mjData* d) {
+  const mjModel* m = scene.model();
+  std::vector<mjtNum> jp(3 * m->nv), jr(3 * m->nv);
+  mj_jacSite(m, d, jp.data(), jr.data(), scene.index().site_tool);
+  Matrix6 J;
+  for (int c = 0; c < kN; ++c) {
+    for (int k = 0; k < 3; ++k) {
+      J(k, c) = jp[k * m->nv + scene.index().arm_dof[c]];
+      J(3 + k, c) = jr[k * m->nv + scene.index().arm_dof[c]];
+    }
+  }
+  return J;
+}
+
+// the tool site's twist [v; w] in {I}
+Vector6 SiteTwist(const Scene& scene, const mjData* d) {
+  mjtNum w[6];
+  mj_objectVelocity(scene.model(), d, mjOBJ_SITE, scene.index().site_tool, w, 0);
+  Vector6 V;
+  V << w[3], w[4], w[5], w[0], w[1], w[2];
+  return V;
+}
+
+// d/dt of f along the state's motion, by central differences of its positions
+Matrix6 Derivative(const Scene& scene, const PlantState& x,
+                   const std::function<Matrix6(const mjData*)>& f) {
+  const double h = 1e-6;
+  mjData* d = mj_makeData(scene.model());
+  PlantState ahead = x, behind = x;
+  ahead.base += h * x.base_rate;
+  behind.base -= h * x.base_rate;
+  ahead.q += h * x.qd;
+  behind.q -= h * x.qd;
+  Put(scene, ahead, d);
+  const Matrix6 plus = f(d);
+  Put(scene, behind, d);
+  const Matrix6 minus = f(d);
+  mj_deleteData(d);
+  return (plus - minus) / (2.0 * h);
+}
+
+// the arm rows of mj_rne with the arm at q moving at `qd_arm`, the base still
+Vector6 ArmBias(const Scene& scene, const PlantState& x, const Vector6& qd_arm) {
+  PlantState still = x;
+  still.base_rate.setZero();
+  still.qd = qd_arm;
+  mjData* d = mj_makeData(scene.model());
+  Put(scene, still, d);
+  std::vector<mjtNum> bias(scene.model()->nv);
+  mj_rne(scene.model(), d, 0, bias.data());
+  Vector6 b;
+  for (int k = 0; k < kN; ++k) b(k) = bias[scene.index().arm_dof[k]];
+  mj_deleteData(d);
+  return b;
+}
+
+// The terms C1-C4 should form, from MuJoCo, in the order of the controller's equations.
+TaskTerms Expected(const Scene& scene, const Scenario& s, TaskControllerVariant v,
+                   const PlantState& x, const MeasuredState& measured, const TaskReference& ref,
+                   Vector6* tau, Vector6* s_hat_next) {
+  const mjModel* m = scene.model();
+  mjData* d = mj_makeData(m);
+  Put(scene, x, d);
+  const SceneIndex& i = scene.index();
+  const Eigen::Isometry3d X_IA = BodyPose(d, i.body_arm_base), X_IT = SitePose(d, i.site_tool);
+  const Eigen::Matrix3d R_IA = X_IA.linear();
+  const auto in_A = [&](const mjData* at) {
+    return Matrix6(Blocks(BodyPose(at, i.body_arm_base).linear().transpose()) *
+                   WorldJacobian(scene, at));
+  };
+  const auto in_I = [&](const mjData* at) { return WorldJacobian(scene, at); };
+
+  TaskTerms t;
+  const Eigen::Matrix3d R_FI = v.coupling_model ? Eigen::Matrix3d(Eigen::Matrix3d::Identity())
+                                                : Eigen::Matrix3d(R_IA.transpose());
+  const Matrix6 B = Blocks(R_FI);
+  const Eigen::Vector3d origin = v.coupling_model ? Eigen::Vector3d(Eigen::Vector3d::Zero())
+                                                  : Eigen::Vector3d(X_IA.translation());
+  t.J = v.coupling_model ? in_I(d) : in_A(d);
+  t.J_dot =
+      Derivative(scene, x, v.coupling_model ? std::function<Matrix6(const mjData*)>(in_I) : in_A);
+  t.x_dot = v.coupling_model ? SiteTwist(scene, d) : Vector6(t.J * x.qd);
+
+  // M, C by polarisation of the Christoffel form c(a) = C(q, a) a: C(q, qd) y = (c(qd + y) -
+  // c(qd - y)) / 4, and G
+  const Matrix6 M = testing::ArmMassMatrix(scene, d);
+  const Vector6 G = ArmBias(scene, x, Vector6::Zero());
+  Matrix6 C;
+  for (int k = 0; k < kN; ++k) {
+    const Vector6 y = Vector6::Unit(k);
+    C.col(k) = (ArmBias(scene, x, x.qd + y) - ArmBias(scene, x, x.qd - y)) / 4.0;
+  }
+  const Matrix6 J_inv = t.J.inverse();
+  t.M0 = J_inv.transpose() * M * J_inv;
+  t.C0 = J_inv.transpose() * (C - M * J_inv * t.J_dot) * J_inv;
+  t.G0 = J_inv.transpose() * G;
+
+  // errors in F
+  const Eigen::Vector3d p_FT = R_FI * (X_IT.translation() - origin);
+  const Eigen::Matrix3d R_FT = R_FI * X_IT.linear();
+  t.e.head<3>() = p_FT - R_FI * (ref.p - origin);
+  t.e.tail<3>() = Log(R_FT * (R_FI * ref.R).transpose());
+  t.e_dot = t.x_dot - B * ref.V;
+
+  // the sensor's wrench moved from the flange site to the tool point, less the tool's weight
+  const Eigen::Vector3d r_TS =
+      R_FI * (SitePose(d, i.site_flange).translation() - X_IT.translation());
+  const Eigen::Vector3d f_S = R_FT * measured.F_S.head<3>();
+  const Eigen::Vector3d gravity(m->opt.gravity[0], m->opt.gravity[1], m->opt.gravity[2]);
+  t.f_e.head<3>() = -(f_S + scene.ToolMass() * (R_FI * gravity));
+  t.f_e.tail<3>() = -(R_FT * measured.F_S.tail<3>() + r_TS.cross(f_S));
+
+  const Matrix6 K_f = B * ref.K_f.asDiagonal() * B.transpose();
+  const TaskControlConfig& c = s.task_control;
+  const Vector6 K_d = Eigen::Map<const Vector6>(c.K_d.data());
+  const Vector6 D_d = Eigen::Map<const Vector6>(c.D_d.data());
+  t.u = t.M0 * B * ref.A -
+        (D_d.cwiseProduct(t.e_dot) + K_d.cwiseProduct(t.e) - K_f * (t.f_e + B * ref.f));
+  t.f_ff = t.C0 * B * ref.V + t.G0 - t.f_e;
+  if (v.extended_ude) {
+    // eta_dot + d: the tool's twist with the arm still, only the base moving
+    PlantState base_only = x;
+    base_only.qd.setZero();
+    Put(scene, base_only, d);
+    const Vector6 base_twist = SiteTwist(scene, d);
+    t.mu_c_hat = c.G_f1_factor * FirstOutput(c.G_f1, c.G_f1_bandwidth_scale, s.control.period, true)
+                                     .cwiseProduct(t.M0 * base_twist) +
+                 FirstOutput(c.G_f1, c.G_f1_bandwidth_scale, s.control.period, false)
+                     .cwiseProduct(t.C0 * base_twist);
+    t.f_ff -= t.mu_c_hat;
+  }
+  t.f = t.f_ff + t.u;  // the UDE estimate applied at the first update is zero
+
+  for (int k = 0; k < kN; ++k) {
+    const mjtNum* range = m->actuator_ctrlrange + 2 * i.arm_actuator[k];
+    (*tau)(k) = std::clamp((t.J.transpose() * t.f)(k), range[0], range[1]);
+  }
+  t.f_fb = J_inv.transpose() * *tau - t.f_ff;
+  *s_hat_next = Vector6::Zero();
+  if (v.ude) {
+    *s_hat_next =
+        FirstOutput(c.G_f2, c.G_f2_bandwidth_scale, s.control.period, true)
+            .cwiseProduct(t.M0 * t.x_dot) -
+        FirstOutput(c.G_f2, c.G_f2_bandwidth_scale, s.control.period, false).cwiseProduct(t.f_fb);
+  }
+  mj_deleteData(d);
+  return t;
+}
+
+// |a - b| within `tol` of |b|, on every element's scale
+template <class A>
+void ExpectClose(const A& actual, const A& expected, double tol, const std::string& what) {
+  const double scale = std::max(expected.cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((actual - expected).cwiseAbs().maxCoeff(), tol * scale) << what << "\nactual\n"
+                                                                    << actual << "\nexpected\n"
+                                                                    << expected;
+}
+
+class TaskTermsTest : public ::testing::Test {
+ protected:
+  TaskTermsTest()
+      : s_(testing::DefaultScenario()),
+        scene_(s_),
+        twin_(ChainFromUrdf(testing::TwinUrdf(scene_), "twin", "base_link", "tool_center"),
+              testing::TwinOptions(scene_)) {
+    // the base drives diagonally and yaws; the arm near its start pose, every joint moving
+    x_.base << 0.4, -0.3, 0.5;
+    x_.base_rate << 0.3, -0.2, 0.6;
+    x_.q = Eigen::Map<const Vector6>(s_.robot.initial_q.data());
+    x_.q += Vector6(0.1, -0.15, 0.2, -0.1, 0.15, -0.2);
+    x_.qd << 0.4, -0.3, 0.5, -0.6, 0.7, -0.8;
+    mjData* d = mj_makeData(scene_.model());
+    Put(scene_, x_, d);
+    measured_.Resize(kN);
+    measured_.q = x_.q;
+    measured_.qd = x_.qd;
+    measured_.base = TrueBaseState(scene_, d);
+    measured_.F_S << 3.0, -12.0, 5.0, 0.4, -0.3, 0.2;
+    // the reference a little off the tool's pose, moving, a force and gains on three axes
+    const Eigen::Isometry3d X_IT = SitePose(d, scene_.index().site_tool);
+    ref_.p = X_IT.translation() + Eigen::Vector3d(0.01, -0.02, 0.015);
+    ref_.R = X_IT.linear() * Eigen::AngleAxisd(0.05, Eigen::Vector3d(1, 2, 3).normalized());
+    ref_.V << 0.05, -0.04, 0.03, 0.1, -0.2, 0.15;
+    ref_.A << 0.2, 0.1, -0.3, 0.5, 0.4, -0.6;
+    ref_.f << 0.0, 15.0, 2.0, 0.0, 0.0, 0.5;
+    ref_.K_f << 0.3, 0.5, 0.0, 0.0, 0.0, 0.1;
+    mj_deleteData(d);
+  }
+
+  // every term of one controller's first update against the one formed from MuJoCo
+  void Check(const char* id, TaskControllerVariant v, const TaskReference& ref,
+             bool expect_clipped) {
+    SCOPED_TRACE(id);
+    TaskImpedanceController controller(s_.task_control, v);
+    controller.Configure(MakeControllerContext(scene_, twin_, s_));
+    controller.Reset(measured_);
+    Eigen::VectorXd tau(kN);
+    controller.Update(measured_, ref, tau);
+    Vector6 tau_expected, s_hat_expected;
+    const TaskTerms e = Expected(scene_, s_, v, x_, measured_, ref, &tau_expected, &s_hat_expected);
+    const TaskTerms& a = controller.terms();
+    ASSERT_GT(Eigen::JacobiSVD<Matrix6>(a.J).singularValues()(5), s_.task_control.dls_threshold)
+        << "the state must be away from the damped least squares";
+    const double tight = 1e-9, diff = 1e-6;  // exact terms; terms with J_dot
+    ExpectClose(a.J, e.J, tight, "J");
+    ExpectClose(a.J_dot, e.J_dot, diff, "J_dot");
+    ExpectClose(a.M0, e.M0, tight, "M0");
+    ExpectClose(a.C0, e.C0, diff, "C0");
+    ExpectClose(a.G0, e.G0, tight, "G0");
+    ExpectClose(a.x_dot, e.x_dot, tight, "x_dot");
+    ExpectClose(a.e, e.e, tight, "e");
+    ExpectClose(a.e_dot, e.e_dot, tight, "e_dot");
+    ExpectClose(a.f_e, e.f_e, tight, "f_e");
+    ExpectClose(a.u, e.u, tight, "u");
+    ExpectClose(a.mu_c_hat, e.mu_c_hat, diff, "mu_c_hat");
+    ExpectClose(a.f_ff, e.f_ff, diff, "f_ff");
+    EXPECT_EQ(a.s_hat, Vector6::Zero());
+    ExpectClose(a.f, e.f, diff, "f");
+    ExpectClose(Vector6(tau), tau_expected, diff, "tau");
+    ExpectClose(a.f_fb, e.f_fb, diff, "f_fb");
+    ExpectClose(controller.uncertainty_estimate(), s_hat_expected, diff, "s_hat after the update");
+    // the case is what it says: the torques at their limits or not, and for C1 a coupling far
+    // above the tolerance (the filters' first output from rest is small: 0.14 M0 v + 6e-4 C0 v)
+    const Eigen::VectorXd limit = scene_.TorqueLimits();
+    EXPECT_EQ((tau.cwiseAbs().array() >= limit.array() - 1e-12).any(), expect_clipped);
+    if (v.extended_ude) {
+      EXPECT_GT(a.mu_c_hat.norm(), 1e3 * diff * a.f_ff.norm());
+    }
+  }
+
+  Scenario s_;
+  Scene scene_;
+  NominalModel twin_;
+  PlantState x_;
+  MeasuredState measured_;
+  TaskReference ref_;
+};
+
+TEST_F(TaskTermsTest, EveryTermEqualsTheOneFormedFromMujoco) {
+  for (const auto& [id, variant] : kVariants) {
+    Check(id, variant, ref_, false);
+  }
+}
+
+TEST_F(TaskTermsTest, TheUdeSeesTheWrenchThatTheLimitedTorquesApply) {
+  TaskReference hard = ref_;
+  hard.f(1) = 3000.0;  // far past what the joints can give
+  for (const auto& [id, variant] : kVariants) {
+    Check(id, variant, hard, true);
+  }
+}
+
+TEST_F(TaskTermsTest, TheYawingBaseShowsInTheWorldFrameJacobianRate) {
+  // the state exercises B_dot J_A: J_hat's rate differs from diag(R, R) J_A's rate alone
+  mjData* d = mj_makeData(scene_.model());
+  Put(scene_, x_, d);
+  const Matrix6 B = Blocks(BodyPose(d, scene_.index().body_arm_base).linear());
+  const Matrix6 J_I_dot =
+      Derivative(scene_, x_, [&](const mjData* at) { return WorldJacobian(scene_, at); });
+  const Matrix6 J_A_dot = Derivative(scene_, x_, [&](const mjData* at) {
+    return Matrix6(Blocks(BodyPose(at, scene_.index().body_arm_base).linear().transpose()) *
+                   WorldJacobian(scene_, at));
+  });
+  EXPECT_GT((J_I_dot - B * J_A_dot).norm(), 0.1 * J_I_dot.norm());
+  mj_deleteData(d);
+}
+
+}  // namespace
+}  // namespace mmbench

@@ -132,13 +132,22 @@ void RunCoupling(const CouplingOptions& o) {
   std::vector<std::string> overrides = o.sets;
   if (o.seed) overrides.push_back("seed=" + std::to_string(*o.seed));
   const Scenario scenario = LoadScenario(o.scenario, overrides);
+  CheckCouplingTimes(scenario, o.scenario, kSettle);
   const Scene scene(scenario);
   const NominalModel nominal = MakeNominalModel(scenario);
 
-  // the run, then its outputs, which appear only together
+  // the run, then its outputs, which appear only together; a run that diverged before the
+  // settled window has nothing to validate
   const CouplingStudy study = RunCouplingStudy(scene, nominal, scenario);
-  const CouplingErrors settled =
-      ComputeCouplingErrors(study.samples, scenario.base.motion.start_time + kSettle);
+  const double settled_from = scenario.base.motion.start_time + kSettle;
+  if (!study.result.status.ok() && study.result.status.time < settled_from) {
+    std::cerr << "mmbench coupling: " << scenario.name
+              << ": diverged at t = " << study.result.status.time << " s ("
+              << study.result.status.reason << "), before " << settled_from
+              << " s: nothing to validate, nothing written\n";
+    throw CLI::RuntimeError(kExitDiverged);
+  }
+  const CouplingErrors settled = ComputeCouplingErrors(study.samples, settled_from);
   OutputDir out(o.out, {"coupling", o.force});
   WriteFileAtomic(out.File("coupling.csv"), Csv(study.samples));
   WriteFileAtomic(out.File("coupling.json"), Json(study, settled, scenario).dump(2) + "\n");

@@ -27,7 +27,8 @@ void AddRunOptions(CLI::App* cmd, RunOptions& o);
 
 // Runs the scenario and writes timeseries.csv, metrics.json, scenario.resolved.yaml and, when
 // rendering, frames/, video.mp4 and composite.png into the output directory, which appears only
-// then. Throws CLI::RuntimeError(kExitDiverged) after writing them when the run diverged.
+// then. Throws CLI::RuntimeError(kExitDiverged), or kExitDegraded, after writing them when the
+// run diverged or is degraded.
 void Run(const RunOptions& o);
 
 }  // namespace mmbench

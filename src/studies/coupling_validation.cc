@@ -2,6 +2,7 @@
 
 #include <kdl/rigidbodyinertia.hpp>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -12,9 +13,6 @@
 
 namespace mmbench {
 namespace {
-
-// the static part is the mean over this long before the base starts (s)
-constexpr double kStaticWindow = 2.0;
 
 // mass properties in {A} turned into {I}
 RigidMass Rotate(const RigidMass& b, const Eigen::Matrix3d& R_IA) {
@@ -124,18 +122,12 @@ std::vector<CouplingSample> CouplingObserver::Samples() const {
   Vector6 static_A = Vector6::Zero();
   int n = 0;
   for (std::size_t i = 0; i < t_.size(); ++i) {
-    if (t_[i] >= start_time_ - kStaticWindow && t_[i] < start_time_) {
+    if (t_[i] >= start_time_ - kCouplingStaticWindow && t_[i] < start_time_) {
       static_A += raw_A_[i];
       ++n;
     }
   }
-  if (n == 0) {
-    throw InputError(Location{}, "base.motion.start_time",
-                     "the coupling validation needs the base at rest for " +
-                         std::to_string(kStaticWindow) + " s before it starts, got start_time " +
-                         std::to_string(start_time_) + " s and samples up to " +
-                         std::to_string(t_.empty() ? 0.0 : t_.back()) + " s");
-  }
+  if (n == 0) return {};  // the run ended before the base moved
   static_A /= n;
 
   // the dynamic part, turned into {I}
@@ -179,6 +171,25 @@ CouplingErrors ComputeCouplingErrors(const std::vector<CouplingSample>& samples,
   return e;
 }
 
+void CheckCouplingTimes(const Scenario& s, const std::string& file, double after) {
+  Problems problems;
+  const double start = s.base.motion.start_time;
+  std::ostringstream text;
+  if (start < kCouplingStaticWindow) {
+    text << "the coupling validation needs the base at rest for " << kCouplingStaticWindow
+         << " s first, so a start_time of at least that, got " << start;
+    problems.Add({file, 0, 0}, "base.motion.start_time", text.str());
+  }
+  if (s.duration < start + after) {
+    text.str("");
+    text << "the coupling validation needs " << after << " s of motion after base.motion."
+         << "start_time (" << start << " s), so a duration of at least " << start + after
+         << " s, got " << s.duration;
+    problems.Add({file, 0, 0}, "duration", text.str());
+  }
+  if (!problems.empty()) throw InputError(problems);
+}
+
 CouplingStudy RunCouplingStudy(const Scene& scene, const NominalModel& nominal,
                                const Scenario& scenario) {
   const std::unique_ptr<Controller> controller =
@@ -187,7 +198,9 @@ CouplingStudy RunCouplingStudy(const Scene& scene, const NominalModel& nominal,
   CouplingStudy study;
   study.result = RunEpisode(scene, nominal, scenario, *controller, nullptr, &observer);
   study.samples = observer.Samples();
-  study.errors = ComputeCouplingErrors(study.samples, scenario.base.motion.start_time);
+  if (!study.samples.empty()) {
+    study.errors = ComputeCouplingErrors(study.samples, scenario.base.motion.start_time);
+  }
   return study;
 }
 

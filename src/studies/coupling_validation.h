@@ -122,7 +122,15 @@ struct CouplingStudy {
   CouplingErrors errors;  // from base.motion.start_time to the end
 };
 
-// Runs the study on `scene` (built from `scenario`).
+// The static part of the mount wrench is its mean over this long before the base starts (s).
+constexpr double kCouplingStaticWindow = 2.0;
+
+// Throws InputError naming `file` and the key unless the base rests for kCouplingStaticWindow
+// before base.motion.start_time and the run lasts `after` seconds past it.
+void CheckCouplingTimes(const Scenario& scenario, const std::string& file, double after);
+
+// Runs the study on `scene` (built from `scenario`). A run that diverges before the base has
+// moved leaves `samples` empty and `errors` unset.
 CouplingStudy RunCouplingStudy(const Scene& scene, const NominalModel& nominal,
                                const Scenario& scenario);
 

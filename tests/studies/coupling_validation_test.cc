@@ -83,11 +83,22 @@ TEST(CouplingValidationTest, TheCommandWritesItsOutputs) {
   }
 }
 
-TEST(CouplingValidationTest, ABaseStartingAtOnceLeavesNoStaticPart) {
-  const Scenario s = LoadScenario(kScenario, {"duration=1", "base.motion.start_time=0"});
-  const Scene scene(s);
-  const NominalModel nominal = NominalModel::FromUrdfFile(s.robot.nominal_urdf, {});
-  EXPECT_THROW(RunCouplingStudy(scene, nominal, s), InputError);
+TEST(CouplingValidationTest, ABaseStartingAtOnceOrARunTooShortIsNamed) {
+  const auto problems = [](const std::vector<std::string>& overrides) {
+    try {
+      CheckCouplingTimes(LoadScenario(kScenario, overrides), "c.yaml", 1.0);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_STREQ(problems({}), "");
+  EXPECT_STREQ(problems({"duration=0.5", "base.motion.start_time=0"}),
+               "c.yaml: base.motion.start_time: the coupling validation needs the base at rest "
+               "for 2 s first, so a start_time of at least that, got 0\n"
+               "c.yaml: duration: the coupling validation needs 1 s of motion after "
+               "base.motion.start_time (0 s), so a duration of at least 1 s, got 1\n");
+  EXPECT_NE(std::string(problems({"duration=10.5"})).find("duration: "), std::string::npos);
 }
 
 }  // namespace

@@ -84,7 +84,7 @@ TEST(CouplingValidationTest, TheCommandWritesItsOutputs) {
 }
 
 TEST(CouplingValidationTest, ABaseStartingAtOnceOrARunTooShortIsNamed) {
-  const auto problems = [](const std::vector<std::string>& overrides) {
+  const auto problems = [](const std::vector<std::string>& overrides) -> std::string {
     try {
       CheckCouplingTimes(LoadScenario(kScenario, overrides), "c.yaml", 1.0);
     } catch (const InputError& e) {
@@ -92,13 +92,13 @@ TEST(CouplingValidationTest, ABaseStartingAtOnceOrARunTooShortIsNamed) {
     }
     return "";
   };
-  EXPECT_STREQ(problems({}), "");
-  EXPECT_STREQ(problems({"duration=0.5", "base.motion.start_time=0"}),
-               "c.yaml: base.motion.start_time: the coupling validation needs the base at rest "
-               "for 2 s first, so a start_time of at least that, got 0\n"
-               "c.yaml: duration: the coupling validation needs 1 s of motion after "
-               "base.motion.start_time (0 s), so a duration of at least 1 s, got 1\n");
-  EXPECT_NE(std::string(problems({"duration=10.5"})).find("duration: "), std::string::npos);
+  EXPECT_EQ(problems({}), "");
+  EXPECT_EQ(problems({"duration=0.5", "base.motion.start_time=0"}),
+            "c.yaml: base.motion.start_time: the coupling validation needs the base at rest "
+            "for 2 s first, so a start_time of at least that, got 0\n"
+            "c.yaml: duration: the coupling validation needs 1 s of motion after "
+            "base.motion.start_time (0 s), so a duration of at least 1 s, got 0.5\n");
+  EXPECT_NE(problems({"duration=10.5"}).find("duration: "), std::string::npos);
 }
 
 }  // namespace

@@ -160,9 +160,12 @@ std::string TableMarkdown(const Ablation& a) {
           md << " n/a (n=0)" << Notes(c) << " |";
           continue;
         }
-        md << ' ' << Fixed(c.mean, 3) << " +- " << Fixed(c.std, 3) << " ["
-           << Fixed(c.mean - c.ci95, 3) << ", " << Fixed(c.mean + c.ci95, 3) << "] (n=" << c.n
-           << ")" << Notes(c) << " |";
+        md << ' ' << Fixed(c.mean, 3);  // one run has no spread
+        if (c.n > 1) {
+          md << " +- " << Fixed(c.std, 3) << " [" << Fixed(c.mean - c.ci95, 3) << ", "
+             << Fixed(c.mean + c.ci95, 3) << "]";
+        }
+        md << " (n=" << c.n << ")" << Notes(c) << " |";
       }
     }
     md << '\n';
@@ -223,10 +226,12 @@ std::string TableCsv(const Ablation& a) {
         const CellStats c = Cell(a, s, id, m);
         const CellStats b = Cell(a, s, Baseline(a), m);
         csv << CsvField(s) << ',' << CsvField(id) << ',' << m << ',';
-        if (c.n)
-          csv << c.mean << ',' << c.std << ',' << c.ci95;
+        if (c.n) csv << c.mean;
+        csv << ',';
+        if (c.n > 1)
+          csv << c.std << ',' << c.ci95;
         else
-          csv << ",,";
+          csv << ',';
         csv << ',' << c.n << ',' << c.diverged << ',' << c.degraded << ',' << c.missing << ',';
         if (b.n && c.n) csv << Improvement(c.mean, b.mean);
         csv << '\n';

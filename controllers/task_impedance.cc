@@ -127,12 +127,27 @@ void TaskImpedanceController::Update(const MeasuredState& state, const TaskRefer
   t.C0 = jinv_.transpose() * (C_q - M_q * jinv_ * t.J_dot) * jinv_;
   t.G0 = jinv_.transpose() * G_q;
 
-  // the reference in F
-  const Eigen::Vector3d p_d =
-      variant_.coupling_model ? ref.p : Eigen::Vector3d(R_FI * (ref.p - X_IA.translation()));
+  // the reference in F; in the moving mount {A}, its twist and acceleration relative to {A}
+  // with the base's own acceleration (not measured) taken as zero
+  Eigen::Vector3d p_d = ref.p;
+  Vector6 xd_d = ref.V, xdd_d = ref.A;
+  if (!variant_.coupling_model) {
+    const Eigen::Vector3d w = state.base.V_IB.tail<3>();
+    const Eigen::Vector3d rho = X_IA.translation() - state.base.X_IB.translation();
+    const Eigen::Vector3d r = ref.p - X_IA.translation();  // the reference from the mount
+    // the reference's velocity and acceleration less the mount's, in {I}
+    const Eigen::Vector3d v_rel = ref.V.head<3>() - state.base.V_IB.head<3>() - w.cross(rho);
+    const Eigen::Vector3d a_rel = ref.A.head<3>() - w.cross(w.cross(rho));
+    p_d = r;
+    xd_d.head<3>() = v_rel - w.cross(r);
+    xd_d.tail<3>() = ref.V.tail<3>() - w;
+    xdd_d.head<3>() = a_rel - 2.0 * w.cross(v_rel) + w.cross(w.cross(r));
+    xdd_d.tail<3>() = ref.A.tail<3>() - w.cross(ref.V.tail<3>());
+  }
+  p_d = R_FI * p_d;
+  xd_d = B_FI * xd_d;
+  xdd_d = B_FI * xdd_d;
   const Eigen::Matrix3d R_d = R_FI * ref.R;
-  const Vector6 xd_d = B_FI * ref.V;
-  const Vector6 xdd_d = B_FI * ref.A;
 
   // pose and velocity errors; orientation: the rotation vector of R R_d^T
   t.e.head<3>() = p_FT - p_d;

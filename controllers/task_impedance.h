@@ -2,15 +2,15 @@
 // In the controller's frame F, with e = x - x_d, e_f = f_e - f_e,d and the nominal task-space
 // model M0 = J^-T Mq J^-1, C0 = J^-T (Cq - Mq J^-1 Jdot) J^-1, G0 = J^-T Gq (eq. dynamics2.5):
 //
-//   u   = M0 xdd_d - (D_d e_dot + K_d e - K_f e_f)                   impedance, eq.
-//   (impedancemodel) C4: f = u + C0 xd_d + G0 - f_e                                   F = {A},
-//   x_dot = J qd C3: f = u - s_hat + C0 xd_d + G0 - f_e                           + UDE, eqs.
-//   (muuhat), (f_UDE)
-//       s_hat(k) = [G_f2](M0 xdd - f_fb)(k-1) = [s G_f2](M0 x_dot)(k-1) - [G_f2](f_fb)(k-1)
-//   C2: as C3 with F = {I} and x_dot = eta_dot + J_hat qd + d          eqs. (kine7), (dynamics3)
-//   C1: as C2 minus mu_c_hat = c [s G_f1](M0 v) + [G_f1](C0 v),        eq. (f_ff)
-//       v = eta_dot + d, c = G_f1_factor
-//   tau = J_hat^T f, clipped to the actuator limits.
+//   u  = M0 xdd_d - (D_d e_dot + K_d e - K_f e_f)          impedance, eq. (impedancemodel)
+//   C4: f = u + C0 xd_d + G0 - f_e                          F = {A}, x_dot = J qd, the
+//                                                           reference relative to the mount
+//   C3: f = u - s_hat + C0 xd_d + G0 - f_e                  + UDE, eqs. (muuhat), (f_UDE)
+//       s_hat(k) = [s G_f2](M0 x_dot)(k-1) - [G_f2](f_fb)(k-1)
+//   C2: as C3 with F = {I}, x_dot = eta_dot + J_hat qd + d  eqs. (kine7), (dynamics3)
+//   C1: as C2 minus mu_c_hat = c [s G_f1](M0 v) + [G_f1](C0 v), v = eta_dot + d,
+//       c = G_f1_factor                                     eq. (f_ff)
+//   tau = J^T f, clipped to the actuator limits.
 //
 // f_fb is the feedback part f - (C0 xd_d + G0 - f_e [- mu_c_hat]) as applied after the torque
 // limits, so the UDE does not wind up. docs/controllers.md gives every term and its equation.

@@ -244,6 +244,28 @@ TEST(TaskImpedanceTest, EveryControllerPressesTheWallToItsImpedanceEquilibrium) 
   }
 }
 
+TEST(TaskImpedanceTest, TheFixedBaseControllersTrackAReferenceMovingWithTheBaseWithoutBias) {
+  // the base drives at a uniform 0.2 m/s from 10 s (reached at 10.1 s) and the timeline's free
+  // motion keeps the tool's reference fixed relative to it until the approach at 15 s: relative
+  // to the mount the reference stands still. A damping of 20 N s/m against the reference's
+  // twist in {I} would hold C3 and C4 D_d v / K_d = 20 mm behind it. The plant's exact model
+  // and no friction, so that nothing else offsets them
+  const Scenario s = testing::DefaultScenario(
+      {"duration=15", "robot.joint_friction=0", "base.motion.forward_speed=0.2",
+       "base.motion.start_time=10", "base.motion.random_rms=[0,0,0]", "task.approach_start=15",
+       "task.contact_start=20", "task_control.D_d=[20,20,20,1,1,1]"});
+  const Scene scene(s);
+  const NominalModel twin(
+      ChainFromUrdf(testing::TwinUrdf(scene), "twin", "base_link", "tool_center"),
+      testing::TwinOptions(scene));
+  for (const auto& [id, variant] : kVariants) {
+    ErrorLog log(scene, 12.0);
+    TaskImpedanceController controller(s.task_control, variant);
+    ASSERT_TRUE(RunEpisode(scene, twin, s, controller, nullptr, &log).status.ok()) << id;
+    EXPECT_LT(std::abs(log.Mean().x()), 0.002) << id << ": " << log.Mean().transpose();
+  }
+}
+
 TEST(TaskImpedanceTest, BandwidthScalesActAsTheScaledFilters) {
   // C1 on a shaking base: scale 2 on G_f2 and 0.5 on G_f1, against those filters written out
   const std::vector<std::string> shaking = {"duration=6", "base.motion.start_time=1",

@@ -1,9 +1,10 @@
 // C1-C4's every intermediate term at one measured state (the base translating and yawing, the arm
 // moving, the flange sensor loaded), against the same terms formed here from MuJoCo alone: the
 // arm block of mj_fullM, mj_rne (C by polarisation of the velocity product), the tool site's
-// Jacobian and velocity, J_dot by central differences along the motion, and the filters' first
-// output from rest, G(2/T) for Tustin. The controllers get the plant's exact parameters (a URDF
-// twin), so the two must agree to rounding.
+// Jacobian and velocity, J_dot by central differences along the motion, C3/C4's reference as the
+// moving mount sees it by differences too, and the filters' first output from rest, G(2/T) for
+// Tustin. The controllers get the plant's exact parameters (a URDF twin), so the two must agree
+// to rounding.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -143,6 +144,45 @@ Vector6 ArmBias(const Scene& scene, const PlantState& x, const Vector6& qd_arm) 
   return b;
 }
 
+// The reference as the moving mount {A} sees it, by differences along the base's motion at the
+// state's constant rates and the reference's own, p + V t + A t^2 / 2 turning as
+// Exp(w t + alpha t^2 / 2) R: its position, its twist and acceleration, in {A}.
+struct MountReference {
+  Eigen::Vector3d p;
+  Vector6 V, A;
+};
+
+MountReference InMount(const Scene& scene, const PlantState& x, const TaskReference& ref) {
+  mjData* d = mj_makeData(scene.model());
+  const auto at = [&](double t) {
+    PlantState moved = x;
+    moved.base += t * x.base_rate;
+    Put(scene, moved, d);
+    const Eigen::Isometry3d X_IA = BodyPose(d, scene.index().body_arm_base);
+    const Eigen::Vector3d p = ref.p + t * ref.V.head<3>() + 0.5 * t * t * ref.A.head<3>();
+    const Eigen::Vector3d turn = t * ref.V.tail<3>() + 0.5 * t * t * ref.A.tail<3>();
+    const Eigen::Matrix3d R =
+        turn.norm() > 0.0
+            ? Eigen::AngleAxisd(turn.norm(), turn.normalized()).toRotationMatrix() * ref.R
+            : ref.R;
+    return std::pair{Eigen::Vector3d(X_IA.linear().transpose() * (p - X_IA.translation())),
+                     Eigen::Matrix3d(X_IA.linear().transpose() * R)};
+  };
+  const auto angular_velocity = [&](double t) {  // of the orientation in {A}, in {A}
+    const double dt = 1e-5;
+    return Eigen::Vector3d(Log(at(t + dt).second * at(t - dt).second.transpose()) / (2.0 * dt));
+  };
+  const double h = 1e-4;
+  MountReference m;
+  m.p = at(0.0).first;
+  m.V.head<3>() = (at(h).first - at(-h).first) / (2.0 * h);
+  m.A.head<3>() = (at(h).first - 2.0 * m.p + at(-h).first) / (h * h);
+  m.V.tail<3>() = angular_velocity(0.0);
+  m.A.tail<3>() = (angular_velocity(h) - angular_velocity(-h)) / (2.0 * h);
+  mj_deleteData(d);
+  return m;
+}
+
 // The terms C1-C4 should form, from MuJoCo, in the order of the controller's equations.
 TaskTerms Expected(const Scene& scene, const Scenario& s, TaskControllerVariant v,
                    const PlantState& x, const MeasuredState& measured, const TaskReference& ref,
@@ -187,9 +227,17 @@ TaskTerms Expected(const Scene& scene, const Scenario& s, TaskControllerVariant 
   // errors in F
   const Eigen::Vector3d p_FT = R_FI * (X_IT.translation() - origin);
   const Eigen::Matrix3d R_FT = R_FI * X_IT.linear();
-  t.e.head<3>() = p_FT - R_FI * (ref.p - origin);
+  Eigen::Vector3d p_d = ref.p;  // the reference in F
+  Vector6 V_d = ref.V, A_d = ref.A;
+  if (!v.coupling_model) {
+    const MountReference mount = InMount(scene, x, ref);
+    p_d = mount.p;
+    V_d = mount.V;
+    A_d = mount.A;
+  }
+  t.e.head<3>() = p_FT - p_d;
   t.e.tail<3>() = Log(R_FT * (R_FI * ref.R).transpose());
-  t.e_dot = t.x_dot - B * ref.V;
+  t.e_dot = t.x_dot - V_d;
 
   // the sensor's wrench moved from the flange site to the tool point, less the tool's weight
   const Eigen::Vector3d r_TS =
@@ -203,9 +251,9 @@ TaskTerms Expected(const Scene& scene, const Scenario& s, TaskControllerVariant 
   const TaskControlConfig& c = s.task_control;
   const Vector6 K_d = Eigen::Map<const Vector6>(c.K_d.data());
   const Vector6 D_d = Eigen::Map<const Vector6>(c.D_d.data());
-  t.u = t.M0 * B * ref.A -
-        (D_d.cwiseProduct(t.e_dot) + K_d.cwiseProduct(t.e) - K_f * (t.f_e + B * ref.f));
-  t.f_ff = t.C0 * B * ref.V + t.G0 - t.f_e;
+  t.u =
+      t.M0 * A_d - (D_d.cwiseProduct(t.e_dot) + K_d.cwiseProduct(t.e) - K_f * (t.f_e + B * ref.f));
+  t.f_ff = t.C0 * V_d + t.G0 - t.f_e;
   if (v.extended_ude) {
     // eta_dot + d: the tool's twist with the arm still, only the base moving
     PlantState base_only = x;
@@ -290,7 +338,7 @@ class TaskTermsTest : public ::testing::Test {
     const TaskTerms& a = controller.terms();
     ASSERT_GT(Eigen::JacobiSVD<Matrix6>(a.J).singularValues()(5), s_.task_control.dls_threshold)
         << "the state must be away from the damped least squares";
-    const double tight = 1e-9, diff = 1e-6;  // exact terms; terms with J_dot
+    const double tight = 1e-9, diff = 1e-6;  // exact terms; terms with differences
     ExpectClose(a.J, e.J, tight, "J");
     ExpectClose(a.J_dot, e.J_dot, diff, "J_dot");
     ExpectClose(a.M0, e.M0, tight, "M0");
@@ -298,9 +346,9 @@ class TaskTermsTest : public ::testing::Test {
     ExpectClose(a.G0, e.G0, tight, "G0");
     ExpectClose(a.x_dot, e.x_dot, tight, "x_dot");
     ExpectClose(a.e, e.e, tight, "e");
-    ExpectClose(a.e_dot, e.e_dot, tight, "e_dot");
+    ExpectClose(a.e_dot, e.e_dot, diff, "e_dot");
     ExpectClose(a.f_e, e.f_e, tight, "f_e");
-    ExpectClose(a.u, e.u, tight, "u");
+    ExpectClose(a.u, e.u, diff, "u");
     ExpectClose(a.mu_c_hat, e.mu_c_hat, diff, "mu_c_hat");
     ExpectClose(a.f_ff, e.f_ff, diff, "f_ff");
     EXPECT_EQ(a.s_hat, Vector6::Zero());

@@ -71,6 +71,7 @@ add_library(mmbench_core
   src/scenario/provenance.cc
   src/model/urdf_chain.cc
   src/model/nominal_model.cc
+  src/model/base_reaction.cc
   src/model/coupling.cc
   src/scene/scene.cc
   src/sim/plant_io.cc

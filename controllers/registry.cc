@@ -35,6 +35,11 @@ const std::vector<std::pair<std::string, Factory>>& Table() {
        [](const Scenario& s) {
          return Task(s, {false, false, false});
        }},
+      // beyond the paper: C1 feeding the net coupling forward (docs/controllers.md)
+      {"C1_full",
+       [](const Scenario& s) {
+         return Task(s, {true, true, true, true});
+       }},
       {"joint_pd", [](const Scenario& s) { return std::make_unique<JointPdHold>(s.joint_pd); }},
   };
   return table;

@@ -64,6 +64,10 @@ void TaskImpedanceController::Configure(const ControllerContext& context) {
     s_gf1_ = Bank(config_.G_f1, scale, true, context.period, method, "G_f1");
     gf1_ = Bank(config_.G_f1, scale, false, context.period, method, "G_f1");
   }
+  if (variant_.net_coupling) {
+    reaction_ = std::make_unique<BaseReaction>(*context.model, context.X_BA);
+    tau_c_.setZero(context.model->dof());
+  }
   dynamics_.emplace(*context.model);
   terms_.Resize(6);
   coupling_.Resize(6);
@@ -171,7 +175,18 @@ void TaskImpedanceController::Update(const MeasuredState& state, const TaskRefer
       t.M0 * xdd_d - (D_d_.cwiseProduct(t.e_dot) + K_d_.cwiseProduct(t.e) - K_f * (t.f_e - f_e_d));
   t.f_ff = t.C0 * xd_d + t.G0 - t.f_e;
   t.mu_c_hat.setZero();
-  if (variant_.extended_ude) {
+  if (variant_.net_coupling) {
+    // the model's net coupling at the base's twist and acceleration as G_f1 estimates them
+    BaseMotion base;
+    base.state.X_IB = state.base.X_IB;
+    base.state.V_IB = gf1_.Step(state.base.V_IB);
+    base.A_IB = s_gf1_.Step(state.base.V_IB);
+    reaction_->Torque(state.q, state.qd, base, tau_c_);
+    Vector6 v_b, v_b_dot;
+    BaseShareOfToolTwist(coupling_, base, v_b, v_b_dot);
+    t.mu_c_hat = t.M0 * v_b_dot + t.C0 * v_b - jinv_.transpose() * Vector6(tau_c_);
+    t.f_ff -= t.mu_c_hat;
+  } else if (variant_.extended_ude) {
     const Vector6 v = t.x_dot - t.J * qd;  // eta_dot + d
     t.mu_c_hat = config_.G_f1_factor * s_gf1_.Step(t.M0 * v) + gf1_.Step(t.C0 * v);
     t.f_ff -= t.mu_c_hat;

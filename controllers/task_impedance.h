@@ -10,6 +10,8 @@
 //   C2: as C3 with F = {I}, x_dot = eta_dot + J_hat qd + d  eqs. (kine7), (dynamics3)
 //   C1: as C2 minus mu_c_hat = c [s G_f1](M0 v) + [G_f1](C0 v), v = eta_dot + d,
 //       c = G_f1_factor                                     eq. (f_ff)
+//   C1_full: as C1 with mu_c_hat the net coupling (model/base_reaction.h) at the base twist and
+//       acceleration estimated as [G_f1] and [s G_f1] of the odometry twist
 //   tau = J^T f, clipped to the actuator limits.
 //
 // f_fb is the feedback part f - (C0 xd_d + G0 - f_e [- mu_c_hat]) as applied after the torque
@@ -17,11 +19,13 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "controllers/controller.h"
 #include "controllers/filters.h"
+#include "model/base_reaction.h"
 #include "scenario/scenario.h"
 
 namespace mmbench {
@@ -33,6 +37,7 @@ struct TaskControllerVariant {
   bool ude = false;             // C3, C2, C1: the feedback UDE G_f2
   bool coupling_model = false;  // C2, C1: errors in {I}, eq. (kine7), the base's rotation in J_hat
   bool extended_ude = false;    // C1: the coupling predicted from the base twist, feedforward
+  bool net_coupling = false;    // C1_full: that prediction the net coupling, not the paper's mu_c
 };
 
 // Every intermediate term of one update, in the controller's frame F (docs/controllers.md).
@@ -45,7 +50,7 @@ struct TaskTerms {
   Vector6 e = Vector6::Zero(), e_dot = Vector6::Zero();  // pose and twist errors
   Vector6 f_e = Vector6::Zero();       // the environment's wrench on the tool (flange sensor)
   Vector6 u = Vector6::Zero();         // impedance law
-  Vector6 mu_c_hat = Vector6::Zero();  // predicted base coupling (zero but for C1)
+  Vector6 mu_c_hat = Vector6::Zero();  // predicted base coupling (zero but for C1, C1_full)
   Vector6 f_ff = Vector6::Zero();      // model feedforward, the coupling prediction taken off
   Vector6 s_hat = Vector6::Zero();     // feedback UDE estimate applied (the previous update's)
   Vector6 f = Vector6::Zero();         // commanded task wrench, before the torque limits
@@ -79,6 +84,8 @@ class TaskImpedanceController final : public Controller {
   CouplingTerms coupling_;
   Vector6 K_d_, D_d_;
   FilterBank6 s_gf2_, gf2_, s_gf1_, gf1_;
+  std::unique_ptr<BaseReaction> reaction_;  // C1_full
+  Eigen::VectorXd tau_c_;
   Matrix6 jinv_;
   TaskTerms last_;
   Vector6 s_hat_ = Vector6::Zero();

@@ -26,13 +26,19 @@
 namespace mmbench {
 namespace {
 
+using testing::PlantState;
+using testing::Put;
+using testing::SiteTwist;
+using testing::WorldJacobian;
+
 constexpr int kN = SceneIndex::kArmDof;
 
 const std::vector<std::pair<const char*, TaskControllerVariant>> kVariants = {
     {"C1", {true, true, true}},
     {"C2", {true, true, false}},
     {"C3", {true, false, false}},
-    {"C4", {false, false, false}}};
+    {"C4", {false, false, false}},
+    {"C1_full", {true, true, true, true}}};
 
 Matrix6 Blocks(const Eigen::Matrix3d& R) {
   Matrix6 B = Matrix6::Zero();
@@ -65,50 +71,6 @@ Vector6 FirstOutput(const std::array<TransferFunctionConfig, 6>& g, double scale
     out(i) = Evaluate(g[i].num, s0 / scale) / Evaluate(g[i].den, s0 / scale) * (times_s ? s0 : 1.0);
   }
   return out;
-}
-
-// The plant at one state of base (x, y, yaw) and arm, and its rates.
-struct PlantState {
-  Eigen::Vector3d base, base_rate;
-  Vector6 q, qd;
-};
-
-void Put(const Scene& scene, const PlantState& x, mjData* d) {
-  const SceneIndex& i = scene.index();
-  mj_resetData(scene.model(), d);
-  for (int k = 0; k < 3; ++k) {
-    d->qpos[i.base_qpos[k]] = x.base(k);
-    d->qvel[i.base_dof[k]] = x.base_rate(k);
-  }
-  for (int k = 0; k < kN; ++k) {
-    d->qpos[i.arm_qpos[k]] = x.q(k);
-    d->qvel[i.arm_dof[k]] = x.qd(k);
-  }
-  mj_forward(scene.model(), d);
-}
-
-// the tool site's Jacobian, rows [v; w] in {I}, arm columns
-Matrix6 WorldJacobian(const Scene& scene, const mjData* d) {
-  const mjModel* m = scene.model();
-  std::vector<mjtNum> jp(3 * m->nv), jr(3 * m->nv);
-  mj_jacSite(m, d, jp.data(), jr.data(), scene.index().site_tool);
-  Matrix6 J;
-  for (int c = 0; c < kN; ++c) {
-    for (int k = 0; k < 3; ++k) {
-      J(k, c) = jp[k * m->nv + scene.index().arm_dof[c]];
-      J(3 + k, c) = jr[k * m->nv + scene.index().arm_dof[c]];
-    }
-  }
-  return J;
-}
-
-// the tool site's twist [v; w] in {I}
-Vector6 SiteTwist(const Scene& scene, const mjData* d) {
-  mjtNum w[6];
-  mj_objectVelocity(scene.model(), d, mjOBJ_SITE, scene.index().site_tool, w, 0);
-  Vector6 V;
-  V << w[3], w[4], w[5], w[0], w[1], w[2];
-  return V;
 }
 
 // d/dt of f along the state's motion, by central differences of its positions
@@ -254,7 +216,41 @@ TaskTerms Expected(const Scene& scene, const Scenario& s, TaskControllerVariant 
   t.u =
       t.M0 * A_d - (D_d.cwiseProduct(t.e_dot) + K_d.cwiseProduct(t.e) - K_f * (t.f_e + B * ref.f));
   t.f_ff = t.C0 * V_d + t.G0 - t.f_e;
-  if (v.extended_ude) {
+  if (v.net_coupling) {
+    // the base's twist and acceleration as the filters' first outputs of the odometry twist
+    const Vector6 V = measured.base.V_IB;
+    const double T = s.control.period;
+    const Vector6 V_est = FirstOutput(c.G_f1, c.G_f1_bandwidth_scale, T, false).cwiseProduct(V);
+    const Vector6 A_est = FirstOutput(c.G_f1, c.G_f1_bandwidth_scale, T, true).cwiseProduct(V);
+    // MuJoCo's arm-base inertia and velocity products with the base at that twist
+    PlantState moving = x, still = x;
+    moving.base_rate << V_est(0), V_est(1), V_est(5);
+    still.base_rate.setZero();
+    std::vector<mjtNum> full(m->nv * m->nv), h_moving(m->nv), h_still(m->nv);
+    Put(scene, moving, d);
+    mj_fullM(m, full.data(), d->qM);
+    mj_rne(m, d, 0, h_moving.data());
+    Put(scene, still, d);
+    mj_rne(m, d, 0, h_still.data());
+    Vector6 tau_c;
+    for (int k = 0; k < kN; ++k) {
+      const int r = i.arm_dof[k];
+      tau_c(k) = h_moving[r] - h_still[r] + full[r * m->nv + i.base_dof[0]] * A_est(0) +
+                 full[r * m->nv + i.base_dof[1]] * A_est(1) +
+                 full[r * m->nv + i.base_dof[2]] * A_est(5);
+    }
+    // the base's share of the tool's twist at that base motion, and its rate
+    Put(scene, x, d);
+    const Eigen::Vector3d P = X_IT.translation() - TrueBaseState(scene, d).X_IB.translation();
+    const Eigen::Vector3d w = V_est.tail<3>(), alpha = A_est.tail<3>();
+    Vector6 v_b, v_b_dot;
+    v_b << V_est.head<3>() + w.cross(P), w;
+    v_b_dot << A_est.head<3>() + alpha.cross(P) +
+                   w.cross(Eigen::Vector3d(SiteTwist(scene, d).head<3>() - V_est.head<3>())),
+        alpha;
+    t.mu_c_hat = t.M0 * v_b_dot + t.C0 * v_b - J_inv.transpose() * tau_c;
+    t.f_ff -= t.mu_c_hat;
+  } else if (v.extended_ude) {
     // eta_dot + d: the tool's twist with the arm still, only the base moving
     PlantState base_only = x;
     base_only.qd.setZero();

@@ -52,4 +52,40 @@ Eigen::MatrixXd ToolJacobianInA(const Scene& scene, const mjData* d) {
   return J;
 }
 
+void Put(const Scene& scene, const PlantState& x, mjData* d) {
+  const SceneIndex& i = scene.index();
+  mj_resetData(scene.model(), d);
+  for (int k = 0; k < 3; ++k) {
+    d->qpos[i.base_qpos[k]] = x.base(k);
+    d->qvel[i.base_dof[k]] = x.base_rate(k);
+  }
+  for (int k = 0; k < kN; ++k) {
+    d->qpos[i.arm_qpos[k]] = x.q(k);
+    d->qvel[i.arm_dof[k]] = x.qd(k);
+  }
+  mj_forward(scene.model(), d);
+}
+
+Matrix6 WorldJacobian(const Scene& scene, const mjData* d) {
+  const mjModel* m = scene.model();
+  std::vector<mjtNum> jp(3 * m->nv), jr(3 * m->nv);
+  mj_jacSite(m, d, jp.data(), jr.data(), scene.index().site_tool);
+  Matrix6 J;
+  for (int c = 0; c < kN; ++c) {
+    for (int k = 0; k < 3; ++k) {
+      J(k, c) = jp[k * m->nv + scene.index().arm_dof[c]];
+      J(3 + k, c) = jr[k * m->nv + scene.index().arm_dof[c]];
+    }
+  }
+  return J;
+}
+
+Vector6 SiteTwist(const Scene& scene, const mjData* d) {
+  mjtNum w[6];
+  mj_objectVelocity(scene.model(), d, mjOBJ_SITE, scene.index().site_tool, w, 0);
+  Vector6 V;
+  V << w[3], w[4], w[5], w[0], w[1], w[2];
+  return V;
+}
+
 }  // namespace mmbench::testing

@@ -22,4 +22,22 @@ Eigen::MatrixXd ArmMassMatrix(const Scene& scene, const mjData* d);
 // The Jacobian of the tool site, rows [v; w] in the mount frame {A}, from mj_jacSite.
 Eigen::MatrixXd ToolJacobianInA(const Scene& scene, const mjData* d);
 
+using Vector6 = Eigen::Matrix<double, 6, 1>;
+using Matrix6 = Eigen::Matrix<double, 6, 6>;
+
+// The plant at one state of base (x, y, yaw in {I}) and arm, and their rates.
+struct PlantState {
+  Eigen::Vector3d base, base_rate;
+  Vector6 q, qd;
+};
+
+// Puts `x` into `d` (reset first) and runs mj_forward.
+void Put(const Scene& scene, const PlantState& x, mjData* d);
+
+// The tool site's Jacobian, rows [v; w] in {I}, arm columns.
+Matrix6 WorldJacobian(const Scene& scene, const mjData* d);
+
+// The tool site's twist [v; w] in {I}.
+Vector6 SiteTwist(const Scene& scene, const mjData* d);
+
 }  // namespace mmbench::testing

@@ -1,0 +1,56 @@
+// The base's full coupling on the arm, beyond the paper's. On a planar base (eta = x, y, yaw in
+// {I}) the arm's joint-space equation is
+//   Mq qdd + M_qb eta_dd + h(q, qd, eta_dot) + Gq = tau + J_hat^T f_e,
+// of which the fixed-base equation (dynamics2) keeps Mq qdd + Cq qd + Gq. The rest,
+//   tau_c = M_qb eta_dd + h(q, qd, eta_dot) - Cq(q, qd) qd,
+// is the base's motion acting through the arm's own inertia (the arm-base block of the whole
+// robot's mass matrix and the velocity products with the base's twist). In the task-space
+// equation in {I}, M0 x_dd + C0 x_dot + G0 = f + f_e + mu_net, with
+//   mu_c   = M0 v_b_dot + C0 v_b,   v_b = eta_dot + d        the paper's coupling, eq. (f_ff)
+//   mu_net = mu_c - J_hat^-T tau_c                           what the base really exerts
+// (docs/controllers.md#the-net-coupling). For a point-mass arm mu_net is 0.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+
+#include "model/coupling.h"
+#include "model/nominal_model.h"
+
+namespace KDL {
+class ChainIdSolver_RNE;
+}  // namespace KDL
+
+namespace mmbench {
+
+// The base's twist (BaseState::V_IB) and its derivative [a of the base origin; alpha] in {I}.
+struct BaseMotion {
+  BaseState state;
+  Vector6 A_IB = Vector6::Zero();
+};
+
+// Per-worker evaluator of tau_c: the nominal chain behind three massless virtual joints (x, y,
+// yaw of the base in {I}) and the mount X_BA, by KDL's recursive Newton-Euler without gravity.
+class BaseReaction {
+ public:
+  BaseReaction(const NominalModel& model, const Eigen::Isometry3d& X_BA);
+  ~BaseReaction();
+  BaseReaction(const BaseReaction&) = delete;
+  BaseReaction& operator=(const BaseReaction&) = delete;
+
+  // tau_c (sized n) at (q, qd) on the moving base. Real-time safe: no heap allocation.
+  void Torque(const Eigen::VectorXd& q, const Eigen::VectorXd& qd, const BaseMotion& base,
+              Eigen::VectorXd& tau_c);
+
+ private:
+  struct Solver;
+  std::unique_ptr<Solver> s_;
+};
+
+// The base's share of the tool's twist, v_b = eta_dot + d = [v_B + w x P; w], and its derivative
+// v_b_dot = [a_B + alpha x P + w x P_dot; alpha], P_dot = v_T - v_B, from `base` and eq.
+// (kine7)'s terms (P and the tool's twist).
+void BaseShareOfToolTwist(const CouplingTerms& c, const BaseMotion& base, Vector6& v_b,
+                          Vector6& v_b_dot);
+
+}  // namespace mmbench

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git 5634df0e1694-dirty), MuJoCo 2.2.2; scenario hash e6b29fecc679c865
+# mmbench 0.1.0 (git 9902e916c9d0-dirty), MuJoCo 2.2.2; scenario hash e6b29fecc679c865
 name: "experiment_rigid_wall"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "rigid wall, force ramp 0-5 N from 10 s, base along the wall at 0.16 m/s from 14 s"  # what the scenario is for
 duration: 45  # simulated time (s)

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git 5634df0e1694-dirty), MuJoCo 2.2.2; scenario hash 40353b69934bb784
+# mmbench 0.1.0 (git 9902e916c9d0-dirty), MuJoCo 2.2.2; scenario hash 40353b69934bb784
 name: "high_dynamic"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "low-dynamic plus a lateral sinusoid (8 s) and a yaw oscillation of the base"  # what the scenario is for
 duration: 65  # simulated time (s)

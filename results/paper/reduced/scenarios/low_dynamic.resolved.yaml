@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git 5634df0e1694-dirty), MuJoCo 2.2.2; scenario hash e9a323325216fd73
+# mmbench 0.1.0 (git 9902e916c9d0-dirty), MuJoCo 2.2.2; scenario hash e9a323325216fd73
 name: "low_dynamic"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "base at 0.2 m/s with seeded random velocity changes; wiping a compliant wall"  # what the scenario is for
 duration: 65  # simulated time (s)

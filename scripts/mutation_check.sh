@@ -3,7 +3,8 @@
 # committed tree (HEAD), builds it incrementally and runs the test suite without the golden tests
 # (the committed reduced reference and the paper's tables, which catch any change of a number);
 # then reports, per mutation, which tests failed. A mutation that no test catches fails the
-# script. Not in CI: about 2.5 min per mutation on 2 cores (docs/testing.md has the report).
+# script. Not in CI: about 45 s per mutation on 2 cores after a 6-minute build of the copy
+# (docs/testing.md has the report).
 #
 #   scripts/mutation_check.sh [WORKDIR] [REPORT]   (default build-mutation/, WORKDIR/report.md)
 #   MUTATIONS="3 7" scripts/mutation_check.sh      (only those of the list, by number)
@@ -39,6 +40,9 @@ src/batch/table.cc|/ std::abs(baseline);|/ std::abs(value);|improvement relative
 src/batch/claims.cc|gain > 80.0|gain > 70.0|claim (b) at 70 % in place of 80 %
 src/batch/sweep.cc|r.seed = DeriveSeed(s.seed, s.axes, values, k);|r.seed = DeriveSeed(s.seed, s.axes, values, 0);|every seed of a sweep point the same
 src/robot_import/mjcf_writer.cc|Numbers({j.axis.x, j.axis.y, j.axis.z})|Numbers({-j.axis.x, -j.axis.y, -j.axis.z})|imported joint axes reversed
+controllers/task_impedance.cc|ref.V.head<3>() - state.base.V_IB.head<3>() - w.cross(rho)|ref.V.head<3>() - w.cross(rho)|C3/C4's reference twist blind to the base's velocity
+src/model/base_reaction.cc|tau_c = s.moving.data.tail(n) - s.still.data.tail(n);|tau_c = s.moving.data.tail(n);|the arm's own velocity products left in the base's reaction
+src/model/base_reaction.cc|s.qdd(1) = base.A_IB(1);|s.qdd(1) = 0.0;|the base's lateral acceleration left out of its reaction
 EOF
 )
 
@@ -75,7 +79,7 @@ PY
   else
     ctest --test-dir "$work/build" -j "$(nproc)" -E "$golden" --timeout 300 >"$work/ctest.log" 2>&1 </dev/null || true
     caught=$(sed -n 's/^[[:space:]]*[0-9]* - \(.*\) (\(Failed\|Timeout\|SEGFAULT\|Subprocess aborted\|Exception\).*/\1/p' \
-      "$work/ctest.log" | paste -sd, - | sed 's/,/, /g')
+      "$work/ctest.log" | sed 's/  # GetParam() = .*//' | paste -sd, - | sed 's/,/, /g')
   fi
   mv "$target.orig" "$target"
   touch "$target"

@@ -22,7 +22,7 @@ src/metrics/metrics.cc|w.force = Over({{task.contact_start, task.release_start}}
 src/metrics/metrics.cc|if (t >= a && t < b) return true;|if (t >= a && t <= b) return true;|every window takes one extra sample, at its end
 controllers/task_impedance.cc|const Vector6 qd = state.qd;|const Eigen::VectorXd qd = state.qd;|a heap Eigen::VectorXd in Update
 controllers/task_impedance.cc|t.J_dot = B_dot * J_A + B * J_A_dot;|t.J_dot = B * J_A_dot;|the B_dot J_A term of C1/C2's J_dot dropped
-controllers/task_impedance.cc|t.f_ff -= t.mu_c_hat;|t.f_ff -= 2.0 * t.mu_c_hat;|C1's coupling feedforward doubled
+controllers/task_impedance.cc|t.mu_c_hat = config_.G_f1_factor * s_gf1_.Step(t.M0 * v) + gf1_.Step(t.C0 * v);|t.mu_c_hat = 2.0 * (config_.G_f1_factor * s_gf1_.Step(t.M0 * v) + gf1_.Step(t.C0 * v));|C1's coupling feedforward doubled
 controllers/task_impedance.cc|t.f_fb = jinv_.transpose() * tau - t.f_ff;|t.f_fb = t.f - t.f_ff;|the UDE fed the wrench before the torque limits (wind-up)
 controllers/task_impedance.cc|t.f_e.head<3>() = -(f_flange + weight);|t.f_e.head<3>() = -(f_flange - weight);|the tool's weight added with the wrong sign
 controllers/task_impedance.cc|(R_FT * context_.p_TS).cross(f_flange)|f_flange.cross(R_FT * context_.p_TS)|the sensor's lever arm crossed the wrong way

@@ -67,6 +67,9 @@ if(Python3_FOUND)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_sweep_test.sh
                    $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
   set_tests_properties(plot_sweep PROPERTIES SKIP_RETURN_CODE 77)
+  add_test(NAME paired_differences
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paired_differences_test.sh
+                   ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
 endif()
 
 # fuzz targets of the input parsers, and the replay of their seeds and regressions

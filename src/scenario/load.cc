@@ -43,7 +43,16 @@ void CheckCrossFields(const Scenario& s, ReadContext& ctx) {
     ctx.problems.Add(LocationOf(ctx, "output.record_period"), "output.record_period",
                      "must be a whole multiple of physics.timestep");
   }
-  const auto& band = s.base.motion.random_band;
+  const BaseMotionConfig& motion = s.base.motion;
+  const double ramps = 4.0 * std::abs(motion.forward_speed) / motion.forward_accel;
+  if (motion.stop_go_period > 0.0 && motion.stop_go_period < ramps) {
+    ctx.problems.Add(LocationOf(ctx, "base.motion.stop_go_period"), "base.motion.stop_go_period",
+                     "must be 0 or at least 4 forward_speed / forward_accel (" +
+                         FormatDouble(ramps) +
+                         " s), room for both ramps in its driving half; got " +
+                         FormatDouble(motion.stop_go_period) + " s");
+  }
+  const auto& band = motion.random_band;
   if (!(band[0] < band[1])) {
     ctx.problems.Add(LocationOf(ctx, "base.motion.random_band"), "base.motion.random_band",
                      "needs lowest < highest frequency");

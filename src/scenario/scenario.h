@@ -104,6 +104,7 @@ struct BaseMotionConfig {
   double start_time = 10.0;        // s
   double forward_speed = 0.0;      // m/s
   double forward_accel = 2.0;      // ramp to forward_speed (m/s^2); MiR-100 limit
+  double stop_go_period = 0.0;     // > 0: drive half of each period, stand the other half (s)
   double lateral_amplitude = 0.0;  // m
   double lateral_period = 8.0;     // s
   double yaw_amplitude = 0.0;      // rad
@@ -119,6 +120,10 @@ struct BaseMotionConfig {
             Check::Range(-1.0, 1.0));
     v.Field("forward_accel", forward_accel, "acceleration of the forward ramp (m/s^2)",
             Check::Range(0.01, 2.0));
+    v.Field("stop_go_period", stop_go_period,
+            "0: drive on; else stop and go: ramp up, cruise, ramp down to rest within the first "
+            "half of each period, rest the second half (s)",
+            Check::Range(0.0, 1000.0));
     v.Field("lateral_amplitude", lateral_amplitude,
             "amplitude of the lateral (world y) position sinusoid (m)", Check::Range(0.0, 0.5));
     v.Field("lateral_period", lateral_period, "period of the lateral sinusoid (s)",

@@ -9,15 +9,26 @@ namespace mmbench {
 ForwardMotion ForwardDrive(const BaseMotionConfig& m, double t) {
   const double tau = t - m.start_time;
   if (tau <= 0.0 || m.forward_speed == 0.0) return {};
-  // ramp at forward_accel up to forward_speed, then cruise
+  // ramp at forward_accel up to forward_speed, then cruise; stop and go: ramp down again to rest
+  // at half the period, rest, and start over, each period covering the same distance
   const double sign = m.forward_speed > 0.0 ? 1.0 : -1.0;
-  const double speed = std::abs(m.forward_speed);
-  const double t_ramp = speed / m.forward_accel;
-  if (tau < t_ramp) {
-    return {sign * 0.5 * m.forward_accel * tau * tau, sign * m.forward_accel * tau,
-            sign * m.forward_accel};
+  const double speed = std::abs(m.forward_speed), a = m.forward_accel;
+  const double t_ramp = speed / a;
+  double x0 = 0.0, u = tau;  // distance of the periods done, time into this one
+  if (m.stop_go_period > 0.0) {
+    const double drive = 0.5 * m.stop_go_period;  // ramps and cruise
+    const double periods = std::floor(tau / m.stop_go_period);
+    x0 = periods * speed * (drive - t_ramp);
+    u = tau - periods * m.stop_go_period;
+    if (u >= drive) return {sign * (x0 + speed * (drive - t_ramp)), 0.0, 0.0};
+    if (u > drive - t_ramp) {
+      const double left = drive - u;  // until rest
+      return {sign * (x0 + speed * (drive - t_ramp) - 0.5 * a * left * left), sign * a * left,
+              -sign * a};
+    }
   }
-  return {sign * (0.5 * speed * t_ramp + speed * (tau - t_ramp)), sign * speed, 0.0};
+  if (u < t_ramp) return {sign * (x0 + 0.5 * a * u * u), sign * a * u, sign * a};
+  return {sign * (x0 + 0.5 * speed * t_ramp + speed * (u - t_ramp)), sign * speed, 0.0};
 }
 
 BaseCommand::BaseCommand(const BaseMotionConfig& motion, std::uint64_t seed) : motion_(motion) {

@@ -105,6 +105,12 @@ INSTANTIATE_TEST_SUITE_P(
     Numbers, RefusedInputTest,
     ::testing::Values(
         Refusal{"RunNegativeSeed", "run " + kHold + " --seed -1" + kOut, {"--seed", "'-1'"}},
+        Refusal{"RunStopAndGoWithoutRoomForItsRamps",
+                "run " + kSource + "/scenarios/stress/stop_go.yaml" +
+                    " --set base.motion.stop_go_period=0.5" + kOut,
+                {"command line (--set base.motion.stop_go_period=0.5): base.motion.stop_go_period: "
+                 "must be 0 or at least 4 forward_speed / forward_accel (1 s)",
+                 "got 0.5 s"}},
         Refusal{"RunFractionalSeed", "run " + kHold + " --seed 1.5" + kOut, {"--seed", "'1.5'"}},
         Refusal{"RenderSeedBeyond64Bits",
                 "render " + kHold + " --seed 18446744073709551616" + kOut,

@@ -1,6 +1,8 @@
 // The random base motion (src/sim/base_command.h, base.motion.random_rms and random_band): each
 // axis has the stated RMS, independently of the others, and only frequencies inside the band;
-// the same seed repeats it, another seed changes it.
+// the same seed repeats it, another seed changes it. The forward drive's stop and go: velocity
+// and acceleration the derivatives of the position, ramps at the stated acceleration, at rest in
+// the second half of every period, the same distance each period.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -101,6 +103,45 @@ TEST(BaseMotionTest, TheSameSeedRepeatsAnotherChangesIt) {
     }
   }
   for (int k = 0; k < 3; ++k) EXPECT_GT(differ[k], 0.5 * m.random_rms[k]) << "axis " << k;
+}
+
+TEST(BaseMotionTest, StopAndGoRampsCruisesAndRestsEachPeriod) {
+  BaseMotionConfig m;
+  m.start_time = 2.0;
+  m.forward_speed = -0.5;  // backwards: the signs follow the speed's
+  m.forward_accel = 2.0;
+  m.stop_go_period = 4.0;  // 0.25 s ramps, 1.5 s cruise, 2 s rest
+  const double h = 1e-6;
+  double peak_accel = 0.0;
+  for (double t = 0.0; t < 14.0; t += 0.01) {
+    const ForwardMotion now = ForwardDrive(m, t);
+    const ForwardMotion ahead = ForwardDrive(m, t + h), behind = ForwardDrive(m, t - h);
+    EXPECT_NEAR(now.v, (ahead.x - behind.x) / (2.0 * h), 1e-6) << t;
+    const double tau = std::fmod(t - 2.0, 4.0);
+    const bool ramp = t > 2.0 && (tau < 0.25 || (tau > 1.75 && tau < 2.0));
+    const bool kink = std::min({tau, std::abs(tau - 0.25), std::abs(tau - 1.75),
+                                std::abs(tau - 2.0), 4.0 - tau}) < 2.0 * h;
+    if (ramp && !kink) {
+      EXPECT_NEAR(now.a, (ahead.v - behind.v) / (2.0 * h), 1e-6) << t;
+      EXPECT_NEAR(std::abs(now.a), 2.0, 1e-12) << t;
+    }
+    peak_accel = std::max(peak_accel, std::abs(now.a));
+    if (t > 2.0 && tau > 2.0) {
+      EXPECT_EQ(now.v, 0.0) << t;
+      EXPECT_EQ(now.a, 0.0) << t;
+    }
+    if (t > 2.0 && tau > 0.25 && tau < 1.75) {
+      EXPECT_NEAR(now.v, -0.5, 1e-12) << t;
+    }
+  }
+  EXPECT_EQ(peak_accel, 2.0);
+  // each period 0.5 m/s over 2 s less a quarter second of ramps: 0.875 m, backwards
+  EXPECT_NEAR(ForwardDrive(m, 6.0).x, -0.875, 1e-12);
+  EXPECT_NEAR(ForwardDrive(m, 14.0).x, -3.0 * 0.875, 1e-12);
+  EXPECT_NEAR(ForwardDrive(m, 15.0).x - ForwardDrive(m, 11.0).x, -0.875, 1e-12);
+  // without stop and go: the ramp and cruise alone
+  m.stop_go_period = 0.0;
+  EXPECT_NEAR(ForwardDrive(m, 12.0).x, -(0.5 * 0.5 * 0.25 + 0.5 * 9.75), 1e-12);
 }
 
 }  // namespace

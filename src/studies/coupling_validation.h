@@ -65,7 +65,7 @@ class CouplingObserver : public EpisodeObserver {
 
   // The samples, the static part (the mean measured wrench in {A} over the last 2 s before
   // base.motion.start_time: the arm's weight, constant in {A} as the base only yaws) removed.
-  // Throws InputError when no sample lies in that window.
+  // Empty when no sample lies in that window (the run ended before the base moved).
   std::vector<CouplingSample> Samples() const;
 
  private:

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git 9902e916c9d0-dirty), MuJoCo 2.2.2; scenario hash 40353b69934bb784
+# mmbench 0.1.0 (git 93d009567427-dirty), MuJoCo 2.2.2; scenario hash 84eaa12b7b9e087d
 name: "high_dynamic"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "low-dynamic plus a lateral sinusoid (8 s) and a yaw oscillation of the base"  # what the scenario is for
 duration: 65  # simulated time (s)
@@ -31,6 +31,7 @@ base:  # the mobile base
     start_time: 10  # time the base starts moving (s)
     forward_speed: 0.2  # forward (world x) speed (m/s)
     forward_accel: 2  # acceleration of the forward ramp (m/s^2)
+    stop_go_period: 0  # 0: drive on; else stop and go: ramp up, cruise, ramp down to rest within the first half of each period, rest the second half (s)
     lateral_amplitude: 0.064  # amplitude of the lateral (world y) position sinusoid (m)
     lateral_period: 8  # period of the lateral sinusoid (s)
     yaw_amplitude: 0.05  # amplitude of the yaw sinusoid (rad)

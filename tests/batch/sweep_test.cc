@@ -21,6 +21,7 @@ namespace mmbench {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::ReadFile;
 using testing::RunMmbench;
 using testing::SpawnMmbench;
 using testing::TempDir;
@@ -36,13 +37,6 @@ std::string SweepText(const std::string& axes, const std::string& extra = "") {
 std::string Write(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;
   return path.string();
-}
-
-std::string Read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // the problems of loading `text` as a sweep file, formatted
@@ -150,7 +144,7 @@ std::string Results(const fs::path& dir) {
   }
   std::sort(files.begin() + 2, files.end());
   std::string text;
-  for (const fs::path& f : files) text += "== " + f.filename().string() + "\n" + Read(f);
+  for (const fs::path& f : files) text += "== " + f.filename().string() + "\n" + ReadFile(f);
   return text;
 }
 
@@ -165,19 +159,19 @@ TEST(Sweep, SameResultWhateverJobsResumedOrSharded) {
   RunSweep({file, two.string(), 2, 1, 1});
   const std::string results = Results(one);
   EXPECT_EQ(results, Results(two));
-  EXPECT_NE(Read(one / "summary.csv").find("wall.stiffness"), std::string::npos);
+  EXPECT_NE(ReadFile(one / "summary.csv").find("wall.stiffness"), std::string::npos);
   EXPECT_TRUE(fs::exists(one / "tables" / "wall.stiffness.md"));
   EXPECT_TRUE(fs::exists(one / "tables" / "wall.stiffness.csv"));
 
   // resumed: only the deleted run is computed again, and the result is the same
   const std::vector<SweepRun> runs = SweepRuns(LoadSweep(file));
   const fs::path kept = one / "runs" / runs[0].id / "metrics.json";
-  const std::string kept_text = Read(kept);  // with its wall-clock time: rewritten would differ
+  const std::string kept_text = ReadFile(kept);  // with its wall-clock time: rewritten would differ
   fs::remove(one / "runs" / runs[2].id / "metrics.json");
   const SweepReport again = RunSweep({file, one.string(), 2, 1, 1});
   EXPECT_EQ(again.skipped, 3);
   EXPECT_EQ(again.ran, 1);
-  EXPECT_EQ(Read(kept), kept_text);
+  EXPECT_EQ(ReadFile(kept), kept_text);
   EXPECT_EQ(Results(one), results);
 
   // 3 shards at once, each its own process and folder (GNU parallel when it is there), merged
@@ -205,7 +199,7 @@ TEST(Sweep, SameResultWhateverJobsResumedOrSharded) {
       << changed.output;
   const fs::path other = dir.path() / "other";
   fs::create_directories(other);
-  std::string sweep_json = Read(one / "sweep.json");
+  std::string sweep_json = ReadFile(one / "sweep.json");
   sweep_json.replace(sweep_json.find("\"hash\": \"") + 9, 16, "0123456789abcdef");
   Write(other / "sweep.json", sweep_json);
   const testing::Outcome mixed = RunMmbench("merge " + one.string() + " " + other.string() +
@@ -225,7 +219,7 @@ TEST(Sweep, DivergedRunsAreRecordedAndTheSweepGoesOn) {
   const SweepReport r = RunSweep({file, (dir.path() / "out").string(), 1, 1, 1});
   EXPECT_EQ(r.ran, 2);
   EXPECT_EQ(r.failed, 2);
-  const std::string csv = Read(dir.path() / "out" / "summary.csv");
+  const std::string csv = ReadFile(dir.path() / "out" / "summary.csv");
   EXPECT_NE(csv.find(",0.004,diverged,runaway"), std::string::npos) << csv;
   EXPECT_NE(csv.find(",0.008,diverged,runaway"), std::string::npos) << csv;
 }
@@ -237,7 +231,7 @@ int FinishedRuns(const fs::path& dir) {
   for (const fs::directory_entry& e : fs::directory_iterator(dir / "runs")) {
     const fs::path metrics = e.path() / "metrics.json";
     if (!fs::exists(metrics)) continue;
-    const nlohmann::json j = nlohmann::json::parse(Read(metrics), nullptr, false);
+    const nlohmann::json j = nlohmann::json::parse(ReadFile(metrics), nullptr, false);
     EXPECT_FALSE(j.is_discarded()) << metrics << " is not whole JSON";
     EXPECT_TRUE(j.contains("status") && j.contains("metrics")) << metrics;
     ++n;

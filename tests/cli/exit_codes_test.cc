@@ -20,8 +20,8 @@ namespace {
 
 namespace fs = std::filesystem;
 using testing::Outcome;
+using testing::ReadFile;
 using testing::RunMmbench;
-using testing::RunShell;
 using testing::TempDir;
 using testing::WriteFile;
 
@@ -33,13 +33,6 @@ const std::string kLow = kSource + "/scenarios/paper/low_dynamic.yaml";
 const std::string kDiverge = " --set duration=3 --set task_control.K_d=[1e6,1e6,1e6,1e5,1e5,1e5]";
 const std::string kDegrade =
     " --set duration=3 --set metrics.joint_speed_limits=[0.01,0.01,0.01,0.01,0.01,0.01]";
-
-std::string Read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 std::string FirstLine(const fs::path& path) {
   std::ifstream in(path);
@@ -129,7 +122,8 @@ TEST_F(ExitCodesTest, BatchesRecordDivergedRunsAndExitZero) {
       {"merge DIR/s_ok --out DIR/merged", 0, "", "merged/summary.csv"},
       {"merge DIR/empty --out DIR/m_bad", 2, "empty", ""},
   });
-  EXPECT_NE(Read(dir_.path() / "a_diverged" / "table.md").find("[1 diverged]"), std::string::npos);
+  EXPECT_NE(ReadFile(dir_.path() / "a_diverged" / "table.md").find("[1 diverged]"),
+            std::string::npos);
   EXPECT_FALSE(fs::exists(dir_.path() / "a_bad"));
   EXPECT_FALSE(fs::exists(dir_.path() / "s_bad"));
   EXPECT_FALSE(fs::exists(dir_.path() / "m_bad"));
@@ -165,7 +159,7 @@ TEST_F(ExitCodesTest, ValidateCheckClaimsImportAndCoupling) {
 // the column names of a documentation table's first cells: `a, b`, `q1..q6`, `tool_vx..tool_wz`
 std::vector<std::string> DocumentedColumns(const fs::path& doc) {
   std::vector<std::string> columns;
-  std::istringstream lines(Read(doc));
+  std::istringstream lines(ReadFile(doc));
   const std::regex cell(R"(^\| `([^|]*)` \|)"), name("[a-z_0-9.]+");
   for (std::string line; std::getline(lines, line);) {
     std::smatch m;
@@ -213,10 +207,10 @@ TEST_F(ExitCodesTest, FilesHaveTheDocumentedColumns) {
                 "--set duration=0.3 --timeseries none")
                 .code,
             0);
-  const std::string doc = Read(kSource + "/docs/tables.md");
+  const std::string doc = ReadFile(kSource + "/docs/tables.md");
   const std::string header = FirstLine(dir_.path() / "a" / "table.csv");
   EXPECT_NE(doc.find("`" + header + "`"), std::string::npos) << header;
-  const std::string tex = Read(dir_.path() / "a" / "table.tex");
+  const std::string tex = ReadFile(dir_.path() / "a" / "table.tex");
   EXPECT_EQ(
       tex.rfind("\\begin{tabular}{ccccccc}\n\\toprule\n & \\multicolumn{3}{c}{low_dynamic} & "
                 "\\multicolumn{3}{c}{hold} \\\\\nController & RMSE & MAE & SSE & RMSE & MAE & "
@@ -229,7 +223,7 @@ TEST_F(ExitCodesTest, FilesHaveTheDocumentedColumns) {
   // a sweep's tables as docs/sweeps.md gives them
   ASSERT_EQ(Run("sweep DIR/sweep.yaml --out DIR/s").code, 0);
   std::smatch documented;
-  const std::string sweep_doc = Read(kSource + "/docs/sweeps.md");
+  const std::string sweep_doc = ReadFile(kSource + "/docs/sweeps.md");
   ASSERT_TRUE(std::regex_search(sweep_doc, documented, std::regex("`(metric,unit,<axes>,[^`]*)`")));
   const std::string columns =
       std::regex_replace(documented[1].str(), std::regex("<axes>"), "wall.stiffness");

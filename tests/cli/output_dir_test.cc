@@ -18,19 +18,13 @@ namespace {
 
 namespace fs = std::filesystem;
 using mmbench::testing::Outcome;
+using mmbench::testing::ReadFile;
 using mmbench::testing::RunMmbench;
 using mmbench::testing::TempDir;
 using mmbench::testing::WriteFile;
 
 const std::string kHold = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/hold.yaml";
 const std::string kLow = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/low_dynamic.yaml";
-
-std::string Read(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 // `mmbench run` of a short hold into `out`, with `extra` options
 Outcome RunHold(const fs::path& out, const std::string& extra = "", const std::string& env = "") {
@@ -51,7 +45,7 @@ TEST(OutputDir, AnExistingFolderIsRefusedAndForceReplacesItWhole) {
   const TempDir temp("outdir_force");
   const fs::path out = temp.path() / "out";
   ASSERT_EQ(RunHold(out).code, 0);
-  EXPECT_NE(Read(out / ".mmbench-output").find("\"command\":\"run\""), std::string::npos);
+  EXPECT_NE(ReadFile(out / ".mmbench-output").find("\"command\":\"run\""), std::string::npos);
   WriteFile(out / "frames" / "old.png", "stale");  // as an earlier render would have left
 
   const Outcome again = RunHold(out);
@@ -76,7 +70,7 @@ TEST(OutputDir, ForceNeverReplacesAFolderThatMmbenchDidNotWrite) {
   const Outcome r = RunHold(mine, " --force");
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("was not written by mmbench"), std::string::npos) << r.output;
-  EXPECT_EQ(Read(mine / "thesis.tex"), "mine");
+  EXPECT_EQ(ReadFile(mine / "thesis.tex"), "mine");
 
   // ~ and . are folders of the user's own; so is the current folder inside an mmbench output
   const std::string run = std::string(MMBENCH_BINARY) + " run " + kHold + " --set duration=0.2";
@@ -98,7 +92,7 @@ TEST(OutputDir, ForceNeverReplacesAFolderThatMmbenchDidNotWrite) {
   // a file is not a folder of mmbench's either
   WriteFile(temp.path() / "notes", "mine");
   EXPECT_EQ(RunHold(temp.path() / "notes", " --force").code, 2);
-  EXPECT_EQ(Read(temp.path() / "notes"), "mine");
+  EXPECT_EQ(ReadFile(temp.path() / "notes"), "mine");
 }
 
 TEST(OutputDir, TwoProcessesNeverShareAStagingFolderAndStaleOnesAreCleaned) {

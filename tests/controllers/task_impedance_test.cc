@@ -13,7 +13,6 @@
 #include <vector>
 
 #include "config/problems.h"
-#include "model/urdf_chain.h"
 #include "scenario/load.h"
 #include "scene/scene.h"
 #include "sim/episode.h"
@@ -208,9 +207,7 @@ TEST(TaskImpedanceTest, EveryControllerPressesTheWallToItsImpedanceEquilibrium) 
   const Scenario s = testing::DefaultScenario(
       {"duration=14", "robot.joint_friction=0", "wall.stiffness=" + std::to_string(k)});
   const Scene scene(s);
-  const NominalModel twin(
-      ChainFromUrdf(testing::TwinUrdf(scene), "twin", "base_link", "tool_center"),
-      testing::TwinOptions(scene));
+  const NominalModel twin(testing::TwinModel(scene));
   const Eigen::Isometry3d X0 = StartPose(scene, s);
   const Eigen::Vector3d on_wall(X0.translation().x(), s.wall.face_y - scene.ToolRadius(),
                                 X0.translation().z());
@@ -255,9 +252,7 @@ TEST(TaskImpedanceTest, TheFixedBaseControllersTrackAReferenceMovingWithTheBaseW
        "base.motion.start_time=10", "base.motion.random_rms=[0,0,0]", "task.approach_start=15",
        "task.contact_start=20", "task_control.D_d=[20,20,20,1,1,1]"});
   const Scene scene(s);
-  const NominalModel twin(
-      ChainFromUrdf(testing::TwinUrdf(scene), "twin", "base_link", "tool_center"),
-      testing::TwinOptions(scene));
+  const NominalModel twin(testing::TwinModel(scene));
   for (const auto& [id, variant] : kVariants) {
     ErrorLog log(scene, 12.0);
     TaskImpedanceController controller(s.task_control, variant);

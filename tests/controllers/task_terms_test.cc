@@ -16,7 +16,6 @@
 #include <vector>
 
 #include "controllers/task_impedance.h"
-#include "model/urdf_chain.h"
 #include "scene/scene.h"
 #include "sim/episode.h"
 #include "sim/plant_io.h"
@@ -26,6 +25,7 @@
 namespace mmbench {
 namespace {
 
+using testing::BlockDiagonal;
 using testing::PlantState;
 using testing::Put;
 using testing::SiteTwist;
@@ -39,12 +39,6 @@ const std::vector<std::pair<const char*, TaskControllerVariant>> kVariants = {
     {"C3", {true, false, false}},
     {"C4", {false, false, false}},
     {"C1_full", {true, true, true, true}}};
-
-Matrix6 Blocks(const Eigen::Matrix3d& R) {
-  Matrix6 B = Matrix6::Zero();
-  B.topLeftCorner<3, 3>() = B.bottomRightCorner<3, 3>() = R;
-  return B;
-}
 
 // the rotation vector of R by the matrix logarithm (rotations below pi)
 Eigen::Vector3d Log(const Eigen::Matrix3d& R) {
@@ -156,7 +150,7 @@ TaskTerms Expected(const Scene& scene, const Scenario& s, TaskControllerVariant 
   const Eigen::Isometry3d X_IA = BodyPose(d, i.body_arm_base), X_IT = SitePose(d, i.site_tool);
   const Eigen::Matrix3d R_IA = X_IA.linear();
   const auto in_A = [&](const mjData* at) {
-    return Matrix6(Blocks(BodyPose(at, i.body_arm_base).linear().transpose()) *
+    return Matrix6(BlockDiagonal(BodyPose(at, i.body_arm_base).linear().transpose()) *
                    WorldJacobian(scene, at));
   };
   const auto in_I = [&](const mjData* at) { return WorldJacobian(scene, at); };
@@ -164,7 +158,7 @@ TaskTerms Expected(const Scene& scene, const Scenario& s, TaskControllerVariant 
   TaskTerms t;
   const Eigen::Matrix3d R_FI = v.coupling_model ? Eigen::Matrix3d(Eigen::Matrix3d::Identity())
                                                 : Eigen::Matrix3d(R_IA.transpose());
-  const Matrix6 B = Blocks(R_FI);
+  const Matrix6 B = BlockDiagonal(R_FI);
   const Eigen::Vector3d origin = v.coupling_model ? Eigen::Vector3d(Eigen::Vector3d::Zero())
                                                   : Eigen::Vector3d(X_IA.translation());
   t.J = v.coupling_model ? in_I(d) : in_A(d);
@@ -291,11 +285,7 @@ void ExpectClose(const A& actual, const A& expected, double tol, const std::stri
 
 class TaskTermsTest : public ::testing::Test {
  protected:
-  TaskTermsTest()
-      : s_(testing::DefaultScenario()),
-        scene_(s_),
-        twin_(ChainFromUrdf(testing::TwinUrdf(scene_), "twin", "base_link", "tool_center"),
-              testing::TwinOptions(scene_)) {
+  TaskTermsTest() : s_(testing::DefaultScenario()), scene_(s_), twin_(testing::TwinModel(scene_)) {
     // the base drives diagonally and yaws; the arm near its start pose, every joint moving
     x_.base << 0.4, -0.3, 0.5;
     x_.base_rate << 0.3, -0.2, 0.6;
@@ -387,11 +377,11 @@ TEST_F(TaskTermsTest, TheYawingBaseShowsInTheWorldFrameJacobianRate) {
   // the state exercises B_dot J_A: J_hat's rate differs from diag(R, R) J_A's rate alone
   mjData* d = mj_makeData(scene_.model());
   Put(scene_, x_, d);
-  const Matrix6 B = Blocks(BodyPose(d, scene_.index().body_arm_base).linear());
+  const Matrix6 B = BlockDiagonal(BodyPose(d, scene_.index().body_arm_base).linear());
   const Matrix6 J_I_dot =
       Derivative(scene_, x_, [&](const mjData* at) { return WorldJacobian(scene_, at); });
   const Matrix6 J_A_dot = Derivative(scene_, x_, [&](const mjData* at) {
-    return Matrix6(Blocks(BodyPose(at, scene_.index().body_arm_base).linear().transpose()) *
+    return Matrix6(BlockDiagonal(BodyPose(at, scene_.index().body_arm_base).linear().transpose()) *
                    WorldJacobian(scene_, at));
   });
   EXPECT_GT((J_I_dot - B * J_A_dot).norm(), 0.1 * J_I_dot.norm());

@@ -12,7 +12,6 @@
 #include <random>
 #include <vector>
 
-#include "model/urdf_chain.h"
 #include "scene/scene.h"
 #include "sim/plant_io.h"
 #include "support/plant_terms.h"
@@ -21,6 +20,7 @@
 namespace mmbench {
 namespace {
 
+using testing::BlockDiagonal;
 using testing::Matrix6;
 using testing::PlantState;
 using testing::Put;
@@ -28,12 +28,6 @@ using testing::SiteTwist;
 using testing::WorldJacobian;
 
 constexpr int kN = SceneIndex::kArmDof;
-
-Matrix6 Blocks(const Eigen::Matrix3d& R) {
-  Matrix6 B = Matrix6::Zero();
-  B.topLeftCorner<3, 3>() = B.bottomRightCorner<3, 3>() = R;
-  return B;
-}
 
 // A state of base and arm with accelerations: eta_dd (x, y, yaw) and qdd.
 struct Motion {
@@ -58,8 +52,7 @@ class BaseReactionTest : public ::testing::Test {
   BaseReactionTest()
       : s_(testing::DefaultScenario()),
         scene_(s_),
-        twin_(ChainFromUrdf(testing::TwinUrdf(scene_), "twin", "base_link", "tool_center"),
-              testing::TwinOptions(scene_)),
+        twin_(testing::TwinModel(scene_)),
         dynamics_(twin_),
         reaction_(twin_, scene_.X_BA()) {
     terms_.Resize(kN);
@@ -108,7 +101,7 @@ class BaseReactionTest : public ::testing::Test {
     Eigen::Matrix3d skew;
     const Eigen::Vector3d om = base.state.V_IB.tail<3>();
     skew << 0, -om.z(), om.y(), om.z(), 0, -om.x(), -om.y(), om.x(), 0;
-    t.J_dot = Blocks(skew * R_IA) * terms_.J + Blocks(R_IA) * terms_.Jdot;
+    t.J_dot = BlockDiagonal(skew * R_IA) * terms_.J + BlockDiagonal(R_IA) * terms_.Jdot;
     const Matrix6 J_inv = t.J.inverse();
     t.M0 = J_inv.transpose() * terms_.M * J_inv;
     t.C0 = J_inv.transpose() * (terms_.C - terms_.M * J_inv * t.J_dot) * J_inv;

@@ -25,8 +25,7 @@ class NominalModelTest : public ::testing::Test {
       : scenario_(testing::DefaultScenario()),
         scene_(scenario_),
         data_(mj_makeData(scene_.model())),
-        twin_(ChainFromUrdf(testing::TwinUrdf(scene_), "twin", "base_link", "tool_center"),
-              testing::TwinOptions(scene_)),
+        twin_(testing::TwinModel(scene_)),
         set_b_(NominalModel::FromUrdfFile(scenario_.robot.nominal_urdf, {})) {}
   ~NominalModelTest() override { mj_deleteData(data_); }
 

@@ -16,17 +16,13 @@ namespace mmbench {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::ReadFile;
 
 std::string ReplaceAll(std::string text, const std::string& from, const std::string& to) {
   for (size_t at = 0; (at = text.find(from, at)) != std::string::npos; at += to.size()) {
     text.replace(at, from.size(), to);
   }
   return text;
-}
-
-std::string Read(const fs::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
 // imports `urdf` from dir/robot into dir/work/out; expects that nothing else appears in dir
@@ -71,7 +67,7 @@ TEST(ImportNamesTest, LinkNamesThatArePathsMakeSafeUniqueMeshFilesInTheOutput) {
   EXPECT_EQ(meshes, (std::vector<std::string>{"_._.._.._outside_pwn-2_visual0_0.stl",
                                               "_._.._.._outside_pwn_visual0_0.stl",
                                               "_._.._.._outside_pwn_visual0_1.stl"}));
-  const std::string scene = Read(out / "scene.xml");
+  const std::string scene = ReadFile(out / "scene.xml");
   for (const std::string& m : meshes) {
     EXPECT_NE(scene.find("file=\"meshes/" + m + "\""), std::string::npos) << m;
   }
@@ -85,8 +81,8 @@ TEST(ImportNamesTest, RobotNameThatIsAPathMakesASafeScenarioName) {
   const testing::Outcome r = Import(temp.path(), urdf);
   ASSERT_EQ(r.code, 0) << r.output;
   const fs::path scenario = temp.path() / "work/out/scenario.yaml";
-  EXPECT_NE(Read(scenario).find("name: _._.._escape_evil_arm\n"), std::string::npos)
-      << Read(scenario);
+  EXPECT_NE(ReadFile(scenario).find("name: _._.._escape_evil_arm\n"), std::string::npos)
+      << ReadFile(scenario);
   EXPECT_NE(r.output.find("--out out/_._.._escape_evil_arm "), std::string::npos) << r.output;
   const testing::Outcome check = testing::RunMmbench("validate " + scenario.string());
   EXPECT_EQ(check.code, 0) << check.output;

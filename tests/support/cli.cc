@@ -45,6 +45,11 @@ void WriteFile(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;
 }
 
+std::string ReadFile(const fs::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 TempDir::TempDir(const std::string& name, bool create)
     : path_(fs::temp_directory_path() / ("mmbench_test_" + name + "_" + std::to_string(getpid()))) {
   fs::remove_all(path_);

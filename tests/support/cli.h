@@ -26,6 +26,9 @@ pid_t SpawnMmbench(const std::vector<std::string>& args);
 // Writes `text` to `path`, creating its folders.
 void WriteFile(const std::filesystem::path& path, const std::string& text);
 
+// The whole text of `path` ("" when it cannot be read).
+std::string ReadFile(const std::filesystem::path& path);
+
 // A fresh temporary directory of this process (created empty unless `create` is false),
 // removed with this object.
 class TempDir {

@@ -52,6 +52,12 @@ Eigen::MatrixXd ToolJacobianInA(const Scene& scene, const mjData* d) {
   return J;
 }
 
+Matrix6 BlockDiagonal(const Eigen::Matrix3d& R) {
+  Matrix6 B = Matrix6::Zero();
+  B.topLeftCorner<3, 3>() = B.bottomRightCorner<3, 3>() = R;
+  return B;
+}
+
 void Put(const Scene& scene, const PlantState& x, mjData* d) {
   const SceneIndex& i = scene.index();
   mj_resetData(scene.model(), d);

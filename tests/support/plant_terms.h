@@ -25,6 +25,9 @@ Eigen::MatrixXd ToolJacobianInA(const Scene& scene, const mjData* d);
 using Vector6 = Eigen::Matrix<double, 6, 1>;
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
+// diag(R, R): a rotation of both halves of a twist or wrench.
+Matrix6 BlockDiagonal(const Eigen::Matrix3d& R);
+
 // The plant at one state of base (x, y, yaw in {I}) and arm, and their rates.
 struct PlantState {
   Eigen::Vector3d base, base_rate;

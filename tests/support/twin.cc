@@ -5,6 +5,7 @@
 #include <sstream>
 #include <vector>
 
+#include "model/urdf_chain.h"
 #include "scenario/load.h"
 #include "scene/scene.h"
 
@@ -83,6 +84,11 @@ NominalModelOptions TwinOptions(const Scene& scene) {
   NominalModelOptions o;
   for (int dof : scene.index().arm_dof) o.armature.push_back(scene.model()->dof_armature[dof]);
   return o;
+}
+
+NominalModel TwinModel(const Scene& scene) {
+  return NominalModel(ChainFromUrdf(TwinUrdf(scene), "twin", "base_link", "tool_center"),
+                      TwinOptions(scene));
 }
 
 }  // namespace mmbench::testing

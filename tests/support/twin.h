@@ -31,4 +31,7 @@ DataPtr StartState(const mjModel* m, const Scene& scene, const Scenario& scenari
 // Nominal model options matching the plant: armature from the MJCF.
 NominalModelOptions TwinOptions(const Scene& scene);
 
+// The nominal model of the twin with those options: the plant's exact parameters.
+NominalModel TwinModel(const Scene& scene);
+
 }  // namespace mmbench::testing

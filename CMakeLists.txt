@@ -91,6 +91,7 @@ add_library(mmbench_core
   src/batch/sweep.cc
   src/batch/sweep_table.cc
   src/studies/coupling_validation.cc
+  src/studies/plant_coupling.cc
   src/robot_import/urdf_tree.cc
   src/robot_import/mesh_convert.cc
   src/robot_import/xml_util.cc

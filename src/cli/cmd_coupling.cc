@@ -35,10 +35,12 @@ constexpr const char* kAxes[6] = {"fx", "fy", "fz", "tx", "ty", "tz"};
 constexpr double kSettle = 1.0;
 
 std::string Csv(const std::vector<CouplingSample>& samples) {
-  // one row per control tick: measured, predicted (s G_f1), exact-acceleration wrenches
+  // one row per control tick: the mount's measured, predicted (s G_f1) and exact-acceleration
+  // wrenches; the task space's net coupling and what C1 and C1_full feed forward
   std::ostringstream s;
   s << "t";
-  for (const char* kind : {"measured", "predicted", "exact"}) {
+  for (const char* kind :
+       {"measured", "predicted", "exact", "net_true", "paper_mu_c", "net_predicted"}) {
     for (const char* a : kAxes) s << ',' << kind << '_' << a;
   }
   s << '\n';
@@ -46,7 +48,8 @@ std::string Csv(const std::vector<CouplingSample>& samples) {
   for (const CouplingSample& c : samples) {
     std::snprintf(buf, sizeof buf, "%.3f", c.t);
     s << buf;
-    for (const Vector6* v : {&c.measured, &c.predicted, &c.exact}) {
+    for (const Vector6* v :
+         {&c.measured, &c.predicted, &c.exact, &c.net_true, &c.paper_mu_c, &c.net_predicted}) {
       for (int i = 0; i < 6; ++i) {
         std::snprintf(buf, sizeof buf, ",%.5g", (*v)(i));
         s << buf;
@@ -63,13 +66,20 @@ nlohmann::json PerAxis(const Vector6& v) {
   return j;
 }
 
+nlohmann::json ErrorJson(const AxisErrors& e) {
+  return {{"rmse", PerAxis(e.rmse)}, {"mae", PerAxis(e.mae)}};
+}
+
 nlohmann::json WindowJson(const CouplingErrors& e) {
   nlohmann::json j;
   j["window_s"] = {e.from, e.to};
   j["samples"] = e.samples;
   j["rms_measured"] = PerAxis(e.rms_measured);
-  j["predicted_sGf1"] = {{"rmse", PerAxis(e.predicted.rmse)}, {"mae", PerAxis(e.predicted.mae)}};
-  j["exact_acceleration"] = {{"rmse", PerAxis(e.exact.rmse)}, {"mae", PerAxis(e.exact.mae)}};
+  j["predicted_sGf1"] = ErrorJson(e.predicted);
+  j["exact_acceleration"] = ErrorJson(e.exact);
+  j["task_space"] = {{"rms_net_true", PerAxis(e.rms_net_true)},
+                     {"paper_mu_c_C1", ErrorJson(e.paper_mu_c)},
+                     {"net_predicted_C1_full", ErrorJson(e.net_predicted)}};
   return j;
 }
 
@@ -79,7 +89,9 @@ nlohmann::json Json(const CouplingStudy& study, const CouplingErrors& settled,
   j["scenario"] = scenario.name;
   j["seed"] = scenario.seed;
   j["status"] = study.result.status.state;
-  j["units"] = "N for fx fy fz, N m for tx ty tz (about the mount origin), in {I}";
+  j["units"] =
+      "N for fx fy fz, N m for tx ty tz, in {I}; at the mount about its origin, in the task "
+      "space at the tool point";
   j["after_start_transient"] = WindowJson(settled);
   j["paper"] = {{"text", "RMSE and MAE ... 2.71, 3.38, and 6.77, 8.19 for x and y directions"},
                 {"numbers", {2.71, 3.38, 6.77, 8.19}}};
@@ -99,6 +111,23 @@ void Table(const CouplingErrors& e, std::ostringstream& s) {
   for (int i = 3; i < 6; ++i) {
     s << (i == 3 ? " " : ", ") << kAxes[i] << " " << e.predicted.rmse(i) << " / "
       << e.exact.rmse(i);
+  }
+  s << ".\n\n";
+}
+
+void TaskSpaceTable(const CouplingErrors& e, std::ostringstream& s) {
+  s << "Over t = " << e.from << "-" << e.to << " s:\n\n"
+    << "| axis | RMS net coupling (N) | RMSE, C1's mu_c (N) | MAE, C1's mu_c (N) "
+       "| RMSE, C1_full (N) | MAE, C1_full (N) |\n|---|---|---|---|---|---|\n";
+  for (int i = 0; i < 3; ++i) {
+    s << "| " << kAxes[i] << " | " << e.rms_net_true(i) << " | " << e.paper_mu_c.rmse(i) << " | "
+      << e.paper_mu_c.mae(i) << " | " << e.net_predicted.rmse(i) << " | " << e.net_predicted.mae(i)
+      << " |\n";
+  }
+  s << "\nTorques (N m): RMS net / RMSE C1 / RMSE C1_full";
+  for (int i = 3; i < 6; ++i) {
+    s << (i == 3 ? " " : ", ") << kAxes[i] << " " << e.rms_net_true(i) << " / "
+      << e.paper_mu_c.rmse(i) << " / " << e.net_predicted.rmse(i);
   }
   s << ".\n\n";
 }
@@ -123,7 +152,18 @@ std::string Markdown(const CouplingStudy& study, const CouplingErrors& settled,
        "36/(s^2 + 8.485 s + 36), discretized at the control period ("
     << scenario.task_control.discretization
     << "); the exact column uses MuJoCo's base qacc instead.\n\n"
-    << SoftwareLine() << "; scenario hash " << ScenarioHash(scenario) << "\n";
+    << "## What C1 and C1_full feed forward\n\n"
+    << "The coupling that the base's motion exerts in the task-space equation at the tool, "
+       "M0 x_dd + C0 x_dot + G0 = f + f_e + mu (docs/controllers.md#the-net-coupling): the "
+       "plant's net coupling from MuJoCo's whole-robot model (its own inertia, joint armature "
+       "included, and the base's true acceleration) against what C1 feeds forward (the paper's "
+       "mu_c) and what C1_full feeds forward (the nominal model's net coupling), each computed "
+       "by the controller itself from the same measurements, its torques unused. The nominal "
+       "model's armature: "
+    << (scenario.nominal.armature == Vec6{} ? "none" : "nominal.armature") << ".\n\n";
+  TaskSpaceTable(study.errors, s);
+  TaskSpaceTable(settled, s);
+  s << SoftwareLine() << "; scenario hash " << ScenarioHash(scenario) << "\n";
   return s.str();
 }
 

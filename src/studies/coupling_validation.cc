@@ -8,6 +8,7 @@
 
 #include "config/problems.h"
 #include "controllers/registry.h"
+#include "controllers/task_impedance.h"
 #include "model/kdl_eigen.h"
 #include "scenario/load.h"
 
@@ -41,7 +42,11 @@ CouplingObserver::CouplingObserver(const Scene& scene, const NominalModel& nomin
       nominal_(nominal),
       start_time_(scenario.base.motion.start_time),
       control_every_(StepsPerControl(scenario)),
-      io_(scene, scenario.sensors, scenario.seed) {
+      io_(scene, scenario.sensors, scenario.seed),
+      c1_(MakeController("C1", scenario)),
+      c1_full_(MakeController("C1_full", scenario)),
+      tau_(Eigen::VectorXd::Zero(nominal.dof())),
+      plant_(scene) {
   // s G_f1 per differentiated axis, at the control period, as the controllers discretize it
   const TaskControlConfig& tc = scenario.task_control;
   const Discretization method = ParseDiscretization(tc.discretization);
@@ -52,7 +57,12 @@ CouplingObserver::CouplingObserver(const Scene& scene, const NominalModel& nomin
         DiscreteFilter::FromContinuous(TimesS({g.num, g.den}), scenario.control.period, method);
   }
   measured_.Resize(nominal.dof());
+  const ControllerContext context = MakeControllerContext(scene, nominal, scenario);
+  c1_->Configure(context);
+  c1_full_->Configure(context);
 }
+
+CouplingObserver::~CouplingObserver() = default;
 
 RigidMass CouplingObserver::MassAt(const Eigen::VectorXd& q) const {
   // every segment's inertia moved into {A} by forward kinematics at q
@@ -67,12 +77,24 @@ RigidMass CouplingObserver::MassAt(const Eigen::VectorXd& q) const {
   return {total.getMass(), ToEigen(total.getCOG()), ToEigen(total.getRotationalInertia())};
 }
 
-void CouplingObserver::OnStep(const mjData* d, const TaskReference&) {
+void CouplingObserver::OnStep(const mjData* d, const TaskReference& reference) {
   const SceneIndex& x = scene_.index();
   const long k = step_++;
+  if (k == 0) {
+    // the episode's measurement before its first tick, which resets the controllers
+    io_.Measure(d, measured_);
+    c1_->Reset(measured_);
+    c1_full_->Reset(measured_);
+  }
   if (k % control_every_ == 0) {
     // a control tick: what a controller measures, and the base twist differentiated
     io_.Measure(d, measured_);
+    const auto feedforward = [&](Controller& c) {
+      c.Update(measured_, reference, tau_);
+      return dynamic_cast<const TaskImpedanceController&>(c).terms().mu_c_hat;
+    };
+    pending_.paper_mu_c = feedforward(*c1_);
+    pending_.net_predicted = feedforward(*c1_full_);
     const Vector6& V = measured_.base.V_IB;
     const Eigen::Vector3d a_B(s_gf1_[0].Step(V(0)), s_gf1_[1].Step(V(1)), 0.0);
     const Eigen::Vector3d alpha(0.0, 0.0, s_gf1_[2].Step(V(5)));
@@ -93,6 +115,8 @@ void CouplingObserver::OnStep(const mjData* d, const TaskReference&) {
     pending_.body_I = Rotate(body_A, pending_.R_IA);
     pending_.p_BA_I = truth.X_IB.linear() * scene_.X_BA().translation();
     pending_.w_z = truth.V_IB(5);
+    pending_.qpos.assign(d->qpos, d->qpos + scene_.model()->nq);
+    pending_.qvel.assign(d->qvel, d->qvel + scene_.model()->nv);
     pending_valid_ = true;
     return;
   }
@@ -115,6 +139,10 @@ void CouplingObserver::OnStep(const mjData* d, const TaskReference&) {
   predicted_.push_back(pending_.predicted);
   exact_.push_back(RigidCouplingWrench(
       pending_.body_I, MountAcceleration(a_B, w, alpha, pending_.p_BA_I), w, alpha));
+  const Eigen::Vector3d eta_dd(a_B.x(), a_B.y(), alpha.z());
+  net_true_.push_back(plant_.At(pending_.qpos, pending_.qvel, eta_dd));
+  paper_mu_c_.push_back(pending_.paper_mu_c);
+  net_predicted_.push_back(pending_.net_predicted);
 }
 
 std::vector<CouplingSample> CouplingObserver::Samples() const {
@@ -138,23 +166,34 @@ std::vector<CouplingSample> CouplingObserver::Samples() const {
     out[i].measured << R_IA_[i] * dynamic_A.head<3>(), R_IA_[i] * dynamic_A.tail<3>();
     out[i].predicted = predicted_[i];
     out[i].exact = exact_[i];
+    out[i].net_true = net_true_[i];
+    out[i].paper_mu_c = paper_mu_c_[i];
+    out[i].net_predicted = net_predicted_[i];
   }
   return out;
 }
 
 CouplingErrors ComputeCouplingErrors(const std::vector<CouplingSample>& samples, double from) {
   // sums of squares and of absolute values per axis over the window
+  struct Sums {
+    Vector6 sq = Vector6::Zero(), abs = Vector6::Zero();
+    void Add(const Vector6& error) {
+      sq += error.cwiseAbs2();
+      abs += error.cwiseAbs();
+    }
+    AxisErrors Over(double n) const { return {(sq / n).cwiseSqrt(), abs / n}; }
+  };
   CouplingErrors e;
   e.from = from;
-  Vector6 sq_p = Vector6::Zero(), sq_e = Vector6::Zero(), sq_m = Vector6::Zero();
+  Sums measured, predicted, exact, net_true, paper_mu_c, net_predicted;
   for (const CouplingSample& s : samples) {
     if (s.t < from) continue;
-    const Vector6 dp = s.predicted - s.measured, de = s.exact - s.measured;
-    sq_p += dp.cwiseAbs2();
-    sq_e += de.cwiseAbs2();
-    sq_m += s.measured.cwiseAbs2();
-    e.predicted.mae += dp.cwiseAbs();
-    e.exact.mae += de.cwiseAbs();
+    measured.Add(s.measured);
+    predicted.Add(s.predicted - s.measured);
+    exact.Add(s.exact - s.measured);
+    net_true.Add(s.net_true);
+    paper_mu_c.Add(s.paper_mu_c - s.net_true);
+    net_predicted.Add(s.net_predicted - s.net_true);
     e.to = s.t;
     ++e.samples;
   }
@@ -163,11 +202,12 @@ CouplingErrors ComputeCouplingErrors(const std::vector<CouplingSample>& samples,
                                 " s among " + std::to_string(samples.size()));
   }
   const double n = e.samples;
-  e.predicted.rmse = (sq_p / n).cwiseSqrt();
-  e.exact.rmse = (sq_e / n).cwiseSqrt();
-  e.rms_measured = (sq_m / n).cwiseSqrt();
-  e.predicted.mae /= n;
-  e.exact.mae /= n;
+  e.rms_measured = measured.Over(n).rmse;
+  e.predicted = predicted.Over(n);
+  e.exact = exact.Over(n);
+  e.rms_net_true = net_true.Over(n).rmse;
+  e.paper_mu_c = paper_mu_c.Over(n);
+  e.net_predicted = net_predicted.Over(n);
   return e;
 }
 

@@ -10,12 +10,17 @@
 // base_link_inertia, the mount body itself, which the mount sensor carries too), a_B, w and
 // alpha the base's linear acceleration, angular velocity and angular acceleration, p_BA the
 // mount relative to the base origin.
+//
+// Beside it, what C1 and C1_full feed forward, against the net coupling that the base really
+// exerts in the task-space equation (studies/plant_coupling.h): the study's verdict on each
+// coupling model (docs/controllers.md#the-net-coupling).
 #pragma once
 
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <vector>
 
 #include "controllers/controller.h"
@@ -25,16 +30,22 @@
 #include "scene/scene.h"
 #include "sim/episode.h"
 #include "sim/plant_io.h"
+#include "studies/plant_coupling.h"
 
 namespace mmbench {
 
-// One control tick: wrenches [force (N); torque about the mount origin (N m)] that the base
-// exerts on the arm beyond the arm's weight, in {I}.
+// One control tick, in {I}.
 struct CouplingSample {
-  double t = 0.0;                       // time of the state the sample describes (s)
+  double t = 0.0;  // time of the state the sample describes (s)
+  // wrenches [force (N); torque about the mount origin (N m)] that the base exerts on the arm at
+  // its mount beyond the arm's weight
   Vector6 measured = Vector6::Zero();   // mount F/T sensor, static part removed
   Vector6 predicted = Vector6::Zero();  // nominal model, odometry differentiated by s G_f1
   Vector6 exact = Vector6::Zero();      // nominal model, MuJoCo's exact base acceleration
+  // the base's coupling in the task-space equation at the tool [force (N); torque (N m)]
+  Vector6 net_true = Vector6::Zero();       // the plant's net coupling (PlantNetCoupling)
+  Vector6 paper_mu_c = Vector6::Zero();     // what C1 feeds forward, the paper's mu_c
+  Vector6 net_predicted = Vector6::Zero();  // what C1_full feeds forward
 };
 
 // Mass properties of a rigid body about a reference point A, in the frame of A.
@@ -54,12 +65,15 @@ Vector6 RigidCouplingWrench(const RigidMass& body, const Eigen::Vector3d& a_A,
 // come from the acceleration stage, which at OnStep is that of the preceding physics step: the
 // state of a control tick is kept and completed at the next step, so that all three wrenches of
 // a sample describe the same state (time t). The predicted wrench uses what a controller has:
-// the arm's encoders, the base odometry (the episode's noise, same seed) and the nominal model.
+// the arm's encoders, the base odometry (the episode's noise: the same seed, drawn in the same
+// order) and the nominal model. C1 and C1_full run alongside on the same measurements and
+// reference, their torques unused, for what they feed forward.
 class CouplingObserver : public EpisodeObserver {
  public:
   // `nominal` must outlive the observer; its chain, from the mount to the tool point, must hold
   // every body that the mount sensor carries, the mount body included.
   CouplingObserver(const Scene& scene, const NominalModel& nominal, const Scenario& scenario);
+  ~CouplingObserver() override;
 
   void OnStep(const mjData* d, const TaskReference& reference) override;
 
@@ -79,6 +93,8 @@ class CouplingObserver : public EpisodeObserver {
     Eigen::Vector3d p_BA_I = Eigen::Vector3d::Zero();    // mount relative to the base, in {I}
     double w_z = 0.0;                                    // true base yaw rate (rad/s)
     Vector6 predicted = Vector6::Zero();
+    std::vector<mjtNum> qpos, qvel;  // the plant's state
+    Vector6 paper_mu_c = Vector6::Zero(), net_predicted = Vector6::Zero();
   };
 
   const Scene& scene_;
@@ -87,6 +103,9 @@ class CouplingObserver : public EpisodeObserver {
   int control_every_;
   PlantIo io_;
   MeasuredState measured_;
+  std::unique_ptr<Controller> c1_, c1_full_;  // run alongside for what they feed forward
+  Eigen::VectorXd tau_;                       // their torques, unused
+  PlantNetCoupling plant_;
   std::array<DiscreteFilter, 3> s_gf1_;  // s G_f1 on odometry v_x, v_y, w_z
   long step_ = 0;
   bool pending_valid_ = false;
@@ -94,10 +113,10 @@ class CouplingObserver : public EpisodeObserver {
   std::vector<double> t_;
   std::vector<Eigen::Matrix3d> R_IA_;
   std::vector<Vector6> raw_A_;  // sensor wrench in {A}, weight included
-  std::vector<Vector6> predicted_, exact_;
+  std::vector<Vector6> predicted_, exact_, net_true_, paper_mu_c_, net_predicted_;
 };
 
-// Error of a prediction against the measured wrench, per axis [fx fy fz tx ty tz].
+// Error of a prediction against its reference, per axis [fx fy fz tx ty tz].
 struct AxisErrors {
   Vector6 rmse = Vector6::Zero();
   Vector6 mae = Vector6::Zero();
@@ -107,11 +126,16 @@ struct AxisErrors {
 struct CouplingErrors {
   double from = 0.0, to = 0.0;  // window (s)
   int samples = 0;
+  // at the mount, against the measured wrench
   Vector6 rms_measured = Vector6::Zero();  // RMS of the measured wrench itself
   AxisErrors predicted, exact;
+  // in the task-space equation, against the plant's net coupling
+  Vector6 rms_net_true = Vector6::Zero();  // RMS of the net coupling itself
+  AxisErrors paper_mu_c, net_predicted;
 };
 
-// Errors of both predictions over t >= from. Throws std::invalid_argument if no sample is there.
+// Errors of every prediction over t >= from. Throws std::invalid_argument if no sample is
+// there.
 CouplingErrors ComputeCouplingErrors(const std::vector<CouplingSample>& samples, double from);
 
 // A whole validation run: `scenario`'s controller (against `nominal`) holds the arm while the

@@ -2,7 +2,8 @@
 // parameters (a URDF twin, armature included): tau_c against the arm-base block of mj_fullM and
 // mj_rne's velocity products; mu_net against a second formulation, what C2's task-space model
 // predicts for the tool's true acceleration (differences of MuJoCo's site velocity) less the
-// wrench that MuJoCo's inverse dynamics needs; and the numbers of docs/controllers.md.
+// wrench that MuJoCo's inverse dynamics needs; the coupling study's reference, PlantNetCoupling,
+// against the prediction; and the numbers of docs/controllers.md.
 #include "model/base_reaction.h"
 
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 
 #include "scene/scene.h"
 #include "sim/plant_io.h"
+#include "studies/plant_coupling.h"
 #include "support/plant_terms.h"
 #include "support/twin.h"
 
@@ -206,6 +208,31 @@ TEST_F(BaseReactionTest, TheNetCouplingIsWhatTheTaskSpaceModelMissesOfMujocosDyn
     const Vector6 paper = t.M0 * t.v_b_dot + t.C0 * t.v_b;
     EXPECT_GT((paper - expected).norm(), 0.1 * expected.norm()) << "trial " << trial;
   }
+  mj_deleteData(d);
+}
+
+TEST_F(BaseReactionTest, TheStudysPlantNetCouplingIsThePrediction) {
+  // MuJoCo's whole-robot model (polarised C, J_dot by differences) against KDL's on the twin
+  const mjModel* m = scene_.model();
+  mjData* d = mj_makeData(m);
+  PlantNetCoupling plant(scene_);
+  for (int trial = 0; trial < 10; ++trial) {
+    const Motion motion = Random();
+    Put(scene_, motion.x, d);
+    const std::vector<mjtNum> qpos(d->qpos, d->qpos + m->nq), qvel(d->qvel, d->qvel + m->nv);
+    const Vector6 truth = plant.At(qpos, qvel, motion.base_accel);
+    const Vector6 predicted = NetCoupling(motion);
+    EXPECT_LT((truth - predicted).norm(), 1e-6 * predicted.norm()) << "trial " << trial << "\n"
+                                                                   << truth.transpose() << "\n"
+                                                                   << predicted.transpose();
+    EXPECT_GT(predicted.norm(), 0.1);
+  }
+  // at the start pose with the base pushed along y: 2.56 kg (docs/controllers.md)
+  Motion push = Start();
+  push.base_accel << 0.0, 1.0, 0.0;
+  Put(scene_, push.x, d);
+  const std::vector<mjtNum> qpos(d->qpos, d->qpos + m->nq), qvel(d->qvel, d->qvel + m->nv);
+  EXPECT_NEAR(plant.At(qpos, qvel, push.base_accel)(1), 2.56, 0.01);
   mj_deleteData(d);
 }
 

@@ -56,8 +56,10 @@ fi
   >/dev/null 2>&1) || fail "mmbench coupling failed"
 "$python" "$source_dir/scripts/plot_coupling.py" "$tmp/coupling" 2>/dev/null ||
   fail "plot_coupling.py failed"
-[[ $(head -c 8 "$tmp/coupling/verification.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] ||
-  fail "verification.png is not a PNG"
+for png in verification net_coupling; do
+  [[ $(head -c 8 "$tmp/coupling/$png.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] ||
+    fail "$png.png is not a PNG"
+done
 if "$python" "$source_dir/scripts/plot_coupling.py" "$tmp/no_such_dir" 2>/dev/null; then
   fail "plot_coupling.py exits 0 on a missing directory"
 fi

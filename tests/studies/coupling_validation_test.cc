@@ -1,5 +1,6 @@
 // src/studies/coupling_validation.h: with the plant's exact parameters and accelerations the
-// predicted mount wrench is the measured one; with set B and odometry the errors are reported.
+// predicted mount wrench is the measured one; with set B and odometry the errors are reported;
+// what the study says C1 feeds forward is what C1 feeds forward when it acts.
 #include "studies/coupling_validation.h"
 
 #include <gtest/gtest.h>
@@ -10,8 +11,11 @@
 #include <nlohmann/json.hpp>
 
 #include "config/problems.h"
+#include "controllers/registry.h"
+#include "controllers/task_impedance.h"
 #include "model/urdf_chain.h"
 #include "scenario/load.h"
+#include "sim/run_scenario.h"
 #include "support/cli.h"
 #include "support/twin.h"
 
@@ -63,6 +67,56 @@ TEST(CouplingValidationTest, ExactModelAndAccelerationPredictTheMountForce) {
   }
 }
 
+// C1 acting, keeping what it feeds forward at every update
+class FeedforwardRecorder : public Controller {
+ public:
+  explicit FeedforwardRecorder(const Scenario& s) : c1_(MakeController("C1", s)) {}
+  void Configure(const ControllerContext& context) override { c1_->Configure(context); }
+  void Reset(const MeasuredState& state) override { c1_->Reset(state); }
+  void Update(const MeasuredState& state, const TaskReference& reference,
+              Eigen::VectorXd& tau) noexcept override {
+    c1_->Update(state, reference, tau);
+    fed.push_back(dynamic_cast<const TaskImpedanceController&>(*c1_).terms().mu_c_hat);
+  }
+  std::vector<Vector6> fed;
+
+ private:
+  std::unique_ptr<Controller> c1_;
+};
+
+TEST(CouplingValidationTest, TheStudysC1FeedsForwardWhatTheActingC1Does) {
+  // the observer's C1 runs on its own measurements: the same noise in the same order
+  Scenario s = LoadScenario(kScenario, {"duration=6", "base.motion.start_time=3"});
+  const Scene scene(s);
+  const NominalModel nominal = MakeNominalModel(s);
+  FeedforwardRecorder c1(s);
+  CouplingObserver observer(scene, nominal, s);
+  ASSERT_TRUE(RunEpisode(scene, nominal, s, c1, nullptr, &observer).status.ok());
+  const std::vector<CouplingSample> samples = observer.Samples();
+  ASSERT_EQ(samples.size(), c1.fed.size());
+  int moving = 0;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    ASSERT_EQ(samples[i].paper_mu_c, c1.fed[i]) << "tick " << i;
+    moving += samples[i].paper_mu_c.norm() > 0.1;
+  }
+  EXPECT_GT(moving, 100);
+}
+
+TEST(CouplingValidationTest, WithTheExactModelTheNetPredictionBeatsThePapersMuC) {
+  // the twin's net coupling errs only by G_f1's estimate of the base's motion; the paper's mu_c
+  // misses the arm's own reaction as well
+  const Scenario s = LoadScenario(kScenario, kShort);
+  const Scene scene(s);
+  const NominalModel twin = testing::TwinModel(scene);
+  const CouplingStudy study = RunCouplingStudy(scene, twin, s);
+  ASSERT_TRUE(study.result.status.ok()) << study.result.status.reason;
+  const CouplingErrors e = ComputeCouplingErrors(study.samples, s.base.motion.start_time + 1.0);
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_GT(e.rms_net_true(i), 0.01) << "axis " << i;
+    EXPECT_LT(e.net_predicted.rmse(i), 0.5 * e.paper_mu_c.rmse(i)) << "axis " << i;
+  }
+}
+
 TEST(CouplingValidationTest, TheCommandWritesItsOutputs) {
   const testing::TempDir dir("coupling_cli", false);
   std::string args = "coupling " + kScenario + " --out " + dir.path().string();
@@ -78,6 +132,8 @@ TEST(CouplingValidationTest, TheCommandWritesItsOutputs) {
     for (const char* m : {"rmse", "mae"}) {
       for (const char* a : {"fx", "fy"}) {
         EXPECT_TRUE(std::isfinite(j[kind][m][a].get<double>())) << kind << ' ' << m << ' ' << a;
+        EXPECT_TRUE(std::isfinite(j["task_space"]["net_predicted_C1_full"][m][a].get<double>()));
+        EXPECT_TRUE(std::isfinite(j["task_space"]["paper_mu_c_C1"][m][a].get<double>()));
       }
     }
   }

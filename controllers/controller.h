@@ -20,6 +20,9 @@ struct MeasuredState {
   BaseState base;                 // base pose and twist from odometry, in {I}
   Vector6 F_S = Vector6::Zero();  // flange F/T sensor: wrench of the flange on the tool,
                                   // [force (N); torque (N m)] in {S} (docs/frames.md)
+  // the base's IMU at its origin, in {B}: specific force (acceleration less gravity, m/s^2)
+  // and angular velocity (rad/s)
+  Eigen::Vector3d imu_accel = Eigen::Vector3d::Zero(), imu_gyro = Eigen::Vector3d::Zero();
 
   void Resize(int n) {
     q.setZero(n);

@@ -7,6 +7,8 @@
 namespace mmbench {
 namespace {
 
+constexpr double kGravity = 9.81;  // m/s^2, along -z of {I}
+
 Matrix6 BlockRotation(const Eigen::Matrix3d& R) {
   Matrix6 B = Matrix6::Zero();
   B.topLeftCorner<3, 3>() = R;
@@ -67,6 +69,7 @@ void TaskImpedanceController::Configure(const ControllerContext& context) {
   if (variant_.net_coupling) {
     reaction_ = std::make_unique<BaseReaction>(*context.model, context.X_BA);
     tau_c_.setZero(context.model->dof());
+    imu_ = config_.base_acceleration == "imu";
   }
   dynamics_.emplace(*context.model);
   terms_.Resize(6);
@@ -164,7 +167,7 @@ void TaskImpedanceController::Update(const MeasuredState& state, const TaskRefer
   const Eigen::Vector3d f_flange = R_FT * state.F_S.head<3>();
   const Eigen::Vector3d t_flange =
       R_FT * state.F_S.tail<3>() + (R_FT * context_.p_TS).cross(f_flange);
-  const Eigen::Vector3d weight = context_.tool_mass * (R_FI * Eigen::Vector3d(0.0, 0.0, -9.81));
+  const Eigen::Vector3d weight = context_.tool_mass * (R_FI * Eigen::Vector3d(0.0, 0.0, -kGravity));
   t.f_e.head<3>() = -(f_flange + weight);
   t.f_e.tail<3>() = -t_flange;
   const Vector6 f_e_d = -(B_FI * ref.f);
@@ -176,11 +179,18 @@ void TaskImpedanceController::Update(const MeasuredState& state, const TaskRefer
   t.f_ff = t.C0 * xd_d + t.G0 - t.f_e;
   t.mu_c_hat.setZero();
   if (variant_.net_coupling) {
-    // the model's net coupling at the base's twist and acceleration as G_f1 estimates them
+    // the model's net coupling at the base's twist and acceleration as G_f1 estimates them from
+    // odometry; with the IMU, the yaw rate is the gyro's and the linear acceleration the
+    // accelerometer's, a = R_IB f + g (the base stays level)
+    Vector6 V = state.base.V_IB;
+    if (imu_) V(5) = state.imu_gyro.z();
     BaseMotion base;
     base.state.X_IB = state.base.X_IB;
-    base.state.V_IB = gf1_.Step(state.base.V_IB);
-    base.A_IB = s_gf1_.Step(state.base.V_IB);
+    base.state.V_IB = gf1_.Step(V);
+    base.A_IB = s_gf1_.Step(V);
+    if (imu_) {
+      base.A_IB.head<2>() = (state.base.X_IB.linear() * state.imu_accel).head<2>();
+    }
     reaction_->Torque(state.q, state.qd, base, tau_c_);
     Vector6 v_b, v_b_dot;
     BaseShareOfToolTwist(coupling_, base, v_b, v_b_dot);

@@ -86,6 +86,7 @@ class TaskImpedanceController final : public Controller {
   FilterBank6 s_gf2_, gf2_, s_gf1_, gf1_;
   std::unique_ptr<BaseReaction> reaction_;  // C1_full
   Eigen::VectorXd tau_c_;
+  bool imu_ = false;  // C1_full's base acceleration from the base IMU
   Matrix6 jinv_;
   TaskTerms last_;
   Vector6 s_hat_ = Vector6::Zero();

@@ -28,8 +28,9 @@
   their names, are the joints below body arm_base in tree order (mmbench import-urdf replaces
   that subtree with another arm); actuators base_x_vel, base_y_vel, base_yaw_vel, and one
   <joint>_motor per arm joint;
-  sites arm_mount, flange, tool_center; sensors flange_force, flange_torque, mount_force,
-  mount_torque; bodies mir_base, arm_base, tool; geoms tool_tip, wall_face.
+  sites arm_mount, flange, tool_center, base_frame; sensors flange_force, flange_torque,
+  mount_force, mount_torque, base_accel, base_gyro; bodies mir_base, arm_base, tool; geoms
+  tool_tip, wall_face.
 -->
 <mujoco model="mmbench_ur5e_mir100">
   <compiler angle="radian" autolimits="true"/>
@@ -152,5 +153,8 @@
     <torque name="flange_torque" site="flange"/>
     <force name="mount_force" site="arm_mount"/>
     <torque name="mount_torque" site="arm_mount"/>
+    <!-- the base's IMU at its origin (task_control.base_acceleration: imu) -->
+    <accelerometer name="base_accel" site="base_frame"/>
+    <gyro name="base_gyro" site="base_frame"/>
   </sensor>
 </mujoco>

@@ -184,6 +184,8 @@ struct SensorConfig {
   double odom_yaw_noise = 0.0;       // base yaw (rad)
   double odom_linear_noise = 0.0;    // base linear velocity (m/s)
   double odom_angular_noise = 0.0;   // base yaw rate (rad/s)
+  double imu_accel_noise = 0.0;      // base accelerometer (m/s^2)
+  double imu_gyro_noise = 0.0;       // base gyro (rad/s)
 
   template <class V>
   void Visit(V& v) {
@@ -194,6 +196,8 @@ struct SensorConfig {
     v.Field("odom_yaw_noise", odom_yaw_noise, "std of the base yaw noise (rad)", c);
     v.Field("odom_linear_noise", odom_linear_noise, "std of the base velocity noise (m/s)", c);
     v.Field("odom_angular_noise", odom_angular_noise, "std of the base yaw-rate noise (rad/s)", c);
+    v.Field("imu_accel_noise", imu_accel_noise, "std of the base accelerometer's noise (m/s^2)", c);
+    v.Field("imu_gyro_noise", imu_gyro_noise, "std of the base gyro's noise (rad/s)", c);
   }
 };
 
@@ -297,6 +301,9 @@ struct TaskControlConfig {
   double G_f2_bandwidth_scale = 1.0;
   double G_f1_bandwidth_scale = 1.0;
   std::string discretization = "tustin";  // tustin | zoh
+  // C1_full's base acceleration: odometry through s G_f1, or the base IMU's accelerometer (its
+  // yaw acceleration from the gyro through s G_f1)
+  std::string base_acceleration = "odometry";  // odometry | imu
   double dls_threshold = 0.01;  // smallest singular value of J_hat where damping starts (-)
   double dls_damping = 0.05;    // damping at a singular J_hat (-)
 
@@ -317,6 +324,9 @@ struct TaskControlConfig {
             Check::Range(0.01, 100.0));
     v.Field("discretization", discretization, "continuous-to-discrete method of every filter",
             Check::OneOf({"tustin", "zoh"}));
+    v.Field("base_acceleration", base_acceleration,
+            "C1_full's base acceleration: odometry (through s G_f1) or imu (the accelerometer)",
+            Check::OneOf({"odometry", "imu"}));
     v.Field("dls_threshold", dls_threshold,
             "singular value of J_hat below which damped least squares starts (-)",
             Check::Range(0.0, 1.0));

@@ -82,6 +82,8 @@ Scene::Scene(const Scenario& s) {
     x.flange_torque = sensor("flange_torque");
     x.mount_force = sensor("mount_force");
     x.mount_torque = sensor("mount_torque");
+    x.base_accel = sensor("base_accel");
+    x.base_gyro = sensor("base_gyro");
 
     // the scenario's physical parameters
     model_->opt.timestep = s.physics.timestep;

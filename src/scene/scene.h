@@ -23,7 +23,9 @@ struct SceneIndex {
   int site_flange = -1, site_tool = -1, site_mount = -1, site_base = -1;
   int body_tool = -1, body_arm_base = -1;
   int geom_tool = -1, geom_wall = -1;
-  int flange_force = -1, flange_torque = -1, mount_force = -1, mount_torque = -1;  // sensor adr
+  // sensor addresses
+  int flange_force = -1, flange_torque = -1, mount_force = -1, mount_torque = -1;
+  int base_accel = -1, base_gyro = -1;
 };
 
 class Scene {

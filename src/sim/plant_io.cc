@@ -1,6 +1,16 @@
 #include "sim/plant_io.h"
 
 namespace mmbench {
+namespace {
+
+// the IMU noise's random stream, apart from the other sensors' for the same seed
+std::mt19937_64 ImuStream(std::uint64_t seed) {
+  std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
+                         std::uint32_t{0x1a2b3c4d}};
+  return std::mt19937_64(sequence);
+}
+
+}  // namespace
 
 BaseState TrueBaseState(const Scene& scene, const mjData* d) {
   const SceneIndex& x = scene.index();
@@ -30,9 +40,7 @@ Eigen::Isometry3d BodyPose(const mjData* d, int body) {
 }
 
 PlantIo::PlantIo(const Scene& scene, const SensorConfig& noise, std::uint64_t seed)
-    : scene_(scene), noise_(noise), rng_(seed) {}
-
-double PlantIo::Noise(double sigma) { return sigma > 0.0 ? sigma * normal_(rng_) : 0.0; }
+    : scene_(scene), noise_(noise), rng_(seed), imu_rng_(ImuStream(seed)) {}
 
 void PlantIo::Measure(const mjData* d, MeasuredState& out) {
   const SceneIndex& x = scene_.index();
@@ -54,6 +62,10 @@ void PlantIo::Measure(const mjData* d, MeasuredState& out) {
   for (int k = 0; k < 3; ++k) {
     out.F_S(k) = d->sensordata[x.flange_force + k] + Noise(noise_.ft_force_noise);
     out.F_S(3 + k) = d->sensordata[x.flange_torque + k] + Noise(noise_.ft_torque_noise);
+  }
+  for (int k = 0; k < 3; ++k) {
+    out.imu_accel(k) = d->sensordata[x.base_accel + k] + ImuNoise(noise_.imu_accel_noise);
+    out.imu_gyro(k) = d->sensordata[x.base_gyro + k] + ImuNoise(noise_.imu_gyro_noise);
   }
 }
 

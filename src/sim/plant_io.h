@@ -24,8 +24,9 @@ class PlantIo {
  public:
   PlantIo(const Scene& scene, const SensorConfig& noise, std::uint64_t seed);
 
-  // Joint angles and rates exactly (encoders); base odometry and flange F/T with noise.
-  // The F/T values are those of the last completed physics step.
+  // Joint angles and rates exactly (encoders); base odometry, flange F/T and base IMU with
+  // noise. The F/T and accelerometer values are those of the last completed physics step. The
+  // IMU's noise has its own random stream: turning it on leaves the other sensors' noise as is.
   void Measure(const mjData* d, MeasuredState& out);
   // Joint torques into the arm's motors (clamped by MuJoCo's ctrlrange).
   void ApplyTorques(const Eigen::VectorXd& tau, mjData* d) const;
@@ -33,11 +34,12 @@ class PlantIo {
   void CommandBase(const Eigen::Vector3d& velocity, mjData* d) const;
 
  private:
-  double Noise(double sigma);
+  double Noise(double sigma) { return sigma > 0.0 ? sigma * normal_(rng_) : 0.0; }
+  double ImuNoise(double sigma) { return sigma > 0.0 ? sigma * normal_(imu_rng_) : 0.0; }
 
   const Scene& scene_;
   SensorConfig noise_;
-  std::mt19937_64 rng_;
+  std::mt19937_64 rng_, imu_rng_;
   std::normal_distribution<double> normal_{0.0, 1.0};
 };
 

@@ -1,7 +1,7 @@
-// The measurement noise (src/sim/plant_io.h, scenario section sensors): every odometry and F/T
-// channel carries zero-mean white Gaussian noise of its own stated standard deviation,
+// The measurement noise (src/sim/plant_io.h, scenario section sensors): every odometry, F/T
+// and IMU channel carries zero-mean white Gaussian noise of its own stated standard deviation,
 // independent of the other channels; encoders are exact; the same seed repeats it, another seed
-// changes it.
+// changes it; the IMU's noise leaves the others' as they are; the IMU reads the base's motion.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -21,9 +21,10 @@ namespace {
 const std::vector<std::string> kNoise = {
     "sensors.ft_force_noise=0.7",        "sensors.ft_torque_noise=0.05",
     "sensors.odom_position_noise=0.004", "sensors.odom_yaw_noise=0.003",
-    "sensors.odom_linear_noise=0.02",    "sensors.odom_angular_noise=0.01"};
+    "sensors.odom_linear_noise=0.02",    "sensors.odom_angular_noise=0.01",
+    "sensors.imu_accel_noise=0.03",      "sensors.imu_gyro_noise=0.002"};
 
-constexpr int kChannels = 12;  // x, y, yaw, v_x, v_y, yaw rate, F_S (6)
+constexpr int kChannels = 18;  // x, y, yaw, v_x, v_y, yaw rate, F_S (6), accelerometer, gyro
 
 // the noise of one measurement: what it read less the truth
 std::array<double, kChannels> Noise(const Scene& scene, const mjData* d, const MeasuredState& s) {
@@ -39,6 +40,8 @@ std::array<double, kChannels> Noise(const Scene& scene, const mjData* d, const M
   for (int k = 0; k < 3; ++k) {
     n[6 + k] = s.F_S(k) - d->sensordata[x.flange_force + k];
     n[9 + k] = s.F_S(3 + k) - d->sensordata[x.flange_torque + k];
+    n[12 + k] = s.imu_accel(k) - d->sensordata[x.base_accel + k];
+    n[15 + k] = s.imu_gyro(k) - d->sensordata[x.base_gyro + k];
   }
   return n;
 }
@@ -62,7 +65,11 @@ class SensorNoiseTest : public ::testing::Test {
   }
 
   std::vector<std::array<double, kChannels>> Sample(std::uint64_t seed, int n) {
-    PlantIo io(scene_, scenario_.sensors, seed);
+    return Sample(scenario_.sensors, seed, n);
+  }
+  std::vector<std::array<double, kChannels>> Sample(const SensorConfig& sensors, std::uint64_t seed,
+                                                    int n) {
+    PlantIo io(scene_, sensors, seed);
     MeasuredState s;
     s.Resize(6);
     std::vector<std::array<double, kChannels>> out;
@@ -89,7 +96,9 @@ TEST_F(SensorNoiseTest, EachChannelHasItsStatedSigmaAndIsWhiteAndIndependent) {
   const double sigma[kChannels] = {
       c.odom_position_noise, c.odom_position_noise, c.odom_yaw_noise,  c.odom_linear_noise,
       c.odom_linear_noise,   c.odom_angular_noise,  c.ft_force_noise,  c.ft_force_noise,
-      c.ft_force_noise,      c.ft_torque_noise,     c.ft_torque_noise, c.ft_torque_noise};
+      c.ft_force_noise,      c.ft_torque_noise,     c.ft_torque_noise, c.ft_torque_noise,
+      c.imu_accel_noise,     c.imu_accel_noise,     c.imu_accel_noise, c.imu_gyro_noise,
+      c.imu_gyro_noise,      c.imu_gyro_noise};
   const int n = 20000;
   const std::vector<std::array<double, kChannels>> noise = Sample(5, n);
   // standard errors of n independent Gaussian samples: the mean sigma/sqrt(n), the standard
@@ -133,6 +142,35 @@ TEST_F(SensorNoiseTest, TheSameSeedRepeatsAnotherChangesIt) {
     for (int ch = 0; ch < kChannels; ++ch) differ += a[k][ch] != other[k][ch];
   }
   EXPECT_EQ(differ, 50 * kChannels);
+}
+
+TEST_F(SensorNoiseTest, TheImusNoiseLeavesTheOtherChannelsAsTheyAre) {
+  SensorConfig without_imu = scenario_.sensors;
+  without_imu.imu_accel_noise = without_imu.imu_gyro_noise = 0.0;
+  const auto with = Sample(9, 50), without = Sample(without_imu, 9, 50);
+  for (int k = 0; k < 50; ++k) {
+    for (int ch = 0; ch < 12; ++ch) EXPECT_EQ(with[k][ch], without[k][ch]) << k << ' ' << ch;
+    for (int ch = 12; ch < kChannels; ++ch) EXPECT_EQ(without[k][ch], 0.0) << k << ' ' << ch;
+  }
+}
+
+TEST_F(SensorNoiseTest, TheImuReadsTheBasesAccelerationLessGravityAndItsRate) {
+  // the base driven hard while turning: its origin accelerates at its slides' qacc
+  const Scenario quiet = testing::DefaultScenario();
+  mjData* d = data_.get();
+  const SceneIndex& x = scene_.index();
+  for (int i = 0; i < 3; ++i) d->ctrl[x.base_actuator[i]] = 0.5 * (i + 1);
+  mj_forward(scene_.model(), d);
+  PlantIo io(scene_, quiet.sensors, 5);
+  MeasuredState m;
+  m.Resize(6);
+  io.Measure(d, m);
+  const Eigen::Vector3d a(d->qacc[x.base_dof[0]], d->qacc[x.base_dof[1]], 0.0);
+  ASSERT_GT(a.norm(), 1.0);
+  const Eigen::Matrix3d R_IB = TrueBaseState(scene_, d).X_IB.linear();
+  const Eigen::Vector3d specific_force = R_IB.transpose() * (a + Eigen::Vector3d(0.0, 0.0, 9.81));
+  EXPECT_LT((m.imu_accel - specific_force).norm(), 1e-9) << m.imu_accel.transpose();
+  EXPECT_LT((m.imu_gyro - Eigen::Vector3d(0.0, 0.0, d->qvel[x.base_dof[2]])).norm(), 1e-12);
 }
 
 TEST(SensorNoiseOffTest, WithoutNoiseTheMeasurementIsTheTruth) {

@@ -117,6 +117,25 @@ TEST(CouplingValidationTest, WithTheExactModelTheNetPredictionBeatsThePapersMuC)
   }
 }
 
+TEST(CouplingValidationTest, WithTheImuC1FullFollowsTheStartOfTheBase) {
+  // the accelerometer has no filter lag: the net prediction's error from the base's start on
+  // is a fraction of the one through s G_f1 of the odometry
+  const auto errors = [](const char* source) {
+    std::vector<std::string> overrides = kShort;
+    overrides.push_back(std::string("task_control.base_acceleration=") + source);
+    const Scenario s = LoadScenario(kScenario, overrides);
+    const Scene scene(s);
+    const CouplingStudy study = RunCouplingStudy(scene, testing::TwinModel(scene), s);
+    EXPECT_TRUE(study.result.status.ok()) << study.result.status.reason;
+    return study.errors;
+  };
+  const CouplingErrors odometry = errors("odometry"), imu = errors("imu");
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LT(imu.net_predicted.rmse(i), 0.3 * odometry.net_predicted.rmse(i)) << "axis " << i;
+    EXPECT_EQ(imu.paper_mu_c.rmse(i), odometry.paper_mu_c.rmse(i)) << "C1 has no IMU";
+  }
+}
+
 TEST(CouplingValidationTest, TheCommandWritesItsOutputs) {
   const testing::TempDir dir("coupling_cli", false);
   std::string args = "coupling " + kScenario + " --out " + dir.path().string();

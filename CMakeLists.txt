@@ -87,6 +87,7 @@ add_library(mmbench_core
   src/batch/batch.cc
   src/batch/ablation.cc
   src/batch/table.cc
+  src/batch/paired.cc
   src/batch/claims.cc
   src/batch/sweep.cc
   src/batch/sweep_table.cc

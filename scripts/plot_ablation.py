@@ -15,7 +15,9 @@ timeline) and DIR/runs/<scenario>/<controller>/seed_1/timeseries.csv, and writes
 - base_<scenario>:   the base's forward x, lateral y and yaw (seed 1 of C1; Fig. sim2_car);
 - degradation:       force RMSE per controller in low_dynamic and high_dynamic, mean and 95 % CI,
                      with the relative degradation between them (Fig. sim_decay);
-- rmse_by_seed:      every seed's force RMSE per controller and scenario, with the mean.
+- rmse_by_seed:      every seed's force RMSE per controller and scenario, with the mean;
+- paired:            from DIR/paired.csv, each controller's force RMSE minus each baseline's,
+                     seed by seed: the mean difference and its 95 % interval per scenario.
 
 A run that did not end ok is drawn but marked (a cross where it stopped, hollow markers) and is
 never part of a mean: the means come from table.csv, which leaves such runs out. Missing time
@@ -94,6 +96,19 @@ def read_table(directory):
     with path.open(newline="") as f:
         rows = csv.DictReader(line for line in f if not line.startswith("#"))  # provenance
         return {(r["scenario"], r["controller"], r["metric"]): r for r in rows}
+
+
+def read_paired(directory):
+    """DIR/paired.csv's RMSE rows with a mean; empty, with a note, if missing."""
+    path = directory / "paired.csv"
+    if not path.is_file():
+        note(f"{path}: no such file; no paired figure")
+        return []
+    with path.open(newline="") as f:
+        rows = [r for r in csv.DictReader(f) if r["metric"] == "rmse" and r["mean"]]
+    if not rows:
+        note(f"{path}: no paired RMSE difference has a value; no paired figure")
+    return rows
 
 
 def read_task_timeline(directory, scenario):
@@ -427,6 +442,33 @@ def plot_rmse_by_seed(summary, table, colours):
     return fig
 
 
+def plot_paired(rows, scenarios, colours):
+    """Per baseline, each controller's mean paired RMSE difference with its 95 % interval."""
+    baselines = list(dict.fromkeys(r["b"] for r in rows))
+    fig, axes = plt.subplots(1, len(baselines), squeeze=False,
+                             figsize=(max(FIGURE_WIDTH * 0.5, 3.5 * len(baselines)),
+                                      1.2 + 0.35 * len(rows) / len(baselines)))
+    for ax, baseline in zip(axes[0], baselines):
+        mine = [r for r in rows if r["b"] == baseline]
+        labels = []
+        for y, r in enumerate(mine):
+            mean = float(r["mean"])
+            half = float(r["ci95"]) if r["ci95"] else 0.0
+            ax.errorbar(mean, y, xerr=half if half else None, marker="o", markersize=4,
+                        color=colours.get(r["a"], "0.3"), capsize=2, lw=1.0)
+            labels.append(f"{r['scenario']}: {r['a']}" + ("" if r["diverged_a"] == "0" and
+                          r["diverged_b"] == "0" else " (diverged runs)"))
+        ax.axvline(0.0, color="k", lw=0.8)
+        ax.set_yticks(range(len(mine)), labels, fontsize=7)
+        ax.invert_yaxis()
+        ax.set_xlabel(f"force RMSE minus {baseline}'s (N)")
+        ax.grid(axis="y", visible=False)
+        ax.set_title(f"against {baseline}, paired by seed")
+    fig.suptitle(f"Paired differences, mean and 95 % interval ({len(scenarios)} scenarios)",
+                 fontsize=9.5)
+    return fig
+
+
 def draw_seed_dot(ax, x, rmse, ok, colour):
     """One run's RMSE: filled if it ended ok, hollow if it diverged, at the top if it has none."""
     style = {"marker": "o", "markersize": 5, "markeredgecolor": colour, "linestyle": "none"}
@@ -542,6 +584,10 @@ def main(argv):
                             "degradation", formats)
         written += save(plot_rmse_by_seed(summary, table, colours), out_dir, "rmse_by_seed",
                         formats)
+        paired = read_paired(args.directory)
+        if paired:
+            written += save(plot_paired(paired, summary["scenarios"], colours), out_dir, "paired",
+                            formats)
     except InputError as error:
         note(str(error))
         return 2

@@ -23,7 +23,7 @@ mmbench_test(sim_test sim/hold_test.cc sim/experiment_test.cc sim/task_reference
              sim/base_motion_test.cc sim/sensor_noise_test.cc)
 mmbench_test(cli_test cli/cli_test.cc cli/input_test.cc cli/exit_codes_test.cc)
 mmbench_test(metrics_test metrics/metrics_test.cc)
-mmbench_test(batch_test batch/ablation_test.cc)
+mmbench_test(batch_test batch/ablation_test.cc batch/paired_test.cc)
 mmbench_test(sweep_test batch/sweep_test.cc)
 mmbench_test(kill_test batch/kill_test.cc)
 # output folders; a full disk through a preloaded write()/close() that fail with ENOSPC
@@ -67,9 +67,6 @@ if(Python3_FOUND)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_sweep_test.sh
                    $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
   set_tests_properties(plot_sweep PROPERTIES SKIP_RETURN_CODE 77)
-  add_test(NAME paired_differences
-           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paired_differences_test.sh
-                   ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
 endif()
 
 # fuzz targets of the input parsers, and the replay of their seeds and regressions

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "batch/batch.h"
+#include "batch/paired.h"
 #include "batch/table.h"
 #include "config/hash.h"
 #include "config/problems.h"
@@ -91,6 +92,14 @@ Ablation RunAblation(const AblationOptions& o) {
     if (!unknown.empty()) throw InputError({"command line (--controllers)", 0, 0}, "", unknown);
   }
   a.controllers = TableOrder(o.controllers);
+  const std::vector<std::string> baselines =
+      o.baselines.empty() ? DefaultBaselines(a.controllers) : o.baselines;
+  for (const std::string& id : baselines) {
+    if (std::find(a.controllers.begin(), a.controllers.end(), id) == a.controllers.end()) {
+      throw InputError({"command line (--baselines)", 0, 0}, "",
+                       "'" + id + "' is not among the controllers run");
+    }
+  }
   std::vector<RunSpec> specs;
   for (size_t i = 0; i < scenarios.size(); ++i) {
     for (const std::string& id : a.controllers) {
@@ -143,6 +152,9 @@ Ablation RunAblation(const AblationOptions& o) {
   WriteFileAtomic(out.File("table.md"), TableMarkdown(a));
   WriteFileAtomic(out.File("table.csv"), TableCsv(a));
   WriteFileAtomic(out.File("table.tex"), TableLatex(a));
+  const std::vector<PairedDifference> paired = PairedDifferences(a, baselines);
+  WriteFileAtomic(out.File("paired.md"), PairedMarkdown(a, paired));
+  WriteFileAtomic(out.File("paired.csv"), PairedCsv(paired));
   out.Commit();
   return a;
 }

@@ -20,6 +20,7 @@ struct AblationOptions {
   bool force = false;                  // --force: replace an existing output of mmbench
   std::string timeseries = "first";    // per-run time series kept: none | first (seed 1) | all
   std::vector<std::string> overrides;  // --set key=value, applied to every scenario
+  std::vector<std::string> baselines;  // of the paired differences; empty: C2 and C4
 };
 
 struct AblationRun {
@@ -45,7 +46,8 @@ struct Ablation {
 std::vector<std::string> PaperScenarios();
 
 // Runs the ablation and writes, under options.out: runs/<scenario>/<controller>/seed_<n>/,
-// summary.json, table.md, table.csv and table.tex. The directory appears when complete
+// summary.json, table.md, table.csv, table.tex, and the paired differences against the
+// baselines, paired.md and paired.csv (batch/paired.h). The directory appears when complete
 // (record/output_dir.h). Resumable: after a crash or a kill the same ablation (the same build,
 // resolved scenarios, controllers, seeds and --timeseries) keeps the runs it finished.
 Ablation RunAblation(const AblationOptions& options);

@@ -12,21 +12,6 @@ const std::vector<std::string> kMetrics = {"rmse", "mae", "sse"};
 const std::vector<std::string> kCsvMetrics = {"rmse", "mae", "sse", "sse_abs"};
 const std::vector<std::string> kHeadings = {"RMSE", "MAE", "SSE"};
 
-Metric Value(const RunMetrics& m, const std::string& metric) {
-  if (metric == "rmse") return m.force_rmse;
-  if (metric == "mae") return m.force_mae;
-  if (metric == "sse_abs" && m.force_sse) return std::abs(*m.force_sse);
-  return m.force_sse;
-}
-
-// two-sided 95 % quantile of Student's t for dof degrees of freedom
-double T975(int dof) {
-  static const double t[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
-                             2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
-                             2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
-  return dof < 1 ? 0.0 : dof <= 30 ? t[dof - 1] : 1.960;
-}
-
 std::string Baseline(const Ablation& a) {
   return a.controllers.empty() ? "" : a.controllers.front();
 }
@@ -69,13 +54,27 @@ std::string MeanOf(const Ablation& a, const std::string& scenario, const std::st
 
 }  // namespace
 
+Metric ForceMetric(const RunMetrics& m, const std::string& metric) {
+  if (metric == "rmse") return m.force_rmse;
+  if (metric == "mae") return m.force_mae;
+  if (metric == "sse_abs" && m.force_sse) return std::abs(*m.force_sse);
+  return m.force_sse;
+}
+
+double StudentT975(int dof) {
+  static const double t[] = {12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228,
+                             2.201,  2.179, 2.160, 2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086,
+                             2.080,  2.074, 2.069, 2.064, 2.060, 2.056, 2.052, 2.048, 2.045, 2.042};
+  return dof < 1 ? 0.0 : dof <= 30 ? t[dof - 1] : 1.960;
+}
+
 CellStats Cell(const Ablation& a, const std::string& scenario, const std::string& controller,
                const std::string& metric) {
   std::vector<double> values;
   int diverged = 0, degraded = 0, missing = 0;
   for (const AblationRun& r : a.runs) {
     if (r.scenario != scenario || r.controller != controller) continue;
-    const Metric v = Value(r.metrics, metric);
+    const Metric v = ForceMetric(r.metrics, metric);
     if (r.metrics.status.diverged()) {
       ++diverged;
     } else if (!v) {
@@ -101,7 +100,7 @@ CellStats Stats(const std::vector<double>& values) {
     double ss = 0.0;
     for (double v : values) ss += (v - c.mean) * (v - c.mean);
     c.std = std::sqrt(ss / (c.n - 1));
-    c.ci95 = T975(c.n - 1) * c.std / std::sqrt(c.n);
+    c.ci95 = StudentT975(c.n - 1) * c.std / std::sqrt(c.n);
   }
   return c;
 }

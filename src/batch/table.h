@@ -25,8 +25,13 @@ struct CellStats {
 CellStats Stats(const std::vector<double>& values);
 
 // metric: "rmse", "mae", "sse" (signed) or "sse_abs" (|SSE| per run) of the normal force
+Metric ForceMetric(const RunMetrics& m, const std::string& metric);
 CellStats Cell(const Ablation& a, const std::string& scenario, const std::string& controller,
                const std::string& metric);
+
+// The two-sided 95 % quantile of Student's t for `dof` degrees of freedom (the normal's
+// beyond 30).
+double StudentT975(int dof);
 
 // The improvement of `value` over `baseline` in percent of |baseline|, on magnitudes.
 double Improvement(double value, double baseline);

@@ -33,6 +33,10 @@ void SetupAblationCommand(CLI::App& app) {
   cmd->add_option("--timeseries", o->timeseries, "per-run time series kept: none, first, all")
       ->capture_default_str();
   cmd->add_option("--set", o->overrides, "override a value of every scenario, key.path=value");
+  cmd->add_option("--baselines", o->baselines,
+                  "controllers every other is paired against by seed, comma separated (default: "
+                  "C2 and C4 where run, else the first)")
+      ->delimiter(',');
   cmd->callback([o] {
     const Ablation a = RunAblation(*o);
     std::ifstream table(o->out + "/table.md");

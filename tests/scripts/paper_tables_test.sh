@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The paper's tables regenerated in full: the ablation (2 scenarios x C1-C4 x 10 seeds) and the
-# rigid-wall experiment must equal results/paper/table.md and results/paper/experiment/table.md
-# byte for byte, and check-claims must print results/paper/claims.txt, but for the git commit
+# rigid-wall experiment must equal results/paper/table.md, paired.md and
+# results/paper/experiment/table.md byte for byte, and check-claims must print results/paper/claims.txt, but for the git commit
 # named in the provenance lines (the committed tables name the commit that made them).
 # Usage: paper_tables_test.sh BIN_DIR SOURCE_DIR
 set -euo pipefail
@@ -20,6 +20,7 @@ same() {  # same FILE EXPECTED: equal once the git commits are masked
 "$mmbench" ablation --out "$tmp/paper" --timeseries none --jobs "$(nproc)" >/dev/null 2>"$tmp/log" ||
   { cat "$tmp/log" >&2; exit 1; }
 same "$tmp/paper/table.md" "$src/results/paper/table.md"
+same "$tmp/paper/paired.md" "$src/results/paper/paired.md"
 status=0
 "$mmbench" check-claims "$tmp/paper" >"$tmp/claims.txt" || status=$?
 [[ $status -le 1 ]] || { echo "FAIL: check-claims exited $status" >&2; exit 1; }

@@ -37,6 +37,22 @@ for scenario in low_dynamic high_dynamic; do
 done
 check_figures "$tmp/figures" "${time_series_figures[@]}" degradation rmse_by_seed
 
+# the paired figure: 24 s leave the force window too short for a metric, so none and a note;
+# with differences (a paired.csv by hand) the figure
+grep -q "no paired RMSE difference has a value" <("$python" "$script" "$tmp/ablation" \
+  --out "$tmp/no_pairs" --format png 2>&1) || fail "no note about the missing paired values"
+[[ ! -e $tmp/no_pairs/paired.png ]] || fail "a paired figure without values"
+mkdir "$tmp/paired"
+cp "$tmp/ablation/summary.json" "$tmp/paired/"
+cat >"$tmp/paired/paired.csv" <<'CSV'
+scenario,metric,a,b,pairs,mean,ci95,mean_b,a_lower,ties,sign_p,seeds_for_5pct,diverged_a,diverged_b,missing
+low_dynamic,rmse,C1,C4,3,-1.5,0.3,2.5,3,0,0.25,9,0,0,0
+high_dynamic,rmse,C1,C4,1,-2.3,,2.8,1,0,1,,0,1,0
+CSV
+"$python" "$script" "$tmp/paired" --out "$tmp/paired/figures" >/dev/null 2>&1 ||
+  fail "plot_ablation.py failed with a paired.csv"
+check_figures "$tmp/paired/figures" paired
+
 # without time series: the summary figures only, and a note
 rm "$tmp"/ablation/runs/*/*/seed_1/timeseries.csv
 "$python" "$script" "$tmp/ablation" --out "$tmp/summary_only" --format png \

@@ -1,0 +1,118 @@
+// src/batch/paired.h on a hand-made ablation: C1 against C2 over seeds 1-3 with d = -0.2, -0.1,
+// -0.3 N and a diverged C1 run at seed 4, counted but not paired: mean -0.2, 95 % interval
+// -0.2 +- 4.303 x 0.1 / sqrt(3), 3 of 3 lower, sign test p = 2 / 2^3, and
+// ((1.960 + 0.842) x 0.1 / (0.05 x 1.2))^2 = 21.8 -> 22 seeds for a 5 % difference; the sign
+// test against the binomial by hand; the ablation's baselines checked and its files written.
+#include "batch/paired.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "config/problems.h"
+#include "support/cli.h"
+
+namespace mmbench {
+namespace {
+
+Ablation HandMade() {
+  Ablation a;
+  a.scenarios = {"s"};
+  a.controllers = {"C2", "C1"};
+  const auto add = [&a](const char* c, int seed, std::optional<double> rmse, bool ok = true) {
+    AblationRun r{"s", c, static_cast<std::uint64_t>(seed), {}, 0.0};
+    r.metrics.force_rmse = rmse;
+    r.metrics.force_mae = rmse;
+    if (!ok) r.metrics.status = {"diverged", 12.0, "non-finite position"};
+    a.runs.push_back(r);
+  };
+  const double c1[] = {1.0, 1.1, 0.9};
+  for (int seed = 1; seed <= 3; ++seed) {
+    add("C1", seed, c1[seed - 1]);
+    add("C2", seed, 1.2);
+  }
+  add("C1", 4, std::nullopt, false);
+  add("C2", 4, 1.2);
+  add("C1", 5, std::nullopt);  // a null metric, neither diverged
+  add("C2", 5, 1.2);
+  a.provenance = "mmbench test provenance";
+  return a;
+}
+
+TEST(PairedTest, TheDifferencesAreThoseComputedByHand) {
+  const std::vector<PairedDifference> rows = PairedDifferences(HandMade(), {"C2"});
+  ASSERT_EQ(rows.size(), 2u);  // RMSE and MAE of C1 - C2
+  const PairedDifference& p = rows[0];
+  EXPECT_EQ(p.metric, "rmse");
+  EXPECT_EQ(p.a, "C1");
+  EXPECT_EQ(p.b, "C2");
+  EXPECT_EQ(p.pairs, 3);
+  EXPECT_NEAR(*p.mean, -0.2, 1e-12);
+  EXPECT_NEAR(*p.ci95, 4.303 * 0.1 / std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(*p.mean_b, 1.2, 1e-12);
+  EXPECT_EQ(p.a_lower, 3);
+  EXPECT_EQ(p.ties, 0);
+  EXPECT_NEAR(*p.sign_p, 0.25, 1e-12);
+  EXPECT_EQ(*p.seeds_for_5pct, 22);
+  EXPECT_EQ(p.diverged_a, 1);
+  EXPECT_EQ(p.diverged_b, 0);
+  EXPECT_EQ(p.missing, 1);
+  const std::string md = PairedMarkdown(HandMade(), rows);
+  EXPECT_NE(md.find("| s | RMSE | C1 - C2 | -0.200 | [-0.448, +0.048] | -16.7 % | 3 of 3 | 0.25 "
+                    "| 22 | 1 / 0 (1 n/a) |"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(PairedCsv(rows).find("s,rmse,C1,C2,3,"), std::string::npos);
+}
+
+TEST(PairedTest, OnePairHasAMeanButNoIntervalAndNoPairNothing) {
+  Ablation a = HandMade();
+  a.runs.erase(a.runs.begin() + 2, a.runs.begin() + 6);  // seeds 2 and 3
+  const PairedDifference one = PairedDifferences(a, {"C2"})[0];
+  EXPECT_EQ(one.pairs, 1);
+  EXPECT_NEAR(*one.mean, -0.2, 1e-12);
+  EXPECT_FALSE(one.ci95);
+  EXPECT_FALSE(one.seeds_for_5pct);
+  a.runs.erase(a.runs.begin(), a.runs.begin() + 2);  // seed 1
+  const PairedDifference none = PairedDifferences(a, {"C2"})[0];
+  EXPECT_EQ(none.pairs, 0);
+  EXPECT_FALSE(none.mean);
+  EXPECT_FALSE(none.sign_p);
+  EXPECT_NE(PairedMarkdown(a, {none}).find("| C1 - C2 | n/a |"), std::string::npos);
+}
+
+TEST(PairedTest, TheSignTestIsTheBinomialTail) {
+  // n = 10: P(X <= 2) = (1 + 10 + 45) / 1024, doubled
+  EXPECT_NEAR(SignTestP(2, 10), 2.0 * 56.0 / 1024.0, 1e-12);
+  EXPECT_NEAR(SignTestP(8, 10), 2.0 * 56.0 / 1024.0, 1e-12);
+  EXPECT_NEAR(SignTestP(5, 10), 1.0, 1e-12);
+  EXPECT_NEAR(SignTestP(0, 20), 2.0 / std::pow(2.0, 20), 1e-18);
+}
+
+TEST(PairedTest, TheBaselinesAreC2AndC4WhereRunElseTheFirst) {
+  EXPECT_EQ(DefaultBaselines({"C4", "C3", "C2", "C1"}), (std::vector<std::string>{"C2", "C4"}));
+  EXPECT_EQ(DefaultBaselines({"C2", "C1_full"}), (std::vector<std::string>{"C2"}));
+  EXPECT_EQ(DefaultBaselines({"C3", "C1"}), (std::vector<std::string>{"C3"}));
+}
+
+TEST(PairedTest, TheAblationWritesItsPairedDifferencesAndRefusesAnUnknownBaseline) {
+  const testing::TempDir dir("paired_cli", false);
+  const std::string common = "ablation " + std::string(MMBENCH_SOURCE_DIR) +
+                             "/scenarios/paper/low_dynamic.yaml --seeds 2 --controllers C1,C2 "
+                             "--timeseries none --set duration=1";
+  const testing::Outcome bad =
+      testing::RunMmbench(common + " --baselines C4 --out " + (dir.path() / "bad").string());
+  EXPECT_EQ(bad.code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("--baselines"), std::string::npos) << bad.output;
+  EXPECT_FALSE(std::filesystem::exists(dir.path() / "bad"));
+  const testing::Outcome ok =
+      testing::RunMmbench(common + " --out " + (dir.path() / "ok").string());
+  ASSERT_EQ(ok.code, 0) << ok.output;
+  const std::string md = testing::ReadFile(dir.path() / "ok" / "paired.md");
+  EXPECT_NE(md.find("| low_dynamic | RMSE | C1 - C2 |"), std::string::npos) << md;
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "ok" / "paired.csv"));
+}
+
+}  // namespace
+}  // namespace mmbench

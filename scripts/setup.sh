@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev liborocos-kdl-dev liburdfdom-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev googletest libgtest-dev
   libosmesa6-dev libpng-dev libassimp-dev libtinyxml2-dev
-  python3-matplotlib python3-numpy  # scripts/plot_ablation.py, scripts/plot_sweep.py
+  python3-matplotlib python3-numpy  # scripts/plot_*.py
   parallel                          # GNU parallel: the sweep test's shards at once
   clang libclang-rt-14-dev          # libFuzzer and clang's sanitizers: scripts/test.sh's fuzzing
 )

@@ -52,8 +52,9 @@ set_tests_properties(mmbench_version PROPERTIES
 file(GLOB_RECURSE MMBENCH_SCENARIOS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/scenarios/*.yaml)
 add_test(NAME mmbench_validate_scenarios COMMAND mmbench validate ${MMBENCH_SCENARIOS})
 
-# the figures of an ablation and the plots of a sweep (scripts/plot_*.py); skipped without
-# matplotlib. Debian's interpreter first: it is the one that scripts/setup.sh gives matplotlib
+# the figures of an ablation, the plots of a sweep and the figure of a run (scripts/plot_*.py);
+# skipped without matplotlib. Debian's interpreter first: it is the one that scripts/setup.sh
+# gives matplotlib
 if(EXISTS /usr/bin/python3 AND NOT Python3_EXECUTABLE)
   set(Python3_EXECUTABLE /usr/bin/python3)
 endif()
@@ -67,6 +68,10 @@ if(Python3_FOUND)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_sweep_test.sh
                    $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
   set_tests_properties(plot_sweep PROPERTIES SKIP_RETURN_CODE 77)
+  add_test(NAME plot_run
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_run_test.sh
+                   $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
+  set_tests_properties(plot_run PROPERTIES SKIP_RETURN_CODE 77)
   add_test(NAME paired_differences
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paired_differences_test.sh
                    ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})

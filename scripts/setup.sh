@@ -11,6 +11,7 @@ packages=(
   libosmesa6-dev libpng-dev libassimp-dev libtinyxml2-dev
   python3-matplotlib python3-numpy  # scripts/plot_ablation.py, scripts/plot_sweep.py
   parallel                          # GNU parallel: the sweep test's shards at once
+  slurm-wlm munge                   # a single-node Slurm 22.05: tests/scripts/slurm_test.sh
   clang libclang-rt-14-dev          # libFuzzer and clang's sanitizers: scripts/test.sh's fuzzing
 )
 

@@ -72,6 +72,13 @@ if(Python3_FOUND)
                    ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
 endif()
 
+# docs/cluster.md's Slurm job array and merge on a single-node Slurm that the test starts;
+# skipped when not root or without slurm-wlm and munge
+add_test(NAME slurm_job_array
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/slurm_test.sh
+                 $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR})
+set_tests_properties(slurm_job_array PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+
 # fuzz targets of the input parsers, and the replay of their seeds and regressions
 add_subdirectory(fuzz)
 

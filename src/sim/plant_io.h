@@ -35,12 +35,13 @@ class PlantIo {
 
  private:
   double Noise(double sigma) { return sigma > 0.0 ? sigma * normal_(rng_) : 0.0; }
-  double ImuNoise(double sigma) { return sigma > 0.0 ? sigma * normal_(imu_rng_) : 0.0; }
+  double ImuNoise(double sigma) { return sigma > 0.0 ? sigma * imu_normal_(imu_rng_) : 0.0; }
 
   const Scene& scene_;
   SensorConfig noise_;
   std::mt19937_64 rng_, imu_rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  // one distribution per stream: a normal distribution may keep the second value of a pair
+  std::normal_distribution<double> normal_{0.0, 1.0}, imu_normal_{0.0, 1.0};
 };
 
 }  // namespace mmbench

@@ -145,12 +145,19 @@ TEST_F(SensorNoiseTest, TheSameSeedRepeatsAnotherChangesIt) {
 }
 
 TEST_F(SensorNoiseTest, TheImusNoiseLeavesTheOtherChannelsAsTheyAre) {
-  SensorConfig without_imu = scenario_.sensors;
-  without_imu.imu_accel_noise = without_imu.imu_gyro_noise = 0.0;
-  const auto with = Sample(9, 50), without = Sample(without_imu, 9, 50);
-  for (int k = 0; k < 50; ++k) {
-    for (int ch = 0; ch < 12; ++ch) EXPECT_EQ(with[k][ch], without[k][ch]) << k << ' ' << ch;
-    for (int ch = 12; ch < kChannels; ++ch) EXPECT_EQ(without[k][ch], 0.0) << k << ' ' << ch;
+  // with every other channel noisy, and with an odd number of them (the paper's scenarios: no
+  // odometry position noise), so that no draw of one stream can stand in for the other's
+  SensorConfig odd = scenario_.sensors;
+  odd.odom_position_noise = 0.0;
+  odd.odom_yaw_noise = 0.0;
+  for (const SensorConfig& with_imu : {scenario_.sensors, odd}) {
+    SensorConfig without_imu = with_imu;
+    without_imu.imu_accel_noise = without_imu.imu_gyro_noise = 0.0;
+    const auto with = Sample(with_imu, 9, 50), without = Sample(without_imu, 9, 50);
+    for (int k = 0; k < 50; ++k) {
+      for (int ch = 0; ch < 12; ++ch) EXPECT_EQ(with[k][ch], without[k][ch]) << k << ' ' << ch;
+      for (int ch = 12; ch < kChannels; ++ch) EXPECT_EQ(without[k][ch], 0.0) << k << ' ' << ch;
+    }
   }
 }
 

@@ -1,5 +1,6 @@
 // mmbench coupling [SCENARIO] [--out DIR] [--seed N] [--set key=value ...]
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -159,8 +160,10 @@ std::string Markdown(const CouplingStudy& study, const CouplingErrors& settled,
        "included, and the base's true acceleration) against what C1 feeds forward (the paper's "
        "mu_c) and what C1_full feeds forward (the nominal model's net coupling), each computed "
        "by the controller itself from the same measurements, its torques unused. The nominal "
-       "model's armature: "
-    << (scenario.nominal.armature == Vec6{} ? "none" : "nominal.armature") << ".\n\n";
+       "model: "
+    << std::filesystem::path(scenario.robot.nominal_urdf).filename().string() << ", armature "
+    << (scenario.nominal.armature == Vec6{} ? "none" : "nominal.armature")
+    << "; C1_full's base acceleration: " << scenario.task_control.base_acceleration << ".\n\n";
   TaskSpaceTable(study.errors, s);
   TaskSpaceTable(settled, s);
   s << SoftwareLine() << "; scenario hash " << ScenarioHash(scenario) << "\n";

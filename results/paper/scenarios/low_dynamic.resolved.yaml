@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git 93d009567427-dirty), MuJoCo 2.2.2; scenario hash 7308e7fec5f2c514
+# mmbench 0.1.0 (git 03fbd293529a), MuJoCo 2.2.2; scenario hash f04dffc5e52579a4
 name: "low_dynamic"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "base at 0.2 m/s with seeded random velocity changes; wiping a compliant wall"  # what the scenario is for
 duration: 65  # simulated time (s)
@@ -50,6 +50,8 @@ sensors:  # measurement noise
   odom_yaw_noise: 0  # std of the base yaw noise (rad)
   odom_linear_noise: 0.01  # std of the base velocity noise (m/s)
   odom_angular_noise: 0.01  # std of the base yaw-rate noise (rad/s)
+  imu_accel_noise: 0  # std of the base accelerometer's noise (m/s^2)
+  imu_gyro_noise: 0  # std of the base gyro's noise (rad/s)
 joint_pd:  # joint PD hold (controller joint_pd)
   kp: [2000, 2000, 1000, 200, 200, 100]  # joint stiffness (N m/rad)
   kd: [80, 80, 40, 8, 8, 4]  # joint damping (N m s/rad)
@@ -87,6 +89,7 @@ task_control:  # the task-space controllers C1-C4
   G_f2_bandwidth_scale: 1  # multiplies the bandwidth of every G_f2: G_f2(s) becomes G_f2(s / scale) (-)
   G_f1_bandwidth_scale: 1  # multiplies the bandwidth of every G_f1: G_f1(s) becomes G_f1(s / scale) (-)
   discretization: "tustin"  # continuous-to-discrete method of every filter
+  base_acceleration: "odometry"  # C1_full's base acceleration: odometry (through s G_f1) or imu (the accelerometer)
   dls_threshold: 0.01  # singular value of J_hat below which damped least squares starts (-)
   dls_damping: 0.05  # damping of the least squares at a singularity (-)
 metrics:  # how a run is scored

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git 9902e916c9d0-dirty), MuJoCo 2.2.2; scenario hash 1000e2c5683e24a6
+# mmbench 0.1.0 (git 03fbd293529a), MuJoCo 2.2.2; scenario hash d813227938ffa41b
 name: "sway_2s"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "lateral sway, 2 s period, 0.5 m/s^2 peak, while wiping"  # what the scenario is for
 duration: 65  # simulated time (s)
@@ -31,6 +31,7 @@ base:  # the mobile base
     start_time: 10  # time the base starts moving (s)
     forward_speed: 0.2  # forward (world x) speed (m/s)
     forward_accel: 2  # acceleration of the forward ramp (m/s^2)
+    stop_go_period: 0  # 0: drive on; else stop and go: ramp up, cruise, ramp down to rest within the first half of each period, rest the second half (s)
     lateral_amplitude: 0.0507  # amplitude of the lateral (world y) position sinusoid (m)
     lateral_period: 2  # period of the lateral sinusoid (s)
     yaw_amplitude: 0  # amplitude of the yaw sinusoid (rad)
@@ -49,6 +50,8 @@ sensors:  # measurement noise
   odom_yaw_noise: 0  # std of the base yaw noise (rad)
   odom_linear_noise: 0.01  # std of the base velocity noise (m/s)
   odom_angular_noise: 0.01  # std of the base yaw-rate noise (rad/s)
+  imu_accel_noise: 0  # std of the base accelerometer's noise (m/s^2)
+  imu_gyro_noise: 0  # std of the base gyro's noise (rad/s)
 joint_pd:  # joint PD hold (controller joint_pd)
   kp: [2000, 2000, 1000, 200, 200, 100]  # joint stiffness (N m/rad)
   kd: [80, 80, 40, 8, 8, 4]  # joint damping (N m s/rad)
@@ -86,6 +89,7 @@ task_control:  # the task-space controllers C1-C4
   G_f2_bandwidth_scale: 1  # multiplies the bandwidth of every G_f2: G_f2(s) becomes G_f2(s / scale) (-)
   G_f1_bandwidth_scale: 4  # multiplies the bandwidth of every G_f1: G_f1(s) becomes G_f1(s / scale) (-)
   discretization: "tustin"  # continuous-to-discrete method of every filter
+  base_acceleration: "odometry"  # C1_full's base acceleration: odometry (through s G_f1) or imu (the accelerometer)
   dls_threshold: 0.01  # singular value of J_hat below which damped least squares starts (-)
   dls_damping: 0.05  # damping of the least squares at a singularity (-)
 metrics:  # how a run is scored

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git 8a4969e0dcd5-dirty), MuJoCo 2.2.2; scenario hash 96eda8af3e65ea4f
+# mmbench 0.1.0 (git 03fbd293529a), MuJoCo 2.2.2; scenario hash 198256a34b628ccb
 name: "stop_go"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "stop and go along the wall, 0.5 m/s, 2 m/s^2 ramps, 4 s period, while wiping"  # what the scenario is for
 duration: 65  # simulated time (s)
@@ -17,7 +17,7 @@ robot:  # the simulated robot
   tool_extra_mass: 0  # payload added to the plant's tool beyond the F/T sensor; the controllers assume the tool's own mass, so they read its weight as a contact force (kg)
   joint_torque_disturbance: [0, 0, 0, 0, 0, 0]  # constant torque on the arm joints, unknown to the controllers (N m)
   torque_limits: [150, 150, 150, 28, 28, 28]  # torque limit of each arm actuator (N m)
-  joint_friction: 0  # Coulomb friction of every arm joint (N m)
+  joint_friction: 2  # Coulomb friction of every arm joint (N m)
   joint_damping: 0.2  # viscous friction of every arm joint (N m s/rad)
 nominal:  # the controllers' nominal model
   mass_scale: 1  # scale of every nominal link mass and inertia (-)
@@ -50,6 +50,8 @@ sensors:  # measurement noise
   odom_yaw_noise: 0  # std of the base yaw noise (rad)
   odom_linear_noise: 0.01  # std of the base velocity noise (m/s)
   odom_angular_noise: 0.01  # std of the base yaw-rate noise (rad/s)
+  imu_accel_noise: 0  # std of the base accelerometer's noise (m/s^2)
+  imu_gyro_noise: 0  # std of the base gyro's noise (rad/s)
 joint_pd:  # joint PD hold (controller joint_pd)
   kp: [2000, 2000, 1000, 200, 200, 100]  # joint stiffness (N m/rad)
   kd: [80, 80, 40, 8, 8, 4]  # joint damping (N m s/rad)
@@ -87,6 +89,7 @@ task_control:  # the task-space controllers C1-C4
   G_f2_bandwidth_scale: 1  # multiplies the bandwidth of every G_f2: G_f2(s) becomes G_f2(s / scale) (-)
   G_f1_bandwidth_scale: 1  # multiplies the bandwidth of every G_f1: G_f1(s) becomes G_f1(s / scale) (-)
   discretization: "tustin"  # continuous-to-discrete method of every filter
+  base_acceleration: "odometry"  # C1_full's base acceleration: odometry (through s G_f1) or imu (the accelerometer)
   dls_threshold: 0.01  # singular value of J_hat below which damped least squares starts (-)
   dls_damping: 0.05  # damping of the least squares at a singularity (-)
 metrics:  # how a run is scored

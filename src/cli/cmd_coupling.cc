@@ -44,7 +44,7 @@ std::string Csv(const std::vector<CouplingSample>& samples) {
        {"measured", "predicted", "exact", "net_true", "paper_mu_c", "net_predicted"}) {
     for (const char* a : kAxes) s << ',' << kind << '_' << a;
   }
-  s << '\n';
+  s << ",base_vx,base_vy,base_wz,base_ax,base_ay,base_alpha\n";
   char buf[32];
   for (const CouplingSample& c : samples) {
     std::snprintf(buf, sizeof buf, "%.3f", c.t);
@@ -52,6 +52,12 @@ std::string Csv(const std::vector<CouplingSample>& samples) {
     for (const Vector6* v :
          {&c.measured, &c.predicted, &c.exact, &c.net_true, &c.paper_mu_c, &c.net_predicted}) {
       for (int i = 0; i < 6; ++i) {
+        std::snprintf(buf, sizeof buf, ",%.5g", (*v)(i));
+        s << buf;
+      }
+    }
+    for (const Eigen::Vector3d* v : {&c.base_velocity, &c.base_acceleration}) {
+      for (int i = 0; i < 3; ++i) {
         std::snprintf(buf, sizeof buf, ",%.5g", (*v)(i));
         s << buf;
       }
@@ -81,6 +87,11 @@ nlohmann::json WindowJson(const CouplingErrors& e) {
   j["task_space"] = {{"rms_net_true", PerAxis(e.rms_net_true)},
                      {"paper_mu_c_C1", ErrorJson(e.paper_mu_c)},
                      {"net_predicted_C1_full", ErrorJson(e.net_predicted)}};
+  for (int i = 0; i < 2; ++i) {
+    const PhaseFit& f = e.paper_surplus[static_cast<std::size_t>(i)];
+    j["task_space"]["paper_surplus_fit"][kAxes[i]] = {
+        {"m_kg", f.m}, {"b_N_s_per_m", f.b}, {"c_N", f.c}, {"r2", f.r2}};
+  }
   return j;
 }
 
@@ -129,6 +140,13 @@ void TaskSpaceTable(const CouplingErrors& e, std::ostringstream& s) {
   for (int i = 3; i < 6; ++i) {
     s << (i == 3 ? " " : ", ") << kAxes[i] << " " << e.rms_net_true(i) << " / "
       << e.paper_mu_c.rmse(i) << " / " << e.net_predicted.rmse(i);
+  }
+  s << ".\n\nC1's surplus over the net coupling (mu_c - net), fitted as m a + b v + c against "
+       "the base's acceleration a and velocity v along the same axis:";
+  for (int i = 0; i < 2; ++i) {
+    const PhaseFit& f = e.paper_surplus[static_cast<std::size_t>(i)];
+    s << (i ? "; " : " ") << kAxes[i] << ": m = " << f.m << " kg, b = " << f.b
+      << " N s/m, R^2 = " << f.r2;
   }
   s << ".\n\n";
 }

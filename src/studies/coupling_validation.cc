@@ -1,5 +1,6 @@
 #include "studies/coupling_validation.h"
 
+#include <Eigen/QR>
 #include <kdl/rigidbodyinertia.hpp>
 #include <memory>
 #include <sstream>
@@ -114,7 +115,7 @@ void CouplingObserver::OnStep(const mjData* d, const TaskReference& reference) {
     pending_.R_IA = SitePose(d, x.site_mount).linear();
     pending_.body_I = Rotate(body_A, pending_.R_IA);
     pending_.p_BA_I = truth.X_IB.linear() * scene_.X_BA().translation();
-    pending_.w_z = truth.V_IB(5);
+    pending_.base_velocity << truth.V_IB(0), truth.V_IB(1), truth.V_IB(5);
     pending_.qpos.assign(d->qpos, d->qpos + scene_.model()->nq);
     pending_.qvel.assign(d->qvel, d->qvel + scene_.model()->nv);
     pending_valid_ = true;
@@ -132,7 +133,7 @@ void CouplingObserver::OnStep(const mjData* d, const TaskReference& reference) {
   // the base's joints are world x, y slides and a yaw hinge
   const Eigen::Vector3d a_B(d->qacc[x.base_dof[0]], d->qacc[x.base_dof[1]], 0.0);
   const Eigen::Vector3d alpha(0.0, 0.0, d->qacc[x.base_dof[2]]);
-  const Eigen::Vector3d w(0.0, 0.0, pending_.w_z);
+  const Eigen::Vector3d w(0.0, 0.0, pending_.base_velocity.z());
   t_.push_back(pending_.t);
   R_IA_.push_back(pending_.R_IA);
   raw_A_.push_back(raw_A);
@@ -143,6 +144,8 @@ void CouplingObserver::OnStep(const mjData* d, const TaskReference& reference) {
   net_true_.push_back(plant_.At(pending_.qpos, pending_.qvel, eta_dd));
   paper_mu_c_.push_back(pending_.paper_mu_c);
   net_predicted_.push_back(pending_.net_predicted);
+  base_velocity_.push_back(pending_.base_velocity);
+  base_acceleration_.push_back(eta_dd);
 }
 
 std::vector<CouplingSample> CouplingObserver::Samples() const {
@@ -169,6 +172,8 @@ std::vector<CouplingSample> CouplingObserver::Samples() const {
     out[i].net_true = net_true_[i];
     out[i].paper_mu_c = paper_mu_c_[i];
     out[i].net_predicted = net_predicted_[i];
+    out[i].base_velocity = base_velocity_[i];
+    out[i].base_acceleration = base_acceleration_[i];
   }
   return out;
 }
@@ -186,8 +191,14 @@ CouplingErrors ComputeCouplingErrors(const std::vector<CouplingSample>& samples,
   CouplingErrors e;
   e.from = from;
   Sums measured, predicted, exact, net_true, paper_mu_c, net_predicted;
+  std::array<std::vector<double>, 2> surplus, a, v;
   for (const CouplingSample& s : samples) {
     if (s.t < from) continue;
+    for (int i = 0; i < 2; ++i) {
+      surplus[i].push_back(s.paper_mu_c(i) - s.net_true(i));
+      a[i].push_back(s.base_acceleration(i));
+      v[i].push_back(s.base_velocity(i));
+    }
     measured.Add(s.measured);
     predicted.Add(s.predicted - s.measured);
     exact.Add(s.exact - s.measured);
@@ -208,7 +219,23 @@ CouplingErrors ComputeCouplingErrors(const std::vector<CouplingSample>& samples,
   e.rms_net_true = net_true.Over(n).rmse;
   e.paper_mu_c = paper_mu_c.Over(n);
   e.net_predicted = net_predicted.Over(n);
+  for (int i = 0; i < 2; ++i) e.paper_surplus[i] = FitPhase(surplus[i], a[i], v[i]);
   return e;
+}
+
+PhaseFit FitPhase(const std::vector<double>& y, const std::vector<double>& a,
+                  const std::vector<double>& v) {
+  const Eigen::Index n = static_cast<Eigen::Index>(y.size());
+  Eigen::MatrixXd X(n, 3);
+  Eigen::VectorXd Y(n);
+  for (Eigen::Index k = 0; k < n; ++k) {
+    X.row(k) << a[k], v[k], 1.0;
+    Y(k) = y[k];
+  }
+  const Eigen::Vector3d p = X.colPivHouseholderQr().solve(Y);
+  const double total = (Y.array() - Y.mean()).square().sum();
+  const double left = (Y - X * p).squaredNorm();
+  return {p(0), p(1), p(2), total > 0.0 ? 1.0 - left / total : 0.0};
 }
 
 void CheckCouplingTimes(const Scenario& s, const std::string& file, double after) {

@@ -46,6 +46,9 @@ struct CouplingSample {
   Vector6 net_true = Vector6::Zero();       // the plant's net coupling (PlantNetCoupling)
   Vector6 paper_mu_c = Vector6::Zero();     // what C1 feeds forward, the paper's mu_c
   Vector6 net_predicted = Vector6::Zero();  // what C1_full feeds forward
+  // the base's true motion: (v_x, v_y, w_z) and (a_x, a_y, alpha_z)
+  Eigen::Vector3d base_velocity = Eigen::Vector3d::Zero();
+  Eigen::Vector3d base_acceleration = Eigen::Vector3d::Zero();
 };
 
 // Mass properties of a rigid body about a reference point A, in the frame of A.
@@ -88,10 +91,10 @@ class CouplingObserver : public EpisodeObserver {
   // a control tick's state, completed at the next physics step
   struct Pending {
     double t = 0.0;
-    Eigen::Matrix3d R_IA = Eigen::Matrix3d::Identity();  // true mount orientation
-    RigidMass body_I;                                    // arm at the measured q, in {I}
-    Eigen::Vector3d p_BA_I = Eigen::Vector3d::Zero();    // mount relative to the base, in {I}
-    double w_z = 0.0;                                    // true base yaw rate (rad/s)
+    Eigen::Matrix3d R_IA = Eigen::Matrix3d::Identity();       // true mount orientation
+    RigidMass body_I;                                         // arm at the measured q, in {I}
+    Eigen::Vector3d p_BA_I = Eigen::Vector3d::Zero();         // mount relative to the base, in {I}
+    Eigen::Vector3d base_velocity = Eigen::Vector3d::Zero();  // true (v_x, v_y, w_z)
     Vector6 predicted = Vector6::Zero();
     std::vector<mjtNum> qpos, qvel;  // the plant's state
     Vector6 paper_mu_c = Vector6::Zero(), net_predicted = Vector6::Zero();
@@ -114,12 +117,22 @@ class CouplingObserver : public EpisodeObserver {
   std::vector<Eigen::Matrix3d> R_IA_;
   std::vector<Vector6> raw_A_;  // sensor wrench in {A}, weight included
   std::vector<Vector6> predicted_, exact_, net_true_, paper_mu_c_, net_predicted_;
+  std::vector<Eigen::Vector3d> base_velocity_, base_acceleration_;
 };
 
 // Error of a prediction against its reference, per axis [fx fy fz tx ty tz].
 struct AxisErrors {
   Vector6 rmse = Vector6::Zero();
   Vector6 mae = Vector6::Zero();
+};
+
+// A least-squares fit y = m a + b v + c of an error y against the base's acceleration a and
+// velocity along one axis: the share of the error in phase with each.
+struct PhaseFit {
+  double m = 0.0;   // kg
+  double b = 0.0;   // N s/m
+  double c = 0.0;   // N
+  double r2 = 0.0;  // the variance of y explained
 };
 
 // The errors over the samples with t >= from.
@@ -132,7 +145,13 @@ struct CouplingErrors {
   // in the task-space equation, against the plant's net coupling
   Vector6 rms_net_true = Vector6::Zero();  // RMS of the net coupling itself
   AxisErrors paper_mu_c, net_predicted;
+  // C1's surplus over the net coupling (paper_mu_c - net_true) fitted along x and y of {I}
+  std::array<PhaseFit, 2> paper_surplus;
 };
+
+// The fit of y against a and v (same length); r2 is 0 when y does not vary.
+PhaseFit FitPhase(const std::vector<double>& y, const std::vector<double>& a,
+                  const std::vector<double>& v);
 
 // Errors of every prediction over t >= from. Throws std::invalid_argument if no sample is
 // there.

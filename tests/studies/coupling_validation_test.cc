@@ -136,6 +136,23 @@ TEST(CouplingValidationTest, WithTheImuC1FullFollowsTheStartOfTheBase) {
   }
 }
 
+TEST(CouplingValidationTest, ThePhaseFitRecoversKnownShares) {
+  // y = 2 a + 3 v + 0.5 on a sinusoid: a and v in quadrature, so each share is separable
+  std::vector<double> y, a, v;
+  for (int k = 0; k < 400; ++k) {
+    const double t = 0.01 * k;
+    a.push_back(-std::sin(3.0 * t));
+    v.push_back(std::cos(3.0 * t) / 3.0);
+    y.push_back(2.0 * a.back() + 3.0 * v.back() + 0.5);
+  }
+  const PhaseFit f = FitPhase(y, a, v);
+  EXPECT_NEAR(f.m, 2.0, 1e-9);
+  EXPECT_NEAR(f.b, 3.0, 1e-9);
+  EXPECT_NEAR(f.c, 0.5, 1e-9);
+  EXPECT_NEAR(f.r2, 1.0, 1e-12);
+  EXPECT_EQ(FitPhase(std::vector<double>(400, 1.0), a, v).r2, 0.0);
+}
+
 TEST(CouplingValidationTest, TheCommandWritesItsOutputs) {
   const testing::TempDir dir("coupling_cli", false);
   std::string args = "coupling " + kScenario + " --out " + dir.path().string();
@@ -153,6 +170,8 @@ TEST(CouplingValidationTest, TheCommandWritesItsOutputs) {
         EXPECT_TRUE(std::isfinite(j[kind][m][a].get<double>())) << kind << ' ' << m << ' ' << a;
         EXPECT_TRUE(std::isfinite(j["task_space"]["net_predicted_C1_full"][m][a].get<double>()));
         EXPECT_TRUE(std::isfinite(j["task_space"]["paper_mu_c_C1"][m][a].get<double>()));
+        EXPECT_TRUE(
+            std::isfinite(j["task_space"]["paper_surplus_fit"][a]["b_N_s_per_m"].get<double>()));
       }
     }
   }

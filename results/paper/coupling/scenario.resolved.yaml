@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git fa061b5ab73e), MuJoCo 2.2.2; scenario hash 01d5b5f5e44d71c1
+# mmbench 0.1.0 (git 9197c9fca3a4), MuJoCo 2.2.2; scenario hash 01d5b5f5e44d71c1
 name: "coupling_validation"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "arm held at the paper's joint position while the base runs the high-dynamic motion"  # what the scenario is for
 duration: 40  # simulated time (s)

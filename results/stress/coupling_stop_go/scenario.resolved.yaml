@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git fa061b5ab73e), MuJoCo 2.2.2; scenario hash 3553cd213e646e6e
+# mmbench 0.1.0 (git 9197c9fca3a4), MuJoCo 2.2.2; scenario hash 3553cd213e646e6e
 name: "stop_go"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "stop and go along the wall, 0.5 m/s, 2 m/s^2 ramps, 4 s period, while wiping"  # what the scenario is for
 duration: 65  # simulated time (s)

@@ -132,7 +132,7 @@ std::string PairedMarkdown(const Ablation& a, const std::vector<PairedDifference
     md << "| " << p.scenario << " | " << (p.metric == "rmse" ? "RMSE" : "MAE") << " | " << p.a
        << " - " << p.b << " | ";
     if (!p.mean) {
-      md << "n/a | | | | | ";
+      md << "n/a | | | | | | ";
     } else {
       md << Signed(*p.mean) << " | ";
       if (p.ci95)

@@ -7,8 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "config/problems.h"
 #include "support/cli.h"
@@ -80,6 +82,16 @@ TEST(PairedTest, OnePairHasAMeanButNoIntervalAndNoPairNothing) {
   EXPECT_FALSE(none.mean);
   EXPECT_FALSE(none.sign_p);
   EXPECT_NE(PairedMarkdown(a, {none}).find("| C1 - C2 | n/a |"), std::string::npos);
+  // every row of the table has the header's columns, with and without values
+  std::istringstream md(
+      PairedMarkdown(HandMade(), {none, one, PairedDifferences(HandMade(), {"C2"})[0]}));
+  std::string line;
+  std::vector<long> bars;
+  while (std::getline(md, line)) {
+    if (line.rfind("| ", 0) == 0) bars.push_back(std::count(line.begin(), line.end(), '|'));
+  }
+  ASSERT_EQ(bars.size(), 4u);  // the header and three rows
+  for (long b : bars) EXPECT_EQ(b, bars.front());
 }
 
 TEST(PairedTest, TheSignTestIsTheBinomialTail) {

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git 03fbd293529a), MuJoCo 2.2.2; scenario hash 36c0685b1069ed3a
+# mmbench 0.1.0 (git ddfd7403865f), MuJoCo 2.2.2; scenario hash 36c0685b1069ed3a
 name: "sway_1s"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "lateral sway, 1 s period, 2.5 m/s^2 peak, while wiping"  # what the scenario is for
 duration: 65  # simulated time (s)

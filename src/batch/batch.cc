@@ -4,7 +4,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <future>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -16,58 +18,104 @@
 
 namespace mmbench {
 
-std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
-                                 const std::vector<RunSpec>& specs, int jobs, const RunDone& done,
-                                 const Progress& progress) {
-  if (specs.empty()) {  // a resumed batch with every run done: say so, build nothing
-    if (progress) progress(0, 0, 0, 0.0);
-    return {};
-  }
-  // the constant parts, built once and shared read-only by every worker
-  std::vector<std::unique_ptr<Scene>> scenes;
-  std::vector<std::unique_ptr<NominalModel>> nominals;
-  for (const Scenario& s : scenarios) {
-    scenes.push_back(std::make_unique<Scene>(s));
-    nominals.push_back(std::make_unique<NominalModel>(MakeNominalModel(s)));
+namespace {
+
+// what the runs of one scene share, read-only
+struct SharedScene {
+  explicit SharedScene(Scenario s)
+      : scenario(std::move(s)), scene(scenario), nominal(MakeNominalModel(scenario)) {}
+  const Scenario scenario;
+  const Scene scene;
+  const NominalModel nominal;
+};
+
+// The plan's scenes, each built by the first of its runs to start and held by the runs that
+// started until the last of them ends.
+class SceneCache {
+ public:
+  explicit SceneCache(const BatchPlan& plan) : plan_(plan), unstarted_(plan.scenes, 0) {
+    for (size_t i = 0; i < plan.runs; ++i) ++unstarted_[plan.scene_of(i)];
   }
 
-  std::vector<RunOutcome> outcomes(specs.size());
+  // the scene of a run that starts, built now by the first of its runs (a throw is theirs)
+  std::shared_ptr<const SharedScene> Acquire(int scene) {
+    std::promise<std::shared_ptr<const SharedScene>> build;
+    std::shared_future<std::shared_ptr<const SharedScene>> ready;
+    bool first = false;
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      auto it = held_.find(scene);
+      if (it == held_.end()) {
+        it = held_.emplace(scene, build.get_future().share()).first;
+        first = true;
+      }
+      ready = it->second;
+      if (--unstarted_[scene] == 0) held_.erase(it);  // its runs hold it from now on
+    }
+    if (first) {
+      try {
+        build.set_value(std::make_shared<const SharedScene>(plan_.scene(scene)));
+      } catch (...) {
+        build.set_exception(std::current_exception());
+      }
+    }
+    return ready.get();
+  }
+
+ private:
+  const BatchPlan& plan_;
+  std::mutex mutex_;
+  std::vector<int> unstarted_;  // per scene, its runs not started yet
+  std::map<int, std::shared_future<std::shared_ptr<const SharedScene>>> held_;
+};
+
+}  // namespace
+
+void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progress& progress) {
+  if (plan.runs == 0) {  // a resumed batch with every run done: say so, build nothing
+    if (progress) progress(0, 0, 0, 0.0);
+    return;
+  }
+  SceneCache scenes(plan);
   std::atomic<size_t> next{0};
   std::atomic<int> finished{0}, failed{0};
   std::mutex report;
   std::exception_ptr callback_failure;
   const auto start = std::chrono::steady_clock::now();
   const auto worker = [&] {
-    for (size_t i = next++; i < specs.size(); i = next++) {
+    for (size_t i = next++; i < plan.runs; i = next++) {
       // the run itself: a throw is this run's failure, not the batch's
+      RunSpec spec;
+      RunOutcome outcome;
       Timeseries record;
       try {
-        const RunSpec& spec = specs[i];
+        const std::shared_ptr<const SharedScene> shared = scenes.Acquire(plan.scene_of(i));
+        spec = plan.spec(i, shared->scenario);
         const Scenario& s = spec.scenario;
         const std::unique_ptr<Controller> controller = MakeController(s.control.controller, s);
         const auto t0 = std::chrono::steady_clock::now();
         const EpisodeResult result =
-            RunEpisode(*scenes[spec.scene], *nominals[spec.scene], s, *controller, &record);
-        outcomes[i].metrics = ComputeMetrics(record, s, result);
-        outcomes[i].wall_seconds =
+            RunEpisode(shared->scene, shared->nominal, s, *controller, &record);
+        outcome.metrics = ComputeMetrics(record, s, result);
+        outcome.wall_seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (!result.status.ok()) ++failed;
       } catch (...) {
-        outcomes[i].failure = std::current_exception();
+        outcome.failure = std::current_exception();
         ++failed;
       }
       // its outputs: a throw here (a write failed) stops the batch
       try {
-        if (done) done(i, outcomes[i], record);
+        if (done) done(i, spec, outcome, record);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(report);
         if (!callback_failure) callback_failure = std::current_exception();
-        next = specs.size();
+        next = plan.runs;
       }
       const int n = ++finished;
       const std::lock_guard<std::mutex> lock(report);
       if (progress) {
-        progress(n, static_cast<int>(specs.size()), failed.load(),
+        progress(n, static_cast<int>(plan.runs), failed.load(),
                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
       }
     }
@@ -76,21 +124,28 @@ std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
   for (int j = 0; j < std::max(1, jobs); ++j) threads.emplace_back(worker);
   for (std::thread& t : threads) t.join();
   if (callback_failure) std::rethrow_exception(callback_failure);
-  return outcomes;
 }
 
 std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
                                  const std::vector<RunSpec>& specs, int jobs, OutputDir& out,
                                  const Progress& progress) {
-  const RunDone write = [&](size_t i, const RunOutcome& outcome, const Timeseries& record) {
+  BatchPlan plan;
+  plan.runs = specs.size();
+  plan.scenes = scenarios.size();
+  plan.scene_of = [&](size_t i) { return specs[i].scene; };
+  plan.scene = [&](int scene) { return scenarios[scene]; };
+  plan.spec = [&](size_t i, const Scenario&) { return specs[i]; };
+  std::vector<RunOutcome> outcomes(specs.size());
+  const RunDone write = [&](size_t i, const RunSpec& spec, const RunOutcome& outcome,
+                            const Timeseries& record) {
+    outcomes[i] = outcome;
     if (outcome.failure) return;
-    const RunSpec& spec = specs[i];
     if (spec.keep_timeseries) record.WriteCsv(out.File(spec.dir + "/timeseries.csv"));
     // last: a run whose metrics.json is there is finished (a resumed ablation keeps it)
     WriteFileAtomic(out.File(spec.dir + "/metrics.json"),
                     MetricsFileJson(outcome.metrics, spec.scenario).dump(2) + "\n");
   };
-  std::vector<RunOutcome> outcomes = RunBatch(scenarios, specs, jobs, write, progress);
+  RunBatch(plan, jobs, write, progress);
   for (const RunOutcome& o : outcomes) {
     if (o.failure) std::rethrow_exception(o.failure);
   }

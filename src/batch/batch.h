@@ -1,5 +1,5 @@
 // Many runs in parallel: one shared Scene (mjModel) and nominal model per scenario, one mjData
-// and controller per run, results in the order of the specs whatever the number of threads.
+// and controller per run, results in the order of the runs whatever the number of threads.
 #pragma once
 
 #include <cstdint>
@@ -16,7 +16,7 @@
 namespace mmbench {
 
 struct RunSpec {
-  int scene = 0;      // index into the batch's scenarios: the scene and nominal model to share
+  int scene = 0;      // index into the batch's scenes: the scene and nominal model to share
   Scenario scenario;  // with this run's controller and seed set
   std::string dir;    // output folder of the run, relative to the batch's output
   bool keep_timeseries = false;
@@ -28,22 +28,34 @@ struct RunOutcome {
   std::exception_ptr failure;  // set when the run threw instead of finishing
 };
 
+// What a batch runs, built as it goes: a scene when the first of its runs starts (released when
+// the last one ends), a run's spec when the run starts, so that memory does not grow with the
+// number of runs. The runs of a scene are best consecutive: those of other scenes in between keep
+// it alive.
+struct BatchPlan {
+  size_t runs = 0;
+  size_t scenes = 0;
+  std::function<int(size_t run)> scene_of;
+  std::function<Scenario(int scene)> scene;  // the scenario that builds the scene
+  // the run's spec, given its scene's scenario
+  std::function<RunSpec(size_t run, const Scenario& scene)> spec;
+};
+
 // Called after each run with (runs done, runs in all, runs failed or diverged, seconds elapsed).
 using Progress = std::function<void(int, int, int, double)>;
 
-// Called on the worker thread as each run ends, failed or not, with the index of its spec, its
+// Called on the worker thread as each run ends, failed or not, with its index, its spec, its
 // outcome and its record (empty when the run failed). Calls for different runs may overlap.
-using RunDone = std::function<void(size_t, const RunOutcome&, const Timeseries&)>;
+using RunDone = std::function<void(size_t, const RunSpec&, const RunOutcome&, const Timeseries&)>;
 
-// Runs every spec on `jobs` threads. `scenarios[i]` builds the scene that specs with scene == i
-// share. A run that throws is recorded in its outcome's `failure` and the others go on. With no
-// spec, `progress` is called once with (0, 0, 0, 0) and nothing is built.
-std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
-                                 const std::vector<RunSpec>& specs, int jobs, const RunDone& done,
-                                 const Progress& progress);
+// Runs the plan on `jobs` threads. A run that throws (or whose scene or spec does) is recorded in
+// its outcome's `failure` and the others go on; a throw from `done` stops the batch and is
+// rethrown. With no run, `progress` is called once with (0, 0, 0, 0) and nothing is built.
+void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progress& progress);
 
-// The same, writing each run's metrics.json (and timeseries.csv when kept) under `out`; the
-// first failed run's exception is rethrown once the batch is over.
+// The runs of `specs` (scene i built from `scenarios[i]`), writing each run's metrics.json (and
+// timeseries.csv when kept) under `out`; the outcomes in the order of the specs; the first failed
+// run's exception is rethrown once the batch is over.
 std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
                                  const std::vector<RunSpec>& specs, int jobs, OutputDir& out,
                                  const Progress& progress);

@@ -1,6 +1,7 @@
 #include "batch/sweep.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -115,89 +116,115 @@ void Flatten(const nlohmann::json& j, const std::string& prefix,
   }
 }
 
-// summary.json, summary.csv and tables/ of `dir` from every run's metrics.json present
+// the runs that sweep.json's sweep describes, in run order
+std::vector<SweepRun> RunsOf(const nlohmann::json& canonical) {
+  Sweep s;
+  s.controllers = canonical.at("controllers").get<std::vector<std::string>>();
+  s.seeds = canonical.at("seeds");
+  s.seed = canonical.at("seed");
+  for (const nlohmann::json& a : canonical.at("axes"))
+    s.axes.push_back({a.at("key"), a.at("values")});
+  return SweepRuns(s);
+}
+
+// the record of a run present in `dir`, without its wall-clock figures (the summaries depend on
+// nothing but the runs)
+nlohmann::json RunRecord(const std::string& path) {
+  nlohmann::json run = ReadJson(path);
+  run.erase("timing");
+  return run;
+}
+
+// summary.json, summary.csv and tables/ of `dir` from every run's metrics.json present, streamed:
+// one pass for the counts, the CSV's columns and the tables, one that writes each run
 void WriteSummaries(const std::string& dir) {
   const nlohmann::json sweep_json = ReadSweepJson(dir);
-  std::vector<nlohmann::json> runs;
-  if (fs::exists(dir + "/runs")) {
-    for (const fs::directory_entry& e : fs::directory_iterator(dir + "/runs")) {
-      const fs::path metrics = e.path() / "metrics.json";
-      if (!fs::exists(metrics)) continue;
-      nlohmann::json run = ReadJson(metrics.string());
-      run.erase("timing");  // wall-clock figures: the summaries depend on nothing but the runs
-      runs.push_back(std::move(run));
-    }
+  const nlohmann::json& sweep = sweep_json.at("sweep");
+  std::vector<std::string> present;
+  for (const SweepRun& r : RunsOf(sweep)) {
+    const std::string path = dir + "/runs/" + r.id + "/metrics.json";
+    if (fs::exists(path)) present.push_back(path);
   }
-  std::sort(runs.begin(), runs.end(), [](const nlohmann::json& a, const nlohmann::json& b) {
-    return a.at("index").get<size_t>() < b.at("index").get<size_t>();
-  });
 
-  // summary.json
+  // summary.csv's columns: the union of the numeric metrics, in order of first appearance
   int failed = 0, degraded = 0;
-  for (const nlohmann::json& r : runs) {
+  std::vector<std::string> columns;
+  std::set<std::string> known;
+  SweepTables tables(sweep);
+  for (const std::string& path : present) {
+    const nlohmann::json r = RunRecord(path);
     failed += r.at("status") == "failed" || r.at("status") == "diverged";
     degraded += r.at("status") == "degraded";
-  }
-  const nlohmann::json summary = {
-      {"provenance", SoftwareJson()},
-      {"sweep", sweep_json.at("sweep").at("name")},
-      {"hash", sweep_json.at("hash")},
-      {"total", sweep_json.at("total")},
-      {"done", runs.size()},
-      {"failed", failed},
-      {"degraded", degraded},
-      {"runs", runs}};
-  WriteFileAtomic(dir + "/summary.json", summary.dump(1) + "\n");
-
-  // summary.csv: the union of the numeric metrics, in order of first appearance
-  std::vector<std::string> axes;
-  for (const nlohmann::json& a : sweep_json.at("sweep").at("axes")) axes.push_back(a.at("key"));
-  std::vector<std::string> columns;
-  std::vector<std::map<std::string, double>> values;
-  for (const nlohmann::json& r : runs) {
     std::vector<std::pair<std::string, double>> flat;
     if (r.contains("metrics")) Flatten(r.at("metrics"), "", &flat);
-    values.emplace_back(flat.begin(), flat.end());
     for (const auto& [key, value] : flat) {
-      if (std::find(columns.begin(), columns.end(), key) == columns.end()) columns.push_back(key);
+      if (known.insert(key).second) columns.push_back(key);
     }
+    tables.Add(r);
   }
-  std::ostringstream csv;
-  csv << "index,id,controller,seed_index,seed";
-  for (const std::string& a : axes) csv << ',' << CsvField(a);
-  csv << ",status,reason";
-  for (const std::string& c : columns) csv << ',' << c;
-  csv << '\n';
-  for (size_t i = 0; i < runs.size(); ++i) {
-    const nlohmann::json& r = runs[i];
-    csv << r.at("index").get<size_t>() << ',' << r.at("id").get<std::string>() << ','
+
+  // summary.json: its "runs" written one by one where the rest of it has an empty list
+  const nlohmann::json head = {{"provenance", SoftwareJson()},  {"sweep", sweep.at("name")},
+                               {"hash", sweep_json.at("hash")}, {"total", sweep_json.at("total")},
+                               {"done", present.size()},        {"failed", failed},
+                               {"degraded", degraded},          {"runs", nlohmann::json::array()}};
+  const std::string head_text = head.dump(1) + "\n";
+  const std::string runs_key = "\n \"runs\": ";
+  const size_t split = head_text.find(runs_key) + runs_key.size();
+  AtomicFile json(dir + "/summary.json");
+  json.Write(head_text.substr(0, split) + (present.empty() ? "[]" : "["));
+
+  std::vector<std::string> axes;
+  for (const nlohmann::json& a : sweep.at("axes")) axes.push_back(a.at("key"));
+  AtomicFile csv(dir + "/summary.csv");
+  std::ostringstream header;
+  header << "index,id,controller,seed_index,seed";
+  for (const std::string& a : axes) header << ',' << CsvField(a);
+  header << ",status,reason";
+  for (const std::string& c : columns) header << ',' << c;
+  csv.Write(header.str() + '\n');
+
+  for (size_t i = 0; i < present.size(); ++i) {
+    const nlohmann::json r = RunRecord(present[i]);
+    // the record as summary.json's "runs" holds it: two spaces deeper
+    std::string text = r.dump(1);
+    for (size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at + 3)) {
+      text.insert(at + 1, "  ");
+    }
+    json.Write((i ? ",\n  " : "\n  ") + text);
+
+    std::vector<std::pair<std::string, double>> flat;
+    if (r.contains("metrics")) Flatten(r.at("metrics"), "", &flat);
+    const std::map<std::string, double> values(flat.begin(), flat.end());
+    std::ostringstream row;
+    row << r.at("index").get<size_t>() << ',' << r.at("id").get<std::string>() << ','
         << CsvField(r.at("controller")) << ',' << r.at("seed_index").get<int>() << ','
         << r.at("seed").get<std::uint64_t>();
-    for (const std::string& a : axes) csv << ',' << CsvField(r.at("axes").at(a));
-    csv << ',' << r.at("status").get<std::string>() << ','
+    for (const std::string& a : axes) row << ',' << CsvField(r.at("axes").at(a));
+    row << ',' << r.at("status").get<std::string>() << ','
         << CsvField(r.value("reason", std::string()));
     for (const std::string& c : columns) {
-      csv << ',';
-      const auto it = values[i].find(c);
-      if (it != values[i].end()) csv << FormatDouble(it->second);
+      row << ',';
+      const auto it = values.find(c);
+      if (it != values.end()) row << FormatDouble(it->second);
     }
-    csv << '\n';
+    csv.Write(row.str() + '\n');
   }
+  json.Write((present.empty() ? "" : "\n ]") + head_text.substr(split + 2));
   const std::string provenance =
       SoftwareLine() + "; sweep hash " + sweep_json.at("hash").get<std::string>();
-  csv << "# " << provenance << '\n';
-  WriteFileAtomic(dir + "/summary.csv", csv.str());
-  for (const TableFile& t : SweepTables(sweep_json.at("sweep"), runs, provenance)) {
+  csv.Write("# " + provenance + '\n');
+  json.Commit();
+  csv.Commit();
+  for (const TableFile& t : tables.Files(provenance)) {
     WriteFileAtomic(dir + "/tables/" + t.name, t.text);
   }
 }
 
 // what sweep.json holds
 nlohmann::json SweepJson(const Sweep& s, size_t total) {
-  return {{"provenance", SoftwareJson()},
-          {"hash", s.hash},
-          {"total", total},
-          {"sweep", s.canonical}};
+  return {
+      {"provenance", SoftwareJson()}, {"hash", s.hash}, {"total", total}, {"sweep", s.canonical}};
 }
 
 }  // namespace
@@ -384,26 +411,29 @@ SweepReport RunSweep(const SweepOptions& o) {
       todo.push_back(&r);
     }
   }
-  std::vector<Scenario> scenarios;
-  std::map<size_t, int> scene_of_point;
-  std::vector<RunSpec> specs;
-  for (const SweepRun* r : todo) {
-    std::vector<std::string> overrides = PointOverrides(sweep, r->values);
-    if (!scene_of_point.count(r->point)) {
-      scene_of_point[r->point] = static_cast<int>(scenarios.size());
-      scenarios.push_back(LoadScenario(sweep.scenario_file, overrides));
-    }
-    overrides.push_back("control.controller=" + r->controller);
-    overrides.push_back("seed=" + std::to_string(r->seed));
+  // one scene per grid point; a run's scenario is its point's with its controller and seed
+  const size_t runs_per_point = sweep.controllers.size() * sweep.seeds;  // consecutive runs
+  BatchPlan plan;
+  plan.runs = todo.size();
+  plan.scenes = all.size() / runs_per_point;
+  plan.scene_of = [&](size_t i) { return static_cast<int>(todo[i]->point); };
+  plan.scene = [&](int point) {
+    return LoadScenario(sweep.scenario_file,
+                        PointOverrides(sweep, all[point * runs_per_point].values));
+  };
+  plan.spec = [&](size_t i, const Scenario& point) {
     RunSpec spec;
-    spec.scene = scene_of_point[r->point];
-    spec.scenario = LoadScenario(sweep.scenario_file, overrides);
-    spec.dir = "runs/" + r->id;
-    specs.push_back(std::move(spec));
-  }
+    spec.scene = static_cast<int>(todo[i]->point);
+    spec.scenario = point;
+    spec.scenario.control.controller = todo[i]->controller;
+    spec.scenario.seed = todo[i]->seed;
+    return spec;
+  };
 
   // each run's record, written atomically as it ends
-  const RunDone write = [&](size_t i, const RunOutcome& outcome, const Timeseries&) {
+  std::atomic<int> failed{0};
+  const RunDone write = [&](size_t i, const RunSpec& spec, const RunOutcome& outcome,
+                            const Timeseries&) {
     const SweepRun& r = *todo[i];
     nlohmann::json record = {
         {"index", r.index},           {"id", r.id},     {"controller", r.controller},
@@ -422,22 +452,20 @@ SweepReport RunSweep(const SweepOptions& o) {
       record["status"] = outcome.metrics.status.state;
       if (!outcome.metrics.status.ok()) record["reason"] = outcome.metrics.status.reason;
       record["metrics"] = ToJson(outcome.metrics);
-      record["provenance"] = ProvenanceJson(specs[i].scenario);
+      record["provenance"] = ProvenanceJson(spec.scenario);
       record["timing"] = {{"wall_seconds", outcome.wall_seconds},
                           {"realtime_factor", outcome.metrics.realtime_factor}};
     }
-    WriteFileAtomic(dir + "/" + specs[i].dir + "/metrics.json", record.dump(1) + "\n");
+    failed += outcome.failure || outcome.metrics.status.diverged();
+    WriteFileAtomic(dir + "/runs/" + r.id + "/metrics.json", record.dump(1) + "\n");
   };
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
   const std::string label =
       "sweep " + sweep.name +
       (report.skipped ? " (" + std::to_string(report.skipped) + " already done)" : "");
-  const std::vector<RunOutcome> outcomes =
-      RunBatch(scenarios, specs, jobs, write, StderrProgress(label, report.skipped));
-  report.ran = static_cast<int>(outcomes.size());
-  for (const RunOutcome& outcome : outcomes) {
-    report.failed += outcome.failure || outcome.metrics.status.diverged();
-  }
+  RunBatch(plan, jobs, write, StderrProgress(label, report.skipped));
+  report.ran = static_cast<int>(todo.size());
+  report.failed = failed;
   WriteSummaries(dir);
   out.Commit();
   return report;

@@ -1,6 +1,7 @@
 #include "batch/sweep_table.h"
 
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -38,9 +39,15 @@ const Headline kHeadlines[] = {
      }},
 };
 
+// a scored run: its headline values (in kHeadlines' order) and whether it is degraded
+struct Scored {
+  std::vector<Metric> values;
+  bool degraded = false;
+};
+
 // the runs of one grid point and controller
 struct Runs {
-  std::vector<const nlohmann::json*> scored;  // ended ok or degraded
+  std::vector<Scored> scored;  // ended ok or degraded
   int diverged = 0, failed = 0;
 };
 
@@ -49,17 +56,17 @@ struct SweepCell {
   int failed = 0;   // the runs that threw
 };
 
-SweepCell CellOf(const Runs& runs, const Headline& h) {
+SweepCell CellOf(const Runs& runs, size_t headline) {
   std::vector<double> values;
   int degraded = 0, missing = 0;
-  for (const nlohmann::json* r : runs.scored) {
-    const Metric v = h.value(r->at("metrics"));
+  for (const Scored& r : runs.scored) {
+    const Metric v = r.values[headline];
     if (!v) {
       ++missing;
       continue;
     }
     values.push_back(*v);
-    degraded += r->at("status") == "degraded";
+    degraded += r.degraded;
   }
   SweepCell c{Stats(values), runs.failed};
   c.stats.diverged = runs.diverged;
@@ -106,9 +113,32 @@ std::vector<std::vector<std::string>> GridPoints(
   }
 }
 
-std::vector<TableFile> SweepTables(const nlohmann::json& sweep,
-                                   const std::vector<nlohmann::json>& runs,
-                                   const std::string& provenance) {
+// the runs by grid point (axis values in sweep order) and controller
+struct SweepTables::Cells {
+  std::map<std::pair<std::vector<std::string>, std::string>, Runs> runs;
+};
+
+SweepTables::SweepTables(const nlohmann::json& sweep)
+    : sweep_(sweep), cells_(std::make_unique<Cells>()) {}
+
+SweepTables::~SweepTables() = default;
+
+void SweepTables::Add(const nlohmann::json& r) {
+  std::vector<std::string> point;
+  for (const nlohmann::json& a : sweep_.at("axes")) point.push_back(r.at("axes").at(a.at("key")));
+  Runs& c = cells_->runs[{point, r.at("controller")}];
+  const std::string status = r.at("status");
+  if (status == "ok" || status == "degraded") {
+    Scored scored{{}, status == "degraded"};
+    for (const Headline& h : kHeadlines) scored.values.push_back(h.value(r.at("metrics")));
+    c.scored.push_back(std::move(scored));
+  } else {
+    ++(status == "failed" ? c.failed : c.diverged);
+  }
+}
+
+std::vector<TableFile> SweepTables::Files(const std::string& provenance) const {
+  const nlohmann::json& sweep = sweep_;
   std::vector<std::string> keys;
   std::vector<std::vector<std::string>> values;
   for (const nlohmann::json& a : sweep.at("axes")) {
@@ -116,20 +146,7 @@ std::vector<TableFile> SweepTables(const nlohmann::json& sweep,
     values.push_back(a.at("values"));
   }
   const std::vector<std::string> controllers = sweep.at("controllers");
-
-  // the runs by grid point (axis values in sweep order) and controller
-  std::map<std::pair<std::vector<std::string>, std::string>, Runs> cells;
-  for (const nlohmann::json& r : runs) {
-    std::vector<std::string> point;
-    for (const std::string& k : keys) point.push_back(r.at("axes").at(k));
-    Runs& c = cells[{point, r.at("controller")}];
-    const std::string status = r.at("status");
-    if (status == "ok" || status == "degraded") {
-      c.scored.push_back(&r);
-    } else {
-      ++(status == "failed" ? c.failed : c.diverged);
-    }
-  }
+  const auto& cells = cells_->runs;
 
   std::vector<TableFile> files;
   for (size_t axis = 0; axis < keys.size(); ++axis) {
@@ -159,7 +176,8 @@ std::vector<TableFile> SweepTables(const nlohmann::json& sweep,
     csv << "metric,unit";
     for (size_t a : order) csv << ',' << CsvField(keys[a]);
     csv << ",controller,mean,std,n,n_diverged,n_failed,n_degraded,n_missing\n";
-    for (const Headline& h : kHeadlines) {
+    for (size_t headline = 0; headline < std::size(kHeadlines); ++headline) {
+      const Headline& h = kHeadlines[headline];
       md << "\n## " << h.id << ": " << h.title << " (" << h.unit << ")\n\n|";
       for (size_t a : order) md << ' ' << keys[a] << " |";
       for (const std::string& c : controllers) md << ' ' << c << " |";
@@ -171,7 +189,7 @@ std::vector<TableFile> SweepTables(const nlohmann::json& sweep,
         for (size_t a : order) md << ' ' << point[a] << " |";
         for (const std::string& c : controllers) {
           const auto it = cells.find({point, c});
-          const SweepCell cell = it == cells.end() ? SweepCell{} : CellOf(it->second, h);
+          const SweepCell cell = it == cells.end() ? SweepCell{} : CellOf(it->second, headline);
           md << ' ' << CellText(cell, h.digits) << " |";
           csv << h.id << ',' << h.unit;
           for (size_t a : order) csv << ',' << CsvField(point[a]);

@@ -4,6 +4,7 @@
 // or failed is counted in its cell, never averaged into it.
 #pragma once
 
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -18,11 +19,24 @@ struct TableFile {
 // Every combination of the axes' values (one list per axis, none empty), the last axis fastest.
 std::vector<std::vector<std::string>> GridPoints(const std::vector<std::vector<std::string>>& axes);
 
-// `sweep`: the canonical sweep (sweep.json's "sweep"); `runs`: the records of the runs present
-// (runs/*/metrics.json), in run order; `provenance`: the line that ends each table (software
-// versions and the sweep's hash). The same records give the same bytes.
-std::vector<TableFile> SweepTables(const nlohmann::json& sweep,
-                                   const std::vector<nlohmann::json>& runs,
-                                   const std::string& provenance);
+// The tables, built one run at a time: what a run adds is its cell's counts and headline values.
+class SweepTables {
+ public:
+  // `sweep`: the canonical sweep (sweep.json's "sweep")
+  explicit SweepTables(const nlohmann::json& sweep);
+  ~SweepTables();
+
+  // a run's record (runs/*/metrics.json), in run order
+  void Add(const nlohmann::json& run);
+
+  // `provenance`: the line that ends each table (software versions and the sweep's hash). The
+  // same records give the same bytes.
+  std::vector<TableFile> Files(const std::string& provenance) const;
+
+ private:
+  struct Cells;
+  nlohmann::json sweep_;
+  std::unique_ptr<Cells> cells_;
+};
 
 }  // namespace mmbench

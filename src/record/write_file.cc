@@ -23,35 +23,54 @@ constexpr const char* kTemporary = ".mmbench-tmp-";
 
 }  // namespace
 
-void WriteFileAtomic(const std::string& path, const std::string& text) {
+AtomicFile::AtomicFile(const std::string& path) : path_(path) {
   const fs::path target(path);
   std::error_code ec;
   if (!target.parent_path().empty()) fs::create_directories(target.parent_path(), ec);
   if (ec) Fail(path, ec.value());
   // unique per process and call: threads write files of their own at once
   static std::atomic<unsigned> counter{0};
-  const fs::path tmp =
-      target.parent_path() / ("." + target.filename().string() + kTemporary +
-                              std::to_string(getpid()) + "-" + std::to_string(counter++));
-  const int fd = open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) Fail(path, errno);
-  int error = 0;
-  for (size_t done = 0; done < text.size() && !error;) {
-    const ssize_t n = write(fd, text.data() + done, text.size() - done);
+  tmp_ = (target.parent_path() / ("." + target.filename().string() + kTemporary +
+                                  std::to_string(getpid()) + "-" + std::to_string(counter++)))
+             .string();
+  fd_ = open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd_ < 0) Fail(path, errno);
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ < 0) return;
+  close(fd_);
+  unlink(tmp_.c_str());
+}
+
+void AtomicFile::Write(const std::string& text) {
+  for (size_t done = 0; done < text.size();) {
+    const ssize_t n = write(fd_, text.data() + done, text.size() - done);
     if (n > 0) {
       done += static_cast<size_t>(n);
     } else if (n < 0 && errno != EINTR) {
-      error = errno;
+      Fail(path_, errno);
     } else if (n == 0) {
-      error = EIO;
+      Fail(path_, EIO);
     }
   }
-  if (close(fd) != 0 && !error) error = errno;
-  if (!error && rename(tmp.c_str(), path.c_str()) != 0) error = errno;
+}
+
+void AtomicFile::Commit() {
+  const int fd = fd_;
+  fd_ = -1;
+  int error = close(fd) != 0 ? errno : 0;
+  if (!error && rename(tmp_.c_str(), path_.c_str()) != 0) error = errno;
   if (error) {
-    unlink(tmp.c_str());
-    Fail(path, error);
+    unlink(tmp_.c_str());
+    Fail(path_, error);
   }
+}
+
+void WriteFileAtomic(const std::string& path, const std::string& text) {
+  AtomicFile file(path);
+  file.Write(text);
+  file.Commit();
 }
 
 bool IsTemporaryFile(const std::string& name) { return name.find(kTemporary) != std::string::npos; }

@@ -11,6 +11,23 @@ namespace mmbench {
 // as it was.
 void WriteFileAtomic(const std::string& path, const std::string& text);
 
+// A file written in parts the same way: `path` appears whole at Commit, and stays as it was when
+// the file is destroyed uncommitted or a step fails (a throw naming `path`).
+class AtomicFile {
+ public:
+  explicit AtomicFile(const std::string& path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  void Write(const std::string& text);
+  void Commit();
+
+ private:
+  std::string path_, tmp_;
+  int fd_ = -1;
+};
+
 // Whether `name` (a file name, without folders) is one of WriteFileAtomic's temporary files,
 // which a killed process may leave behind.
 bool IsTemporaryFile(const std::string& name);

@@ -4,6 +4,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
+#include <map>
+#include <mutex>
 #include <sstream>
 
 #include "config/hash.h"
@@ -19,13 +21,18 @@ std::string SoftwareLine() {
 
 namespace {
 
-// "content <hash>" of a file, or its path when it cannot be read
+// "content <hash>" of a file, or its path when it cannot be read; read once per process (the
+// model files of a batch's runs are read again by every run's hash otherwise)
 std::string ContentName(const std::string& path) {
+  static std::mutex mutex;
+  static std::map<std::string, std::string> names;
+  const std::lock_guard<std::mutex> lock(mutex);
+  const auto known = names.find(path);
+  if (known != names.end()) return known->second;
   std::ifstream in(path, std::ios::binary);
-  if (!in) return path;
   std::ostringstream text;
   text << in.rdbuf();
-  return "content " + Hex(Fnv1a64(text.str()));
+  return names[path] = in ? "content " + Hex(Fnv1a64(text.str())) : path;
 }
 
 }  // namespace

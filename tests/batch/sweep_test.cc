@@ -317,7 +317,9 @@ TEST(SweepTable, CellsCountDivergedAndFailedRunsNeverAveragingThemDegradedAndNul
   };
   std::vector<nlohmann::json> with_null = runs;
   with_null.back()["metrics"]["force"]["rmse"] = nullptr;  // too little of its window recorded
-  const std::vector<TableFile> files = SweepTables(sweep, with_null, "provenance line");
+  SweepTables tables(sweep);
+  for (const nlohmann::json& r : with_null) tables.Add(r);
+  const std::vector<TableFile> files = tables.Files("provenance line");
   ASSERT_EQ(files.size(), 4u);
   EXPECT_EQ(files[0].name, "wall.stiffness.md");
   EXPECT_EQ(files[1].name, "wall.stiffness.csv");

@@ -4,13 +4,12 @@
 
 #include <atomic>
 #include <chrono>
-#include <future>
 #include <iostream>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
 
+#include "batch/shared_cache.h"
 #include "controllers/registry.h"
 #include "record/write_file.h"
 #include "scene/scene.h"
@@ -29,46 +28,6 @@ struct SharedScene {
   const NominalModel nominal;
 };
 
-// The plan's scenes, each built by the first of its runs to start and held by the runs that
-// started until the last of them ends.
-class SceneCache {
- public:
-  explicit SceneCache(const BatchPlan& plan) : plan_(plan), unstarted_(plan.scenes, 0) {
-    for (size_t i = 0; i < plan.runs; ++i) ++unstarted_[plan.scene_of(i)];
-  }
-
-  // the scene of a run that starts, built now by the first of its runs (a throw is theirs)
-  std::shared_ptr<const SharedScene> Acquire(int scene) {
-    std::promise<std::shared_ptr<const SharedScene>> build;
-    std::shared_future<std::shared_ptr<const SharedScene>> ready;
-    bool first = false;
-    {
-      const std::lock_guard<std::mutex> lock(mutex_);
-      auto it = held_.find(scene);
-      if (it == held_.end()) {
-        it = held_.emplace(scene, build.get_future().share()).first;
-        first = true;
-      }
-      ready = it->second;
-      if (--unstarted_[scene] == 0) held_.erase(it);  // its runs hold it from now on
-    }
-    if (first) {
-      try {
-        build.set_value(std::make_shared<const SharedScene>(plan_.scene(scene)));
-      } catch (...) {
-        build.set_exception(std::current_exception());
-      }
-    }
-    return ready.get();
-  }
-
- private:
-  const BatchPlan& plan_;
-  std::mutex mutex_;
-  std::vector<int> unstarted_;  // per scene, its runs not started yet
-  std::map<int, std::shared_future<std::shared_ptr<const SharedScene>>> held_;
-};
-
 }  // namespace
 
 void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progress& progress) {
@@ -76,7 +35,9 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
     if (progress) progress(0, 0, 0, 0.0);
     return;
   }
-  SceneCache scenes(plan);
+  std::vector<int> runs_of_scene(plan.scenes, 0);
+  for (size_t i = 0; i < plan.runs; ++i) ++runs_of_scene[plan.scene_of(i)];
+  SharedCache<SharedScene> scenes(std::move(runs_of_scene));
   std::atomic<size_t> next{0};
   std::atomic<int> finished{0}, failed{0};
   std::mutex report;
@@ -89,7 +50,9 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
       RunOutcome outcome;
       Timeseries record;
       try {
-        const std::shared_ptr<const SharedScene> shared = scenes.Acquire(plan.scene_of(i));
+        const int scene = plan.scene_of(i);
+        const std::shared_ptr<const SharedScene> shared = scenes.Acquire(
+            scene, [&] { return std::make_shared<const SharedScene>(plan.scene(scene)); });
         spec = plan.spec(i, shared->scenario);
         const Scenario& s = spec.scenario;
         const std::unique_ptr<Controller> controller = MakeController(s.control.controller, s);

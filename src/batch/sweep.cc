@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "batch/batch.h"
+#include "batch/shared_cache.h"
 #include "batch/sweep_table.h"
 #include "batch/table.h"
 #include "config/problems.h"
@@ -423,18 +424,25 @@ SweepReport RunSweep(const SweepOptions& o) {
   };
   plan.spec = [&](size_t i, const Scenario& point) {
     RunSpec spec;
-    spec.scene = static_cast<int>(todo[i]->point);
     spec.scenario = point;
     spec.scenario.control.controller = todo[i]->controller;
     spec.scenario.seed = todo[i]->seed;
     return spec;
   };
 
-  // each run's record, written atomically as it ends
+  // each run's record, written atomically as it ends; its scenario's hash from its point's, made
+  // by the first of the point's runs to end (they all have its scenario but for the controller
+  // and seed; when its scene failed to build, none of them needs a hash)
+  std::vector<int> runs_of_point(plan.scenes, 0);
+  for (const SweepRun* r : todo) ++runs_of_point[r->point];
+  SharedCache<ScenarioHashes> hashes(std::move(runs_of_point));
   std::atomic<int> failed{0};
   const RunDone write = [&](size_t i, const RunSpec& spec, const RunOutcome& outcome,
                             const Timeseries&) {
     const SweepRun& r = *todo[i];
+    const std::shared_ptr<const ScenarioHashes> point =
+        hashes.Acquire(static_cast<int>(r.point),
+                       [&] { return std::make_shared<const ScenarioHashes>(spec.scenario); });
     nlohmann::json record = {
         {"index", r.index},           {"id", r.id},     {"controller", r.controller},
         {"seed_index", r.seed_index}, {"seed", r.seed}, {"axes", nlohmann::json::object()}};
@@ -452,7 +460,7 @@ SweepReport RunSweep(const SweepOptions& o) {
       record["status"] = outcome.metrics.status.state;
       if (!outcome.metrics.status.ok()) record["reason"] = outcome.metrics.status.reason;
       record["metrics"] = ToJson(outcome.metrics);
-      record["provenance"] = ProvenanceJson(spec.scenario);
+      record["provenance"] = ProvenanceJson(point->Of(r.controller, r.seed));
       record["timing"] = {{"wall_seconds", outcome.wall_seconds},
                           {"realtime_factor", outcome.metrics.realtime_factor}};
     }

@@ -37,13 +37,31 @@ std::string ContentName(const std::string& path) {
 
 }  // namespace
 
-std::string ScenarioHash(const Scenario& scenario) {
+// the scenario's values as YAML, without the comments of its file (units, help)
+struct ScenarioHashes::Values {
+  std::mutex mutex;  // Of() sets two of them
+  YAML::Node yaml;
+};
+
+ScenarioHashes::ScenarioHashes(const Scenario& base) : values_(std::make_unique<Values>()) {
   // the model files by their content, not where this checkout keeps them
-  Scenario s = scenario;
+  Scenario s = base;
   s.robot.scene = ContentName(s.robot.scene);
   s.robot.nominal_urdf = ContentName(s.robot.nominal_urdf);
-  // the values alone: the YAML read back and written without its comments (units, help)
-  return Hex(Fnv1a64(YAML::Dump(YAML::Load(ToYaml(s, "")))));
+  values_->yaml = YAML::Load(ToYaml(s, ""));
+}
+
+ScenarioHashes::~ScenarioHashes() = default;
+
+std::string ScenarioHashes::Of(const std::string& controller, std::uint64_t seed) const {
+  const std::lock_guard<std::mutex> lock(values_->mutex);
+  values_->yaml["control"]["controller"] = controller;
+  values_->yaml["seed"] = std::to_string(seed);
+  return Hex(Fnv1a64(YAML::Dump(values_->yaml)));
+}
+
+std::string ScenarioHash(const Scenario& scenario) {
+  return ScenarioHashes(scenario).Of(scenario.control.controller, scenario.seed);
 }
 
 nlohmann::json SoftwareJson() {
@@ -52,8 +70,12 @@ nlohmann::json SoftwareJson() {
 }
 
 nlohmann::json ProvenanceJson(const Scenario& scenario) {
+  return ProvenanceJson(ScenarioHash(scenario));
+}
+
+nlohmann::json ProvenanceJson(const std::string& scenario_hash) {
   nlohmann::json j = SoftwareJson();
-  j["scenario_hash"] = ScenarioHash(scenario);
+  j["scenario_hash"] = scenario_hash;
   return j;
 }
 

@@ -2,6 +2,8 @@
 // of the resolved scenario. Every metrics.json, resolved scenario, table and summary names them.
 #pragma once
 
+#include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -17,10 +19,26 @@ std::string SoftwareLine();
 // the hash of their content (the same in any checkout).
 std::string ScenarioHash(const Scenario& scenario);
 
+// The ScenarioHash of scenarios that differ from `base` only in their controller and seed (the
+// runs of a grid point): `base` written and read back once, each hash then one dump. Threads may
+// share it.
+class ScenarioHashes {
+ public:
+  explicit ScenarioHashes(const Scenario& base);
+  ~ScenarioHashes();
+
+  std::string Of(const std::string& controller, std::uint64_t seed) const;
+
+ private:
+  struct Values;
+  std::unique_ptr<Values> values_;
+};
+
 // {"mmbench": version, "git": commit, "mujoco": version}
 nlohmann::json SoftwareJson();
 
 // SoftwareJson() with "scenario_hash".
 nlohmann::json ProvenanceJson(const Scenario& scenario);
+nlohmann::json ProvenanceJson(const std::string& scenario_hash);
 
 }  // namespace mmbench

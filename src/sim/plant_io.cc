@@ -40,7 +40,10 @@ Eigen::Isometry3d BodyPose(const mjData* d, int body) {
 }
 
 PlantIo::PlantIo(const Scene& scene, const SensorConfig& noise, std::uint64_t seed)
-    : scene_(scene), noise_(noise), rng_(seed), imu_rng_(ImuStream(seed)) {}
+    : scene_(scene),
+      noise_(noise),
+      sensor_noise_{std::mt19937_64(seed)},
+      imu_noise_{ImuStream(seed)} {}
 
 void PlantIo::Measure(const mjData* d, MeasuredState& out) {
   const SceneIndex& x = scene_.index();
@@ -50,22 +53,22 @@ void PlantIo::Measure(const mjData* d, MeasuredState& out) {
     out.qd(i) = d->qvel[x.arm_dof[i]];
   }
   // odometry: planar pose and twist with independent Gaussian noise per sample
-  const double px = d->qpos[x.base_qpos[0]] + Noise(noise_.odom_position_noise);
-  const double py = d->qpos[x.base_qpos[1]] + Noise(noise_.odom_position_noise);
-  const double yaw = d->qpos[x.base_qpos[2]] + Noise(noise_.odom_yaw_noise);
+  const double px = d->qpos[x.base_qpos[0]] + sensor_noise_(noise_.odom_position_noise);
+  const double py = d->qpos[x.base_qpos[1]] + sensor_noise_(noise_.odom_position_noise);
+  const double yaw = d->qpos[x.base_qpos[2]] + sensor_noise_(noise_.odom_yaw_noise);
   out.base.X_IB.setIdentity();
   out.base.X_IB.translation() << px, py, 0.0;
   out.base.X_IB.linear() = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  out.base.V_IB << d->qvel[x.base_dof[0]] + Noise(noise_.odom_linear_noise),
-      d->qvel[x.base_dof[1]] + Noise(noise_.odom_linear_noise), 0.0, 0.0, 0.0,
-      d->qvel[x.base_dof[2]] + Noise(noise_.odom_angular_noise);
+  out.base.V_IB << d->qvel[x.base_dof[0]] + sensor_noise_(noise_.odom_linear_noise),
+      d->qvel[x.base_dof[1]] + sensor_noise_(noise_.odom_linear_noise), 0.0, 0.0, 0.0,
+      d->qvel[x.base_dof[2]] + sensor_noise_(noise_.odom_angular_noise);
   for (int k = 0; k < 3; ++k) {
-    out.F_S(k) = d->sensordata[x.flange_force + k] + Noise(noise_.ft_force_noise);
-    out.F_S(3 + k) = d->sensordata[x.flange_torque + k] + Noise(noise_.ft_torque_noise);
+    out.F_S(k) = d->sensordata[x.flange_force + k] + sensor_noise_(noise_.ft_force_noise);
+    out.F_S(3 + k) = d->sensordata[x.flange_torque + k] + sensor_noise_(noise_.ft_torque_noise);
   }
   for (int k = 0; k < 3; ++k) {
-    out.imu_accel(k) = d->sensordata[x.base_accel + k] + ImuNoise(noise_.imu_accel_noise);
-    out.imu_gyro(k) = d->sensordata[x.base_gyro + k] + ImuNoise(noise_.imu_gyro_noise);
+    out.imu_accel(k) = d->sensordata[x.base_accel + k] + imu_noise_(noise_.imu_accel_noise);
+    out.imu_gyro(k) = d->sensordata[x.base_gyro + k] + imu_noise_(noise_.imu_gyro_noise);
   }
 }
 

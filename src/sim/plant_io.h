@@ -34,14 +34,17 @@ class PlantIo {
   void CommandBase(const Eigen::Vector3d& velocity, mjData* d) const;
 
  private:
-  double Noise(double sigma) { return sigma > 0.0 ? sigma * normal_(rng_) : 0.0; }
-  double ImuNoise(double sigma) { return sigma > 0.0 ? sigma * imu_normal_(imu_rng_) : 0.0; }
+  // Gaussian noise of one random stream: an engine and a distribution of its own, since a normal
+  // distribution may keep the second value of a pair for its next draw
+  struct NoiseStream {
+    std::mt19937_64 engine;
+    std::normal_distribution<double> normal{0.0, 1.0};
+    double operator()(double sigma) { return sigma > 0.0 ? sigma * normal(engine) : 0.0; }
+  };
 
   const Scene& scene_;
   SensorConfig noise_;
-  std::mt19937_64 rng_, imu_rng_;
-  // one distribution per stream: a normal distribution may keep the second value of a pair
-  std::normal_distribution<double> normal_{0.0, 1.0}, imu_normal_{0.0, 1.0};
+  NoiseStream sensor_noise_, imu_noise_;
 };
 
 }  // namespace mmbench

@@ -69,6 +69,7 @@ add_library(mmbench_core
   src/config/hash.cc
   src/scenario/load.cc
   src/scenario/provenance.cc
+  src/model/urdf_parse.cc
   src/model/urdf_chain.cc
   src/model/nominal_model.cc
   src/model/base_reaction.cc

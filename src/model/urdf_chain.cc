@@ -1,7 +1,5 @@
 #include "model/urdf_chain.h"
 
-#include <urdf_parser/urdf_parser.h>
-
 #include <fstream>
 #include <kdl/frames.hpp>
 #include <kdl/rigidbodyinertia.hpp>
@@ -11,6 +9,7 @@
 #include <vector>
 
 #include "config/problems.h"
+#include "model/urdf_parse.h"
 
 namespace mmbench {
 namespace {
@@ -54,8 +53,7 @@ KDL::RigidBodyInertia ToKdlInertia(const urdf::Link& link) {
 
 KDL::Chain ChainFromUrdf(const std::string& urdf_xml, const std::string& source,
                          const std::string& root, const std::string& tip) {
-  const urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(urdf_xml);
-  if (!model) throw InputError({source, 0, 0}, "", "not a valid URDF (urdfdom could not parse it)");
+  const urdf::ModelInterfaceSharedPtr model = ParseUrdf(urdf_xml, source);
   if (!model->getLink(root)) throw InputError({source, 0, 0}, "", "no link named '" + root + "'");
   urdf::LinkConstSharedPtr link = model->getLink(tip);
   if (!link) throw InputError({source, 0, 0}, "", "no link named '" + tip + "'");

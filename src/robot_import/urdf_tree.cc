@@ -1,12 +1,11 @@
 #include "robot_import/urdf_tree.h"
 
-#include <urdf_parser/urdf_parser.h>
-
 #include <fstream>
 #include <sstream>
 
 #include "config/problems.h"
 #include "model/urdf_chain.h"
+#include "model/urdf_parse.h"
 
 namespace mmbench {
 namespace {
@@ -43,8 +42,7 @@ urdf::ModelInterfaceSharedPtr ParseUrdfFile(const std::string& path) {
   if (!in) fail("cannot open the URDF file");
   std::ostringstream text;
   text << in.rdbuf();
-  urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(text.str());
-  if (!model) fail("not a valid URDF (urdfdom could not parse it)");
+  urdf::ModelInterfaceSharedPtr model = ParseUrdf(text.str(), path);
   for (const auto& [name, joint] : model->joints_) {
     const int t = joint->type;
     if (t != urdf::Joint::REVOLUTE && t != urdf::Joint::CONTINUOUS && t != urdf::Joint::PRISMATIC &&

@@ -77,6 +77,17 @@ INSTANTIATE_TEST_SUITE_P(
              Replace(testing::TestArmUrdf(), "<mass value=\"0.5\"/>", "<mass value=\"0\"/>"),
              "",
              {"link 'link2'", "joint 'j2'", "no mass"}},
+        // urdfdom prints a material's name in a bad colour's message as a printf format: "%n"
+        // would make it write through a null pointer (it aborted the process before the check)
+        Case{"PercentInAnAttribute",
+             Replace(testing::TestArmUrdf(), "<material name=\"blue\"><color rgba=\"0 0 1 1\"/>",
+                     "<material name=\"%n%s%n\"><color rgba=\"0 0 x 1\"/>"),
+             "",
+             {":28:", "attribute 'name' of <material>", "'%'"}},
+        Case{"NotXml",
+             Replace(testing::TestArmUrdf(), "<link name=\"sensor\"/>", "<link name=\"sensor\">"),
+             "",
+             {"not valid XML"}},
         Case{"ToolLinkOffTheChain",
              testing::TestArmUrdf(),
              " --tool-link link1",

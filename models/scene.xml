@@ -16,13 +16,13 @@
   finite gain, so the arm's reaction moves it. Its frame {b} lies on the floor under the centre of
   the footprint; the arm is mounted on top, 0.35 m up.
 
-  Wall: a static box whose face is the plane y = 0.8 m. The tool-wall contact is not MuJoCo's
+  Wall: a static plane, y = 0.8 m. The tool-wall contact is not MuJoCo's
   soft contact (its solref acts at acceleration level, so its numbers are not N/m): mmbench applies
   it itself every physics step as a force on the tool, normal force k x + b x_dot (x the sphere's
   penetration, k and b the scenario's wall stiffness and damping, never pulling) and Coulomb
   friction (src/sim/wall_contact.h). A plate on a spring-damper slide joint behind a stiff MuJoCo
   contact was tried first: a plate light enough not to add its own resonance chatters on the
-  contact at the physics rate. The arm's links still collide with the box through MuJoCo.
+  contact at the physics rate. The arm's links still collide with the plane through MuJoCo.
 
   Names the code relies on: joints base_x, base_y, base_yaw; the arm's six joints, whatever
   their names, are the joints below body arm_base in tree order (mmbench import-urdf replaces
@@ -131,9 +131,11 @@
       </body>
     </body>
 
-    <!-- the wall: face at y = 0.8 m (the scenario's wall.face_y), along the whole path in x -->
-    <geom name="wall_face" type="box" size="30 0.01 1.0" pos="10 0.81 1.0" contype="0"
-          conaffinity="1" material="wall"/>
+    <!-- the wall: the plane y = 0.8 m (the scenario's wall.face_y), its normal towards the robot,
+         drawn 60 m along the path and 2 m high; a half-space to the links, whose collisions with
+         it cost a fraction of a box's -->
+    <geom name="wall_face" type="plane" size="30 1 0.05" pos="10 0.8 1" quat="1 1 0 0"
+          contype="0" conaffinity="1" material="wall"/>
   </worldbody>
 
   <actuator>

@@ -87,8 +87,7 @@ Scene::Scene(const Scenario& s) {
 
     // the scenario's physical parameters
     model_->opt.timestep = s.physics.timestep;
-    const double half_thickness = model_->geom_size[3 * x.geom_wall + 1];
-    model_->geom_pos[3 * x.geom_wall + 1] = s.wall.face_y + half_thickness;
+    model_->geom_pos[3 * x.geom_wall + 1] = s.wall.face_y;
 
     for (int i = 0; i < SceneIndex::kArmDof; ++i) {
       model_->actuator_ctrlrange[2 * x.arm_actuator[i]] = -s.robot.torque_limits[i];

@@ -1,9 +1,13 @@
 // The wall means what it says: the tool pushed into it with a known constant force settles at
-// penetration F/k, and the flange F/T sensor reads that force; sliding, friction is mu f_n.
+// penetration F/k, and the flange F/T sensor reads that force; sliding, friction is mu f_n; a
+// link pushed into it is pushed out.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <utility>
 
 #include "scene/scene.h"
 #include "sim/plant_io.h"
@@ -135,6 +139,60 @@ TEST(WallContactTest, NoForceApartAndNeverPulling) {
   d->qvel[x.base_dof[1]] = -1.0;
   mj_step1(m, d);
   EXPECT_EQ(wall.Apply(m, d).normal_force, 0.0);
+}
+
+// how far the arm's deepest capsule reaches past the plane y = face_y, and which capsule it is
+std::pair<int, double> DeepestLink(const mjModel* m, const mjData* d, double face_y) {
+  std::pair<int, double> deepest{-1, -1e9};
+  for (int g = 0; g < m->ngeom; ++g) {
+    if (m->geom_contype[g] == 0 || m->geom_type[g] != mjGEOM_CAPSULE) continue;
+    const double reach = d->geom_xpos[3 * g + 1] +
+                         std::abs(d->geom_xmat[9 * g + 5]) * m->geom_size[3 * g + 1] +
+                         m->geom_size[3 * g] - face_y;
+    if (reach > deepest.second) deepest = {g, reach};
+  }
+  return deepest;
+}
+
+// The links collide with the wall through MuJoCo: a link moved 10 mm into it is in contact at
+// that depth and is pushed out, while with the wall's collisions off it stays inside.
+TEST(LinkWallCollisionTest, ALinkMovedIntoTheWallIsPushedOut) {
+  const Scenario s = testing::DefaultScenario();
+  const Scene scene(s);
+  const SceneIndex& x = scene.index();
+  for (const bool collide : {true, false}) {
+    mjModel* m = mj_copyModel(nullptr, scene.model());
+    if (!collide) m->geom_conaffinity[x.geom_wall] = 0;
+    testing::DataPtr data = testing::StartState(m, scene, s);
+    mjData* d = data.get();
+    const auto [link, reach] = DeepestLink(m, d, s.wall.face_y);
+    ASSERT_GE(link, 0);
+    d->qpos[x.base_qpos[1]] -= reach - 0.01;
+    mj_forward(m, d);
+    ASSERT_NEAR(DeepestLink(m, d, s.wall.face_y).second, 0.01, 1e-9);
+    if (collide) {
+      ASSERT_EQ(d->ncon, 1);
+      const mjContact& c = d->contact[0];
+      EXPECT_EQ(std::min(c.geom1, c.geom2), std::min(link, x.geom_wall));
+      EXPECT_EQ(std::max(c.geom1, c.geom2), std::max(link, x.geom_wall));
+      EXPECT_NEAR(c.dist, -0.01, 1e-9);
+    } else {
+      EXPECT_EQ(d->ncon, 0);
+    }
+    // the arm held against gravity, the base's velocity command zero, for 0.3 s
+    for (int step = 0; step < 300; ++step) {
+      mj_step1(m, d);
+      for (int i = 0; i < 6; ++i) d->ctrl[x.arm_actuator[i]] = d->qfrc_bias[x.arm_dof[i]];
+      mj_step2(m, d);
+    }
+    const double after = DeepestLink(m, d, s.wall.face_y).second;
+    if (collide) {
+      EXPECT_LT(after, 0.002);
+    } else {
+      EXPECT_GT(after, 0.009);
+    }
+    mj_deleteModel(m);
+  }
 }
 
 }  // namespace

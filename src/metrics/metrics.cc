@@ -208,11 +208,16 @@ std::string Short(double x) {
 void CheckHealth(const Timeseries& r, const Scenario& s, const Window& tracking, Health& h) {
   const MetricsConfig& m = s.metrics;
   const size_t force = r.Column("wall_force"), tau = r.Column("tau1"), qd = r.Column("qd1"),
-               t = r.Column("t");
-  long saturated = 0, off_wall = 0;
+               t = r.Column("t"), link = r.Column("wall_link_force");
+  long saturated = 0, off_wall = 0, link_rows = 0;
   int fastest_joint = 0;
-  double fastest_at = 0.0, peak_at = 0.0;
+  double fastest_at = 0.0, peak_at = 0.0, link_at = 0.0;
   for (size_t i = 0; i < r.rows(); ++i) {
+    link_rows += r.at(i, link) > 0.0;
+    if (r.at(i, link) > h.link_force_peak) {
+      h.link_force_peak = r.at(i, link);
+      link_at = r.at(i, t);
+    }
     bool at_limit = false;
     for (int j = 0; j < 6; ++j) {
       at_limit = at_limit || std::abs(r.at(i, tau + j)) >= s.robot.torque_limits[j] * (1.0 - 1e-9);
@@ -234,6 +239,7 @@ void CheckHealth(const Timeseries& r, const Scenario& s, const Window& tracking,
   }
   h.saturation_time = saturated * s.output.record_period;
   h.contact_loss_time = off_wall * s.output.record_period;
+  h.link_contact_time = link_rows * s.output.record_period;
 
   const double largest_desired =
       s.task.force_levels.empty()
@@ -260,6 +266,14 @@ void CheckHealth(const Timeseries& r, const Scenario& s, const Window& tracking,
     h.reasons.push_back("normal force " + Short(*h.tracking_force_peak) + " N at t = " +
                         Short(peak_at) + " s, over metrics.force_peak_factor x the largest " +
                         "desired force (" + Short(m.force_peak_factor * largest_desired) + " N)");
+  }
+  if (h.link_force_peak > m.link_wall_force) {
+    h.reasons.push_back("a link of the arm on the wall with " + Short(h.link_force_peak) +
+                        " N at t = " + Short(link_at) + " s (on it for " +
+                        Short(h.link_contact_time) +
+                        " s), a force the flange sensor does not measure, over "
+                        "metrics.link_wall_force " +
+                        Short(m.link_wall_force) + " N");
   }
 }
 
@@ -489,7 +503,9 @@ nlohmann::json ToJson(const RunMetrics& m) {
            {{"saturation_time", m.health.saturation_time},
             {"speed_ratio", m.health.speed_ratio},
             {"contact_loss_time", m.health.contact_loss_time},
-            {"tracking_force_peak", Json(m.health.tracking_force_peak)}}}};
+            {"tracking_force_peak", Json(m.health.tracking_force_peak)},
+            {"link_contact_time", m.health.link_contact_time},
+            {"link_force_peak", m.health.link_force_peak}}}};
 }
 
 nlohmann::json TimingJson(const RunMetrics& m) { return {{"realtime_factor", m.realtime_factor}}; }
@@ -553,6 +569,8 @@ RunMetrics MetricsFromJson(const nlohmann::json& j) {
   m.health.speed_ratio = h.at("speed_ratio");
   m.health.contact_loss_time = h.at("contact_loss_time");
   m.health.tracking_force_peak = ReadMetric(h.at("tracking_force_peak"));
+  m.health.link_contact_time = h.at("link_contact_time");
+  m.health.link_force_peak = h.at("link_force_peak");
   return m;
 }
 

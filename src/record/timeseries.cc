@@ -21,11 +21,11 @@ Timeseries::Timeseries() {
   add("tool_", {"x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz"});
   add("flange_", {"fx", "fy", "fz", "tx", "ty", "tz"});
   add("mount_", {"fx", "fy", "fz", "tx", "ty", "tz"});
-  add("wall_", {"displacement", "force"});
+  add("wall_", {"displacement", "force", "link_force"});
   add("ref_", {"x", "y", "z", "qw", "qx", "qy", "qz", "fy", "kfy"});
 }
 
-void Timeseries::Record(const Scene& scene, const WallContactState& wall,
+void Timeseries::Record(const Scene& scene, const WallContactState& wall, double link_force,
                         const TaskReference& reference, const mjData* d) {
   const mjModel* m = scene.model();
   const SceneIndex& x = scene.index();
@@ -60,6 +60,7 @@ void Timeseries::Record(const Scene& scene, const WallContactState& wall,
   }
   *row++ = std::max(0.0, wall.penetration);
   *row++ = wall.normal_force;
+  *row++ = link_force;
   for (int k = 0; k < 3; ++k) *row++ = reference.p(k);
   const Eigen::Quaterniond q_ref(reference.R);
   for (double qk : {q_ref.w(), q_ref.x(), q_ref.y(), q_ref.z()}) *row++ = qk;

@@ -17,9 +17,10 @@ class Timeseries {
  public:
   Timeseries();
   // Appends the state of `d` after mj_step1 (positions and velocities of time d->time; wrenches
-  // of the previous physics step), the wall contact of this step and the current reference.
-  void Record(const Scene& scene, const WallContactState& wall, const TaskReference& reference,
-              const mjData* d);
+  // of the previous physics step), the wall contact of this step, the largest force of the
+  // arm's links on the wall over the steps since the last row, and the current reference.
+  void Record(const Scene& scene, const WallContactState& wall, double link_force,
+              const TaskReference& reference, const mjData* d);
 
   // Appends a row given column by column (a replay, a hand-made series); throws
   // std::invalid_argument unless it has one value per column.

@@ -350,6 +350,7 @@ struct MetricsConfig {
                                    // segments, settling excluded (s)
   double force_peak_factor = 3.0;  // degraded: a force in the force segments, settling excluded,
                                    // over this times the largest desired force (-)
+  double link_wall_force = 0.0;    // degraded: an arm link pushing on the wall harder than this (N)
 
   template <class V>
   void Visit(V& v) {
@@ -385,6 +386,10 @@ struct MetricsConfig {
             "the run is degraded when the normal force in the force segments, settling "
             "excluded, exceeds this times the largest desired force (-)",
             Check::Range(1.0, 1000.0));
+    v.Field("link_wall_force", link_wall_force,
+            "the run is degraded when a link of the arm (not the tool) pushes on the wall harder "
+            "than this, a force the flange sensor does not measure (N)",
+            Check::Range(0.0, 1e6));
   }
 };
 

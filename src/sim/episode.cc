@@ -1,5 +1,6 @@
 #include "sim/episode.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -90,6 +91,7 @@ EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const 
   Eigen::VectorXd tau = Eigen::VectorXd::Zero(SceneIndex::kArmDof);
 
   EpisodeResult result;
+  double link_force = 0.0;  // the largest force of the links on the wall since the last row
   const auto start = std::chrono::steady_clock::now();
   for (long k = 0; k < steps; ++k) {
     mj_step1(m, d);
@@ -104,10 +106,14 @@ EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const 
     const Eigen::Vector3d base_pose(d->qpos[x.base_qpos[0]], d->qpos[x.base_qpos[1]],
                                     d->qpos[x.base_qpos[2]]);
     io.CommandBase(base.Step(d->time, s.physics.timestep, base_pose), d);
-    if (record && k % record_every == 0) record->Record(scene, wall.state(), reference, d);
+    if (record && k % record_every == 0) {
+      record->Record(scene, wall.state(), link_force, reference, d);
+      link_force = 0.0;
+    }
     if (observer) observer->OnStep(d, reference);
     const double t = d->time;  // MuJoCo resets mjData when it finds a bad acceleration
     mj_step2(m, d);
+    link_force = std::max(link_force, LinkWallForce(m, d));
     ++result.physics_steps;
     const std::string reason = Divergence(m, d, scene, reference, s.metrics.runaway_error);
     if (!reason.empty()) {

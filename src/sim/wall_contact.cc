@@ -46,4 +46,14 @@ const WallContactState& WallContact::Apply(const mjModel* m, mjData* d) {
   return state_;
 }
 
+double LinkWallForce(const mjModel* m, const mjData* d) {
+  double force = 0.0;
+  for (int i = 0; i < d->ncon; ++i) {
+    mjtNum wrench[6];  // in the contact frame, normal first
+    mj_contactForce(m, d, i, wrench);
+    force += wrench[0];
+  }
+  return force;
+}
+
 }  // namespace mmbench

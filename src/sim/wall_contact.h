@@ -41,4 +41,9 @@ class WallContact {
   WallContactState state_;
 };
 
+// The normal force of the arm's links on the wall after a physics step (mj_step2) of `m`: the
+// sum over MuJoCo's contacts, since in the scene only the links collide, and only with the wall
+// (N). The tool's contact is not among them: mmbench applies it itself (WallContact).
+double LinkWallForce(const mjModel* m, const mjData* d);
+
 }  // namespace mmbench

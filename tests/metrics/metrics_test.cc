@@ -240,6 +240,27 @@ TEST(MetricsTest, HealthChecksMakeARunDegradedWithItsReasons) {
   EXPECT_EQ(impact.status.state, "ok") << impact.status.reason;
   EXPECT_NEAR(*impact.events[0].peak, 60.0, 1e-12);
 
+  // a link on the wall for two rows, at the impact too: the flange sensor misses that force;
+  // metrics.link_wall_force raised above it, the run is ok
+  const RowEdit link_on_wall = [](double t, std::map<std::string, double>& v) {
+    if (t > 20.05 && t < 20.15) v["wall_link_force"] = t < 20.1 ? 12.0 : 44.0;
+  };
+  const RunMetrics brushed = degraded_by(link_on_wall);
+  EXPECT_EQ(brushed.status.state, "degraded");
+  EXPECT_NEAR(brushed.health.link_contact_time, 0.125, 1e-12);
+  EXPECT_NEAR(brushed.health.link_force_peak, 44.0, 1e-12);
+  EXPECT_NE(brushed.status.reason.find("a link of the arm on the wall with 44 N at t = 20.12 s"),
+            std::string::npos)
+      << brushed.status.reason;
+  Scenario tolerant = s;
+  tolerant.metrics.link_wall_force = 50.0;
+  const Timeseries r_brushed = Series(tolerant, [&link_on_wall](double t, auto& v) {
+    v["ref_fy"] = Desired(t);
+    v["wall_force"] = Desired(t);
+    link_on_wall(t, v);
+  });
+  EXPECT_EQ(ComputeMetrics(r_brushed, tolerant, {}).status.state, "ok");
+
   // a diverged run stays diverged, whatever its health
   EpisodeResult diverged;
   diverged.status = {"diverged", 12.0, "runaway"};

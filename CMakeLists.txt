@@ -97,6 +97,7 @@ add_library(mmbench_core
   src/robot_import/urdf_tree.cc
   src/robot_import/mesh_convert.cc
   src/robot_import/xml_util.cc
+  src/robot_import/rigid_body.cc
   src/robot_import/mjcf_writer.cc
   src/robot_import/link_geoms.cc
   src/robot_import/nominal_urdf.cc

@@ -14,6 +14,7 @@
 #include "record/output_dir.h"
 #include "robot_import/link_geoms.h"
 #include "robot_import/mjcf_writer.h"
+#include "robot_import/rigid_body.h"
 #include "robot_import/urdf_tree.h"
 #include "robot_import/xml_util.h"
 #include "sim/plant_io.h"
@@ -32,22 +33,6 @@ struct MujocoDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
   void operator()(mjData* d) const { mj_deleteData(d); }
 };
-
-Pose FromUrdf(const urdf::Pose& p) {
-  Pose X = Pose::Identity();
-  X.linear() =
-      Eigen::Quaterniond(p.rotation.w, p.rotation.x, p.rotation.y, p.rotation.z).toRotationMatrix();
-  X.translation() = Eigen::Vector3d(p.position.x, p.position.y, p.position.z);
-  return X;
-}
-
-urdf::Pose ToUrdf(const Pose& X) {
-  const Eigen::Quaterniond q(X.linear());
-  urdf::Pose p;
-  p.position = urdf::Vector3(X.translation().x(), X.translation().y(), X.translation().z());
-  p.rotation = urdf::Rotation(q.x(), q.y(), q.z(), q.w());
-  return p;
-}
 
 // a URDF link that has a body in the scene
 struct LinkOnBody {

@@ -38,6 +38,9 @@ struct ControlConfig {
 // The bound of every start joint angle, robot.initial_q (rad; m for a prismatic joint).
 constexpr double kInitialQLimit = 6.3;
 
+// The largest joint friction (N m) and joint damping (N m s/rad) a scenario takes.
+constexpr double kMaxJointFriction = 50.0, kMaxJointDamping = 50.0;
+
 struct RobotConfig {
   std::string scene;         // MJCF of the simulated truth; relative paths: from the scenario
   std::string nominal_urdf;  // URDF of the controllers' nominal model
@@ -72,11 +75,14 @@ struct RobotConfig {
     v.Field("torque_limits", torque_limits, "torque limit of each arm actuator (N m)",
             Check::Range(0.01, 1000.0));
     v.Field("joint_friction", joint_friction, "Coulomb friction of every arm joint (N m)",
-            Check::Range(0.0, 50.0));
+            Check::Range(0.0, kMaxJointFriction));
     v.Field("joint_damping", joint_damping, "viscous friction of every arm joint (N m s/rad)",
-            Check::Range(0.0, 50.0));
+            Check::Range(0.0, kMaxJointDamping));
   }
 };
+
+// The largest nominal rotor inertia per joint (kg m^2).
+constexpr double kMaxArmature = 10.0;
 
 struct NominalConfig {
   double mass_scale = 1.0;    // scales every nominal link mass and inertia (-)
@@ -90,7 +96,7 @@ struct NominalConfig {
     v.Field("payload_mass", payload_mass, "point mass the nominal model adds at the tool (kg)",
             Check::Range(0.0, 5.0));
     v.Field("armature", armature, "nominal rotor inertia per joint (kg m^2)",
-            Check::Range(0.0, 10.0));
+            Check::Range(0.0, kMaxArmature));
   }
 };
 
@@ -201,6 +207,9 @@ struct SensorConfig {
   }
 };
 
+// The largest gains of the joint PD hold (N m/rad; N m s/rad).
+constexpr double kMaxJointPdKp = 1e5, kMaxJointPdKd = 1e4;
+
 // Joint-space PD about the initial configuration, with nominal gravity compensation.
 struct JointPdConfig {
   Vec6 kp{2000.0, 2000.0, 1000.0, 200.0, 200.0, 100.0};  // N m/rad
@@ -208,8 +217,8 @@ struct JointPdConfig {
 
   template <class V>
   void Visit(V& v) {
-    v.Field("kp", kp, "joint stiffness (N m/rad)", Check::Range(0.0, 1e5));
-    v.Field("kd", kd, "joint damping (N m s/rad)", Check::Range(0.0, 1e4));
+    v.Field("kp", kp, "joint stiffness (N m/rad)", Check::Range(0.0, kMaxJointPdKp));
+    v.Field("kd", kd, "joint damping (N m s/rad)", Check::Range(0.0, kMaxJointPdKd));
   }
 };
 

@@ -9,6 +9,7 @@
 #include "cli/option_checks.h"
 #include "config/problems.h"
 #include "config/safe_name.h"
+#include "config/yaml_writer.h"
 #include "robot_import/import.h"
 #include "robot_import/visuals_onto.h"
 #include "scenario/scenario.h"
@@ -52,12 +53,18 @@ void SetupImportUrdfCommand(CLI::App& app) {
                       "zeros)")
           ->delimiter(',')
           ->check(NumberIn(-kInitialQLimit, kInitialQLimit));
+  CLI::Option* armature =
+      cmd->add_option("--armature", a->options.armature,
+                      "rotor inertia added to every moving joint of the plant and of the "
+                      "scenario's nominal model (kg m^2; kg for a prismatic joint; default 0)")
+          ->check(NumberIn(0.0, kMaxArmature));
   cmd->add_option("--visuals-onto", a->visuals_onto,
                   "instead: put the URDF's visuals onto the bodies of this MJCF scene's robot "
                   "(the same robot: the kinematics are checked) and write DIR/scene.xml only")
       ->excludes(tool)
       ->excludes(mount)
-      ->excludes(initial_q);
+      ->excludes(initial_q)
+      ->excludes(armature);
   cmd->callback([a] {
     for (const std::string& p : a->package_paths) {
       const size_t eq = p.find('=');
@@ -84,6 +91,25 @@ void SetupImportUrdfCommand(CLI::App& app) {
     const std::string out = a->options.out;
     std::cout << "mmbench import-urdf: " << s.robot << ", " << s.moving_joints << " moving joints, "
               << s.mesh_files << " mesh files; wrote " << out << '\n';
+    if (!s.lumped.empty()) {
+      std::cout << "lumped onto the tool link " << s.tool << " (mass and inertia at the default "
+                << "joint positions, visuals): ";
+      for (size_t i = 0; i < s.lumped.size(); ++i) std::cout << (i ? ", " : "") << s.lumped[i];
+      std::cout << " (" << FormatDouble(s.lumped_mass) << " kg)\n";
+    }
+    std::cout << "armature " << FormatDouble(s.armature) << " kg m^2 on every moving joint"
+              << (s.armature == kDefaultArmature ? " (the default; --armature)" : "") << '\n';
+    if (!s.dynamics.empty()) std::cout << "joint dynamics: " << s.dynamics << '\n';
+    if (s.scenario) {
+      const auto list = [](const std::vector<double>& xs) {
+        std::string text;
+        for (double x : xs) text += (text.empty() ? "" : ", ") + FormatDouble(x);
+        return text;
+      };
+      std::cout << "joint PD hold (wn " << FormatDouble(kHoldNaturalFrequency) << " rad/s, zeta "
+                << FormatDouble(kHoldDampingRatio) << "): kp [" << list(s.kp) << "], kd ["
+                << list(s.kd) << "]\n";
+    }
     if (s.scenario) {
       std::cout << "run it:  mmbench run " << out << "/scenario.yaml --out out/"
                 << SafeName(s.robot) << " [--controller C1 ...]\n";

@@ -3,19 +3,27 @@
 #include <mujoco/mujoco.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
+#include <optional>
+#include <set>
 
 #include "config/problems.h"
 #include "config/safe_name.h"
 #include "config/yaml_writer.h"
+#include "model/nominal_model.h"
 #include "record/output_dir.h"
 #include "record/write_file.h"
 #include "robot_import/link_geoms.h"
 #include "robot_import/mjcf_writer.h"
 #include "robot_import/nominal_urdf.h"
+#include "robot_import/rigid_body.h"
 #include "robot_import/urdf_tree.h"
 #include "robot_import/xml_util.h"
 #include "scenario/load.h"
+#include "scenario/scenario.h"
 #include "scene/scene.h"
 
 namespace mmbench {
@@ -23,10 +31,59 @@ namespace {
 
 namespace fs = std::filesystem;
 
-void WriteScenario(const ArmTree& arm, const std::vector<double>& initial_q,
+// The scenario's joint friction and damping from the URDF's <dynamics>: mmbench run applies one
+// value of each to every arm joint, so a common value is taken as it is, differing ones by their
+// largest; none given: the scenario's defaults. Returns what it did, "" when nothing.
+std::string JointDynamics(const ArmTree& arm, std::optional<double>& damping,
+                          std::optional<double>& friction) {
+  std::set<double> d, f;
+  for (const urdf::JointConstSharedPtr& j : arm.moving_joints) {
+    d.insert(j->dynamics ? j->dynamics->damping : 0.0);
+    f.insert(j->dynamics ? j->dynamics->friction : 0.0);
+  }
+  if (std::none_of(arm.moving_joints.begin(), arm.moving_joints.end(),
+                   [](const auto& j) { return static_cast<bool>(j->dynamics); })) {
+    return "";
+  }
+  damping = std::clamp(*d.rbegin(), 0.0, kMaxJointDamping);  // within the scenario's ranges
+  friction = std::clamp(*f.rbegin(), 0.0, kMaxJointFriction);
+  return std::string(d.size() == 1 && f.size() == 1 ? "the joints' common" : "the largest") +
+         " <dynamics> as robot.joint_damping " + FormatDouble(*damping) +
+         " N m s/rad and robot.joint_friction " + FormatDouble(*friction) +
+         " N m (scene.xml keeps each joint's own)";
+}
+
+// kp_i = m_i wn^2, kd_i = 2 zeta wn m_i with m_i = 1 / (M(q0)^-1)_ii of the nominal model (see
+// import.h)
+void HoldGains(const std::string& nominal_urdf, const ArmTree& arm, const std::vector<double>& q0,
+               double armature, std::vector<double>& kp, std::vector<double>& kd) {
+  NominalModelOptions options;
+  options.root_link = arm.root;
+  options.armature.assign(q0.size(), armature);
+  const NominalModel model = NominalModel::FromUrdfFile(nominal_urdf, options);
+  NominalDynamics dynamics(model);
+  NominalTerms terms;
+  terms.Resize(model.dof());
+  const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(q0.data(), q0.size());
+  dynamics.Compute(q, Eigen::VectorXd::Zero(q.size()), terms);
+  const double wn = kHoldNaturalFrequency, zeta = kHoldDampingRatio;
+  const auto rounded = [](double x) {  // 4 significant digits: a design value, not a measurement
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.4g", x);
+    return std::strtod(text, nullptr);
+  };
+  const Eigen::MatrixXd M_inv = terms.M.inverse();
+  for (int i = 0; i < model.dof(); ++i) {
+    const double m = 1.0 / M_inv(i, i);
+    kp.push_back(rounded(std::clamp(m * wn * wn, 0.0, kMaxJointPdKp)));
+    kd.push_back(rounded(std::clamp(2.0 * zeta * wn * m, 0.0, kMaxJointPdKd)));
+  }
+}
+
+void WriteScenario(const ArmTree& arm, const std::vector<double>& q, const ImportSummary& summary,
+                   const std::optional<double>& damping, const std::optional<double>& friction,
                    const std::string& path) {
-  std::vector<double> q = initial_q, limits;
-  q.resize(arm.moving_joints.size(), 0.0);
+  std::vector<double> limits;
   for (const urdf::JointConstSharedPtr& j : arm.moving_joints) limits.push_back(EffortLimit(*j));
   YAML::Emitter y;
   y << YAML::Comment("The robot " + arm.model->getName() +
@@ -37,6 +94,11 @@ void WriteScenario(const ArmTree& arm, const std::vector<double>& initial_q,
   y << YAML::BeginMap << YAML::Key << "name" << YAML::Value << SafeName(arm.model->getName());
   y << YAML::Key << "description" << YAML::Value
     << "joint PD hold of the imported arm " + arm.model->getName();
+  const auto numbers = [&](const char* key, const std::vector<double>& xs, const char* comment) {
+    y << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (double x : xs) y << FormatDouble(x);
+    y << YAML::EndSeq << YAML::Comment(comment);
+  };
   y << YAML::Key << "robot" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "scene" << YAML::Value << "scene.xml"
     << YAML::Comment("mmbench's world with this arm");
@@ -44,15 +106,52 @@ void WriteScenario(const ArmTree& arm, const std::vector<double>& initial_q,
     << YAML::Comment("the controllers' nominal model");
   y << YAML::Key << "nominal_root_link" << YAML::Value << arm.root
     << YAML::Comment("its link at the mount");
-  const auto numbers = [&](const char* key, const std::vector<double>& xs, const char* comment) {
-    y << YAML::Key << key << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (double x : xs) y << FormatDouble(x);
-    y << YAML::EndSeq << YAML::Comment(comment);
-  };
   numbers("initial_q", q, "start configuration (rad; m for prismatic joints)");
   numbers("torque_limits", limits, "the URDF's effort limits (N m; N)");
+  if (damping) {
+    y << YAML::Key << "joint_damping" << YAML::Value << FormatDouble(*damping)
+      << YAML::Comment("from the URDF's <dynamics damping> (N m s/rad)");
+    y << YAML::Key << "joint_friction" << YAML::Value << FormatDouble(*friction)
+      << YAML::Comment("from the URDF's <dynamics friction> (N m)");
+  }
+  y << YAML::EndMap;
+  if (summary.armature > 0.0) {
+    y << YAML::Key << "nominal" << YAML::Value << YAML::BeginMap;
+    numbers("armature", std::vector<double>(q.size(), summary.armature),
+            "the plant's (import-urdf --armature), so that the model is exact (kg m^2)");
+    y << YAML::EndMap;
+  }
+  y << YAML::Key << "joint_pd" << YAML::Value << YAML::BeginMap;
+  numbers("kp", summary.kp, "m_i wn^2, m_i = 1 / (M(initial_q)^-1)_ii, wn = 20 rad/s (N m/rad)");
+  numbers("kd", summary.kd, "2 zeta wn m_i, zeta = 1 (N m s/rad)");
   y << YAML::EndMap << YAML::EndMap;
   WriteFileAtomic(path, std::string(y.c_str()) + "\n");
+}
+
+// The geoms of the folded links moved onto the bodies that carry them; the lumped links'
+// collisions left out (mmbench's tool makes the contact there).
+ArmGeometry PlaceGeoms(const ArmTree& arm, ArmGeometry by_link) {
+  ArmGeometry by_body;
+  for (auto& [link, geoms] : by_link) {
+    const auto folded = arm.folded.find(link);
+    if (folded == arm.folded.end()) {
+      LinkGeoms& body = by_body[link];
+      body.visual.insert(body.visual.end(), geoms.visual.begin(), geoms.visual.end());
+      body.collision.insert(body.collision.end(), geoms.collision.begin(), geoms.collision.end());
+      continue;
+    }
+    const FoldedLink& f = folded->second;
+    LinkGeoms& body = by_body[f.onto];
+    const bool lumped = f.onto == arm.tool;
+    for (auto* list : {&geoms.visual, &geoms.collision}) {
+      if (lumped && list == &geoms.collision) continue;
+      for (ImportedGeom& g : *list) {
+        g.origin = ToUrdf(f.pose * FromUrdf(g.origin));
+        (list == &geoms.visual ? body.visual : body.collision).push_back(g);
+      }
+    }
+  }
+  return by_body;
 }
 
 }  // namespace
@@ -65,8 +164,10 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
                      "needs " + std::to_string(n) + " values (one per moving joint), got " +
                          std::to_string(o.initial_q.size()));
   }
+  std::set<std::string> left_out = arm.dropped_links;  // a tool_center and what hangs on it
+  for (const std::string& l : arm.lumped) left_out.erase(l);
   const std::vector<PendingGeom> pending =
-      CollectGeoms(*arm.model, arm.source, o.packages, arm.dropped_links, true);
+      CollectGeoms(*arm.model, arm.source, o.packages, left_out, true);
   tinyxml2::XMLDocument world;
   LoadXml(world, o.world);
   const ToolSpec tool = ReadTool(world, o.world);
@@ -77,9 +178,15 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
   ImportSummary summary;
   summary.robot = arm.model->getName();
   summary.moving_joints = n;
+  summary.tool = arm.tool;
+  summary.lumped = arm.lumped;
+  summary.armature = o.armature;
+  for (const std::string& l : arm.lumped) {
+    summary.lumped_mass += LinkInertia(*arm.model->getLink(l)).mass;
+  }
   const ArmGeometry geometry =
-      ConvertGeoms(pending, (staging / "meshes").string(), summary.mesh_files);
-  ReplaceArm(world, o.world, arm, geometry, o.base_mount);
+      PlaceGeoms(arm, ConvertGeoms(pending, (staging / "meshes").string(), summary.mesh_files));
+  ReplaceArm(world, o.world, arm, geometry, o.base_mount, o.armature);
   SetHeaderComment(world, "\n  Written by mmbench import-urdf from " + o.urdf + ": the world of " +
                               o.world + "\n  (see its comments) with its arm replaced by " +
                               summary.robot +
@@ -95,9 +202,14 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
                      std::string("the imported arm does not load in MuJoCo: ") + error);
   }
   mj_deleteModel(m);
+  std::optional<double> damping, friction;
+  summary.dynamics = JointDynamics(arm, damping, friction);
   summary.scenario = n == SceneIndex::kArmDof;
   if (summary.scenario) {
-    WriteScenario(arm, o.initial_q, out.File("scenario.yaml"));
+    std::vector<double> q = o.initial_q;
+    q.resize(n, 0.0);
+    HoldGains(out.File("robot.urdf"), arm, q, o.armature, summary.kp, summary.kd);
+    WriteScenario(arm, q, summary, damping, friction, out.File("scenario.yaml"));
     const Scene check(LoadScenario(out.File("scenario.yaml")));  // what mmbench run will load
   }
   out.Commit();

@@ -12,6 +12,19 @@
 
 namespace mmbench {
 
+// The rotor inertia the import adds to every moving joint of the plant (and of the scenario's
+// nominal model) unless --armature says otherwise: none, the URDF's own rigid bodies.
+inline constexpr double kDefaultArmature = 0.0;
+// The joint-PD hold of the scenario: per joint, kp = m wn^2 and kd = 2 zeta wn m with
+// m = 1 / (M^-1)_ii, M the nominal joint-space inertia at initial_q (armature included): the
+// inertia the joint meets when the others give way, never more than M_ii. Each joint is then
+// critically damped at wn or faster, well below the control rate (wn T = 0.16 at 125 Hz); M_ii
+// itself can be far more than an arm with parallel axes (the UR5e's at zeros) lets one joint
+// see, and its gains shake such an arm apart at 125 Hz. Rounded to 4 digits, clipped to the
+// scenario's ranges of kp and kd.
+inline constexpr double kHoldNaturalFrequency = 20.0;  // wn (rad/s)
+inline constexpr double kHoldDampingRatio = 1.0;       // zeta (-)
+
 struct ImportOptions {
   std::string urdf;
   std::string out;
@@ -20,14 +33,21 @@ struct ImportOptions {
   PackagePaths packages;
   std::optional<std::array<double, 3>> base_mount;  // in the base frame; default: the world's
   std::vector<double> initial_q;                    // the scenario's; empty: zeros
+  double armature = kDefaultArmature;               // on every moving joint (kg m^2; kg)
   std::string world = std::string(MMBENCH_SOURCE_DIR) + "/models/scene.xml";
 };
 
 struct ImportSummary {
   std::string robot;  // the URDF's robot name
   int moving_joints = 0;
-  int mesh_files = 0;     // STL files written
-  bool scenario = false;  // whether DIR/scenario.yaml was written (6 moving joints)
+  int mesh_files = 0;               // STL files written
+  bool scenario = false;            // whether DIR/scenario.yaml was written (6 moving joints)
+  std::vector<std::string> lumped;  // the links lumped onto the tool link
+  double lumped_mass = 0.0;         // their mass (kg)
+  std::string tool;                 // the tool link
+  double armature = 0.0;            // on every moving joint (kg m^2; kg)
+  std::vector<double> kp, kd;       // the scenario's hold gains (when it was written)
+  std::string dynamics;             // what became of the URDF's joint <dynamics>, "" if none
 };
 
 // Writes the output directory, which appears only once complete. Throws InputError naming the

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "config/problems.h"
+#include "robot_import/rigid_body.h"
 #include "robot_import/xml_util.h"
 
 namespace mmbench {
@@ -30,29 +31,30 @@ void SetPose(XMLElement* e, const urdf::Pose& pose) {
 
 std::string MeshName(const std::string& file) { return std::filesystem::path(file).stem(); }
 
-void AddInertial(XMLDocument& doc, XMLElement* body, const urdf::Inertial& in) {
-  // the inertia about the centre of mass, turned from the URDF's inertial frame to the link's
-  const urdf::Rotation& r = in.origin.rotation;
-  const Eigen::Matrix3d R = Eigen::Quaterniond(r.w, r.x, r.y, r.z).toRotationMatrix();
-  Eigen::Matrix3d I;
-  I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-  const Eigen::Matrix3d I_L = R * I * R.transpose();
+void AddInertial(XMLDocument& doc, XMLElement* body, const RigidInertia& in) {
+  if (!(in.mass > 0.0)) return;
+  const Eigen::Matrix3d& I = in.inertia;
   XMLElement* e = Child(doc, body, "inertial");
-  const urdf::Vector3& p = in.origin.position;
-  e->SetAttribute("pos", Numbers({p.x, p.y, p.z}).c_str());
+  e->SetAttribute("pos", Numbers({in.com.x(), in.com.y(), in.com.z()}).c_str());
   e->SetAttribute("mass", in.mass);
-  e->SetAttribute(
-      "fullinertia",
-      Numbers({I_L(0, 0), I_L(1, 1), I_L(2, 2), I_L(0, 1), I_L(0, 2), I_L(1, 2)}).c_str());
+  e->SetAttribute("fullinertia",
+                  Numbers({I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)}).c_str());
 }
 
-void AddJoint(XMLDocument& doc, XMLElement* body, const urdf::Joint& j) {
+// a hinge or slide; the URDF's <dynamics> as damping and frictionloss (the scenario's
+// robot.joint_damping and robot.joint_friction replace them in mmbench run)
+void AddJoint(XMLDocument& doc, XMLElement* body, const urdf::Joint& j, double armature) {
   XMLElement* e = Child(doc, body, "joint");
   e->SetAttribute("name", j.name.c_str());
   e->SetAttribute("type", j.type == urdf::Joint::PRISMATIC ? "slide" : "hinge");
   e->SetAttribute("axis", Numbers({j.axis.x, j.axis.y, j.axis.z}).c_str());
   if (j.type != urdf::Joint::CONTINUOUS && j.limits && j.limits->lower < j.limits->upper) {
     e->SetAttribute("range", Numbers({j.limits->lower, j.limits->upper}).c_str());
+  }
+  if (armature > 0.0) e->SetAttribute("armature", armature);
+  if (j.dynamics && j.dynamics->damping > 0.0) e->SetAttribute("damping", j.dynamics->damping);
+  if (j.dynamics && j.dynamics->friction > 0.0) {
+    e->SetAttribute("frictionloss", j.dynamics->friction);
   }
 }
 
@@ -103,38 +105,59 @@ void AddMeshAssets(XMLDocument& doc, const ArmGeometry& geometry) {
 class ArmWriter {
  public:
   ArmWriter(XMLDocument& doc, const ArmTree& arm, const ArmGeometry& geometry,
-            const XMLElement* tool)
-      : doc_(doc), arm_(arm), geometry_(geometry), tool_(tool) {}
+            const XMLElement* tool, double armature)
+      : doc_(doc), arm_(arm), geometry_(geometry), tool_(tool), armature_(armature) {}
 
-  void AddLink(const urdf::Link& link, XMLElement* parent) {
-    XMLElement* body = Child(doc_, parent, "body");
-    body->SetAttribute("name", link.name.c_str());
-    if (link.parent_joint) SetPose(body, link.parent_joint->parent_to_joint_origin_transform);
-    if (link.inertial && link.inertial->mass > 0.0) AddInertial(doc_, body, *link.inertial);
-    if (link.parent_joint && link.parent_joint->type != urdf::Joint::FIXED) {
-      AddJoint(doc_, body, *link.parent_joint);
+  // the root and the links fixed to it as the mount body, the rest of the arm below it
+  void AddMount(XMLElement* mount) {
+    AddContent(arm_.root, mount);
+    for (const auto& [name, folded] : arm_.folded) {
+      if (folded.onto != arm_.root) continue;
+      for (const urdf::LinkSharedPtr& child : arm_.model->getLink(name)->child_links) {
+        if (arm_.Kept(*child) && !arm_.folded.count(child->name)) {
+          AddLink(*child, mount, folded.pose);
+        }
+      }
     }
-    if (const auto it = geometry_.find(link.name); it != geometry_.end()) {
+  }
+
+ private:
+  // the body of `link` in `parent`, the body of a link at `X_PL` from the parent body's frame
+  void AddLink(const urdf::Link& link, XMLElement* parent, const Eigen::Isometry3d& X_PL) {
+    XMLElement* body = Child(doc_, parent, "body");
+    body->SetAttribute("name", arm_.BodyName(link.name).c_str());
+    const urdf::Joint& joint = *link.parent_joint;
+    SetPose(body, X_PL.matrix() == Eigen::Matrix4d::Identity()
+                      ? joint.parent_to_joint_origin_transform
+                      : ToUrdf(X_PL * FromUrdf(joint.parent_to_joint_origin_transform)));
+    AddContent(link.name, body);
+    if (joint.type != urdf::Joint::FIXED) AddJoint(doc_, body, joint, armature_);
+    for (const urdf::LinkSharedPtr& child : link.child_links) {
+      if (arm_.Kept(*child)) AddLink(*child, body, Eigen::Isometry3d::Identity());
+    }
+  }
+
+  // the inertial of `link`'s body (with what is folded onto it), its geoms, mmbench's tool
+  void AddContent(const std::string& link, XMLElement* body) {
+    AddInertial(doc_, body, BodyInertia(arm_, link));
+    if (const auto it = geometry_.find(link); it != geometry_.end()) {
       for (const ImportedGeom& g : it->second.visual) AddGeom(doc_, body, g, kVisualClass);
       for (const ImportedGeom& g : it->second.collision) AddGeom(doc_, body, g, "arm_collision");
     }
-    if (link.name == arm_.tool) {
+    if (link == arm_.tool) {
       XMLElement* tool = tool_->DeepClone(&doc_)->ToElement();
       tool->SetAttribute("pos", "0 0 0");
       tool->SetAttribute("quat",
                          Numbers({kToolQuatInToolLink.begin(), kToolQuatInToolLink.end()}).c_str());
       body->InsertEndChild(tool);
     }
-    for (const urdf::LinkSharedPtr& child : link.child_links) {
-      if (arm_.Kept(*child)) AddLink(*child, body);
-    }
   }
 
- private:
   XMLDocument& doc_;
   const ArmTree& arm_;
   const ArmGeometry& geometry_;
   const XMLElement* tool_;
+  double armature_;
 };
 
 XMLElement* FindArm(XMLDocument& world, const std::string& world_file) {
@@ -219,8 +242,8 @@ ToolSpec ReadTool(XMLDocument& world, const std::string& world_file) {
 }
 
 void ReplaceArm(XMLDocument& world, const std::string& world_file, const ArmTree& arm,
-                const ArmGeometry& geometry,
-                const std::optional<std::array<double, 3>>& base_mount) {
+                const ArmGeometry& geometry, const std::optional<std::array<double, 3>>& base_mount,
+                double armature) {
   XMLElement* old_arm = FindArm(world, world_file);
   const XMLElement* tool = FindTool(world, world_file);
 
@@ -255,7 +278,7 @@ void ReplaceArm(XMLDocument& world, const std::string& world_file, const ArmTree
   if (const char* quat = old_arm->Attribute("quat")) arm_base->SetAttribute("quat", quat);
   Child(world, arm_base, "site")->SetAttribute("name", "arm_mount");
   arm_base->LastChildElement("site")->SetAttribute("size", 0.01);
-  ArmWriter(world, arm, geometry, tool).AddLink(*arm.model->getRoot(), arm_base);
+  ArmWriter(world, arm, geometry, tool, armature).AddMount(arm_base);
   old_arm->Parent()->InsertAfterChild(old_arm, arm_base);
   old_arm->Parent()->DeleteChild(old_arm);
 }

@@ -1,6 +1,7 @@
 // The imported arm as MJCF, written into mmbench's world (models/scene.xml read as a DOM): links
-// become bodies (fixed joints: nested bodies without joints), moving joints hinges or slides with
-// one <joint>_motor each, visuals and collisions geoms; mmbench's tool sits on the tool link.
+// become bodies (fixed joints: nested bodies without joints; the root and its fixed links the
+// mount body arm_base; the links lumped onto the tool link none), moving joints hinges or slides
+// with one <joint>_motor each, visuals and collisions geoms; mmbench's tool sits on the tool link.
 #pragma once
 
 #include <tinyxml2.h>
@@ -46,10 +47,12 @@ ToolSpec ReadTool(tinyxml2::XMLDocument& world, const std::string& world_file);
 
 // Replaces the arm of `world` (body arm_base, its subtree and default class, the motors of its
 // joints) by `arm`, mounted at `base_mount` in the base's frame (default: where the world's arm
-// sits), with mmbench's tool on the tool link, and adds the mesh assets of `geometry`.
+// sits), with `armature` (kg m^2; kg) on every moving joint and mmbench's tool on the tool link,
+// and adds the mesh assets of `geometry` (keyed by the link whose body carries them; the root's
+// go on arm_base). The root and the links fixed to it are arm_base itself.
 void ReplaceArm(tinyxml2::XMLDocument& world, const std::string& world_file, const ArmTree& arm,
-                const ArmGeometry& geometry,
-                const std::optional<std::array<double, 3>>& base_mount);
+                const ArmGeometry& geometry, const std::optional<std::array<double, 3>>& base_mount,
+                double armature);
 
 // Adds the visuals of `geometry` (keyed by body name, posed in those bodies' frames) to the
 // bodies of `world` as geoms of class arm_visual (group 2, no contact, no mass), with their mesh

@@ -15,6 +15,25 @@ void SetOrigin(XMLElement* e, const Eigen::Vector3d& xyz, const Eigen::Vector3d&
   e->SetAttribute("rpy", Numbers({rpy.x(), rpy.y(), rpy.z()}).c_str());
 }
 
+// replaces the <inertial> of `link` by `in`, given in the link frame
+void SetInertial(XMLDocument& doc, XMLElement* link, const RigidInertia& in) {
+  if (XMLElement* old = link->FirstChildElement("inertial")) link->DeleteChild(old);
+  XMLElement* inertial = doc.NewElement("inertial");
+  link->InsertFirstChild(inertial);
+  SetOrigin(Child(doc, inertial, "origin"), in.com, Eigen::Vector3d::Zero());
+  Child(doc, inertial, "mass")->SetAttribute("value", in.mass);
+  XMLElement* inertia = Child(doc, inertial, "inertia");
+  const Eigen::Matrix3d& I = in.inertia;
+  for (const auto& [name, value] : {std::pair{"ixx", I(0, 0)},
+                                    {"iyy", I(1, 1)},
+                                    {"izz", I(2, 2)},
+                                    {"ixy", I(0, 1)},
+                                    {"ixz", I(0, 2)},
+                                    {"iyz", I(1, 2)}}) {
+    inertia->SetAttribute(name, value);
+  }
+}
+
 }  // namespace
 
 void WriteNominalUrdf(const ArmTree& arm, const ToolSpec& tool, const std::string& path) {
@@ -29,6 +48,9 @@ void WriteNominalUrdf(const ArmTree& arm, const ToolSpec& tool, const std::strin
         (tag == "joint" && child && arm.dropped_links.count(child->Attribute("link")))) {
       robot->DeleteChild(e);
     } else if (tag == "link") {
+      if (!arm.lumped.empty() && e->Attribute("name", arm.tool.c_str())) {
+        SetInertial(doc, e, BodyInertia(arm, arm.tool));
+      }
       for (XMLElement* g = e->FirstChildElement(); g;) {
         XMLElement* g_next = g->NextSiblingElement();
         const XMLElement* geometry = g->FirstChildElement("geometry");
@@ -66,11 +88,13 @@ void WriteNominalUrdf(const ArmTree& arm, const ToolSpec& tool, const std::strin
   SetOrigin(Child(doc, joint, "origin"), q_LT * centre,
             q_LT.toRotationMatrix().eulerAngles(2, 1, 0).reverse());
 
-  SetHeaderComment(doc, "\n  The nominal model of " + arm.model->getName() +
-                            ", written by mmbench import-urdf from " + arm.source +
-                            ":\n  its mesh geometry and the links below " + arm.tool +
-                            " left out, mmbench's wiping tool added\n  as link tool_center "
-                            "(mass at the sphere's centre, as in the scene).\n");
+  SetHeaderComment(doc,
+                   "\n  The nominal model of " + arm.model->getName() +
+                       ", written by mmbench import-urdf from " + arm.source +
+                       ":\n  its mesh geometry and the links below " + arm.tool +
+                       " left out (their mass lumped onto it, but for a\n  tool_center's), "
+                       "mmbench's wiping tool added as link tool_center (mass at the\n  sphere's "
+                       "centre, as in the scene).\n");
   SaveXml(doc, path);
 }
 

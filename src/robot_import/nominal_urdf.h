@@ -1,6 +1,7 @@
 // The controllers' nominal model of an imported arm: the input URDF without its mesh geometry
 // (the nominal model needs kinematics and inertia only) and without the links below the tool
-// link, plus mmbench's tool as the fixed link tool_center, placed as in the scene.
+// link (whose mass the tool link carries instead), plus mmbench's tool as the fixed link
+// tool_center, placed as in the scene.
 #pragma once
 
 #include <string>

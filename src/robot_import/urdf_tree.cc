@@ -1,11 +1,13 @@
 #include "robot_import/urdf_tree.h"
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
 #include "config/problems.h"
 #include "model/urdf_chain.h"
 #include "model/urdf_parse.h"
+#include "robot_import/rigid_body.h"
 
 namespace mmbench {
 namespace {
@@ -16,13 +18,63 @@ const std::set<std::string> kReservedNames = {"arm_base", "mir_base", "tool",   
 
 bool Moving(const urdf::Joint& joint) { return joint.type != urdf::Joint::FIXED; }
 
-// whether `link` is moved by its joint or a moving joint lies below it
-bool InMovingChain(const urdf::Link& link) {
+// whether `link` is moved by its joint or a moving joint lies below it, outside `skipped`
+bool InMovingChain(const urdf::Link& link, const std::set<std::string>& skipped) {
+  if (skipped.count(link.name)) return false;
   if (link.parent_joint && Moving(*link.parent_joint)) return true;
   for (const urdf::LinkSharedPtr& child : link.child_links) {
-    if (InMovingChain(*child)) return true;
+    if (InMovingChain(*child, skipped)) return true;
   }
   return false;
+}
+
+// DefaultPosition, `depth` mimic steps in: urdfdom does not check mimics for cycles
+double DefaultPositionOf(const urdf::ModelInterface& model, const urdf::Joint& joint, int depth) {
+  double q = 0.0;
+  if (joint.mimic && depth < 16) {
+    if (const urdf::JointConstSharedPtr source = model.getJoint(joint.mimic->joint_name)) {
+      q = joint.mimic->multiplier * DefaultPositionOf(model, *source, depth + 1) +
+          joint.mimic->offset;
+    }
+  }
+  if (joint.type != urdf::Joint::CONTINUOUS && joint.limits &&
+      joint.limits->lower < joint.limits->upper) {
+    q = std::clamp(q, joint.limits->lower, joint.limits->upper);
+  }
+  return q;
+}
+
+// whether the moving joints below `link` are a hand's, not the arm's: they branch into two or
+// more moving chains before any moving joint (a hand's fingers), or there are none
+bool HoldsHand(const urdf::Link& link) {
+  std::vector<const urdf::Link*> moving;
+  for (const urdf::LinkSharedPtr& child : link.child_links) {
+    if (InMovingChain(*child, {})) moving.push_back(child.get());
+  }
+  if (moving.size() != 1) return true;
+  return !Moving(*moving[0]->parent_joint) && HoldsHand(*moving[0]);
+}
+
+// the root and the links fixed to it, folded onto the root
+void FoldMount(const urdf::Link& link, const Eigen::Isometry3d& X_RL, ArmTree& arm) {
+  arm.folded[link.name] = {arm.root, X_RL};
+  for (const urdf::LinkSharedPtr& child : link.child_links) {
+    if (!Moving(*child->parent_joint)) {
+      FoldMount(*child, X_RL * JointPose(*child->parent_joint, 0.0), arm);
+    }
+  }
+}
+
+// the links below the tool link, at their joints' default positions, lumped onto it
+void FoldBelowTool(const urdf::Link& link, const Eigen::Isometry3d& X_TL, ArmTree& arm) {
+  for (const urdf::LinkSharedPtr& child : link.child_links) {
+    if (child->name == kToolCenterLink) continue;
+    const urdf::Joint& j = *child->parent_joint;
+    const Eigen::Isometry3d X_TC = X_TL * JointPose(j, DefaultPosition(*arm.model, j));
+    arm.folded[child->name] = {arm.tool, X_TC};
+    arm.lumped.push_back(child->name);
+    FoldBelowTool(*child, X_TC, arm);
+  }
 }
 
 void CollectBelow(const urdf::Link& link, std::set<std::string>& names) {
@@ -62,22 +114,38 @@ ArmTree ReadArmTree(const std::string& path, const std::string& tool_link) {
   arm.source = path;
   arm.model = ParseUrdfFile(path);
 
+  // below a given tool link that holds a hand, anything goes: it is lumped
+  std::set<std::string> below_tool;
+  if (!tool_link.empty()) {
+    const urdf::LinkConstSharedPtr tool = arm.model->getLink(tool_link);
+    if (!tool) fail("no link named '" + tool_link + "' (--tool-link)");
+    if (HoldsHand(*tool)) CollectBelow(*tool, below_tool);
+  }
+
   // follow the moving chain from the root: at most one child may lead on to a moving joint
   urdf::LinkConstSharedPtr link = arm.model->getRoot();
   arm.root = link->name;
   for (;;) {
     urdf::LinkConstSharedPtr next;
     for (const urdf::LinkSharedPtr& child : link->child_links) {
-      if (!InMovingChain(*child)) continue;
+      if (!InMovingChain(*child, below_tool)) continue;
       if (next) {
         fail("link '" + link->name + "' branches into two moving chains (through joints '" +
              next->parent_joint->name + "' and '" + child->parent_joint->name +
-             "'); mmbench imports one serial chain");
+             "'); mmbench imports one serial chain" +
+             (tool_link.empty() ? " (a hand's fingers? --tool-link HAND lumps everything below "
+                                  "HAND onto it)"
+                                : ""));
       }
       next = child;
     }
     if (!next) break;
     if (Moving(*next->parent_joint)) {
+      if (const urdf::JointMimicSharedPtr& mimic = next->parent_joint->mimic) {
+        fail("joint '" + next->parent_joint->name + "' mimics joint '" + mimic->joint_name +
+             "': mmbench imports no mimic joint in the arm's chain (one below the tool link is "
+             "lumped onto it)");
+      }
       arm.moving_joints.push_back(next->parent_joint);
       if (!next->inertial || !(next->inertial->mass > 0.0)) {
         fail("link '" + next->name + "' is moved by joint '" + next->parent_joint->name +
@@ -97,9 +165,12 @@ ArmTree ReadArmTree(const std::string& path, const std::string& tool_link) {
   if (!up) {
     fail("link '" + arm.tool + "' is not at the end of the moving chain (link '" + link->name +
          "' or a link fixed below it): joint '" + arm.moving_joints.back()->name +
-         "' would move the tool without being part of the arm");
+         "' would move the tool without being part of the arm (below the tool link, mmbench "
+         "lumps a hand only: moving joints that branch into two or more chains)");
   }
   CollectBelow(*tool, arm.dropped_links);
+  FoldMount(*arm.model->getRoot(), Eigen::Isometry3d::Identity(), arm);
+  FoldBelowTool(*tool, Eigen::Isometry3d::Identity(), arm);
 
   for (const auto& [name, l] : arm.model->links_) {
     if (arm.Kept(*l) && kReservedNames.count(name)) {
@@ -107,15 +178,35 @@ ArmTree ReadArmTree(const std::string& path, const std::string& tool_link) {
     }
   }
   for (const auto& [name, j] : arm.model->joints_) {
-    if (kReservedNames.count(name)) {
+    if (!arm.dropped_links.count(j->child_link_name) && kReservedNames.count(name)) {
       fail("joint '" + name + "' has a name that mmbench's scene uses itself");
     }
+  }
+  // MuJoCo's world body is "world": a link of that name with a body of its own is renamed
+  for (const auto& [name, l] : arm.model->links_) {
+    if (name != "world" || !arm.Kept(*l) || arm.folded.count(name)) continue;
+    std::string body = "world_link";
+    while (arm.model->links_.count(body)) body += "_";
+    arm.renamed[name] = body;
   }
   return arm;
 }
 
 double EffortLimit(const urdf::Joint& joint) {
   return joint.limits && joint.limits->effort > 0.0 ? joint.limits->effort : 1000.0;
+}
+
+double DefaultPosition(const urdf::ModelInterface& model, const urdf::Joint& joint) {
+  return DefaultPositionOf(model, joint, 0);
+}
+
+RigidInertia BodyInertia(const ArmTree& arm, const std::string& link) {
+  RigidInertia sum;
+  if (!arm.folded.count(link)) sum = LinkInertia(*arm.model->getLink(link));
+  for (const auto& [name, f] : arm.folded) {
+    if (f.onto == link) sum = Sum(sum, Moved(LinkInertia(*arm.model->getLink(name)), f.pose));
+  }
+  return sum;
 }
 
 }  // namespace mmbench

@@ -1,16 +1,31 @@
 // The arm of a URDF as mmbench imports it: the moving joints form one serial chain from the root
-// link to the tool link (fixed branches such as sensor frames are kept); links below the tool
-// link are left out, since mmbench's tool takes their place.
+// link to the tool link (fixed branches such as sensor frames are kept). The root and the links
+// fixed to it are folded into the mount; the links below the tool link (a hand and its fingers,
+// at their default positions) are lumped onto the tool link, whose body carries their mass.
 #pragma once
 
 #include <urdf_model/model.h>
 #include <urdf_world/types.h>
 
+#include <Eigen/Geometry>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "robot_import/rigid_body.h"
+
 namespace mmbench {
+
+// A link without a body of its own: its frame in the frame of the link whose body carries it.
+struct FoldedLink {
+  std::string onto;  // the root link (the mount body arm_base) or the tool link
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+
+// The link named so below the tool link is mmbench's own tool (as in models/ur5e_nominal.urdf):
+// left out with its subtree, not lumped, since the scene's tool takes its place.
+inline constexpr const char* kToolCenterLink = "tool_center";
 
 struct ArmTree {
   urdf::ModelInterfaceSharedPtr model;
@@ -19,8 +34,17 @@ struct ArmTree {
   std::string tool;                                      // the link mmbench's tool is attached to
   std::vector<urdf::JointConstSharedPtr> moving_joints;  // root to tool
   std::set<std::string> dropped_links;                   // the links below the tool link
+  std::vector<std::string> lumped;  // those lumped onto the tool link, in tree order
+  // the root and the links fixed to it (onto the root), and the lumped links (onto the tool)
+  std::map<std::string, FoldedLink> folded;
+  std::map<std::string, std::string> renamed;  // link -> its body's name, where not the same
 
   bool Kept(const urdf::Link& link) const { return !dropped_links.count(link.name); }
+  // the MJCF body of a kept link that is not folded: its name, "world" renamed (MuJoCo's own)
+  std::string BodyName(const std::string& link) const {
+    const auto it = renamed.find(link);
+    return it == renamed.end() ? link : it->second;
+  }
 };
 
 // Parses the URDF file at `path`; throws InputError naming it when it cannot, or when a joint
@@ -28,13 +52,22 @@ struct ArmTree {
 urdf::ModelInterfaceSharedPtr ParseUrdfFile(const std::string& path);
 
 // Parses the URDF file at `path` (ParseUrdfFile) and checks it as an arm to import: one chain of
-// moving joints, mass on every moving link, no name that mmbench's scene uses itself.
-// `tool_link` "" picks the child link of the last moving joint. Throws InputError naming the file
-// and the offending link or joint.
+// moving joints (no mimic joint) from the root to the tool link, mass on every moving link, no
+// name that mmbench's scene uses itself. `tool_link` "" picks the child link of the last moving
+// joint; below a given tool link, anything goes (moving and mimic joints: lumped). Throws
+// InputError naming the file and the offending link or joint.
 ArmTree ReadArmTree(const std::string& path, const std::string& tool_link);
 
 // The effort limit of a moving joint (N m or N): the URDF's, or when it gives none 1000, the
 // largest torque limit a scenario takes.
 double EffortLimit(const urdf::Joint& joint);
+
+// The position of a joint below the tool link at which it is lumped: 0 within its limits (the
+// nearer limit when 0 lies outside them); a mimic joint follows its joint's.
+double DefaultPosition(const urdf::ModelInterface& model, const urdf::Joint& joint);
+
+// The mass of the body of `link` (the root's: the mount's) in its frame: the link's own, and
+// that of the links folded onto it (FoldedLink), summed by the parallel-axis theorem.
+RigidInertia BodyInertia(const ArmTree& arm, const std::string& link);
 
 }  // namespace mmbench

@@ -73,6 +73,75 @@ endfacet
 endsolid tetra
 )";
 
+const char* const kWorldRoot = R"(<link name="world"/>
+  <joint name="world_joint" type="fixed">
+    <parent link="world"/><child link="base_link"/>
+    <origin xyz="0 0 -0.01" rpy="0 0 0.3"/>
+  </joint>
+)";
+
+const char* const kTwoFingerHand = R"(<link name="hand">
+    <inertial>
+      <origin xyz="0 0.005 0.04" rpy="0 0 0.3"/>
+      <mass value="0.6"/>
+      <inertia ixx="0.001" ixy="0.0001" ixz="0" iyy="0.0012" iyz="0" izz="0.0008"/>
+    </inertial>
+    <visual>
+      <geometry><mesh filename="package://test_description/meshes/cube.dae" scale="0.5 0.5 0.5"/>
+      </geometry>
+    </visual>
+  </link>
+  <link name="left_finger">
+    <inertial>
+      <origin xyz="0 0.01 0.02"/>
+      <mass value="0.05"/>
+      <inertia ixx="1e-5" ixy="0" ixz="0" iyy="1.2e-5" iyz="0" izz="5e-6"/>
+    </inertial>
+    <visual><geometry><mesh filename="meshes/tetra.stl" scale="0.2 0.2 0.4"/></geometry></visual>
+    <collision><geometry><box size="0.01 0.01 0.04"/></geometry></collision>
+  </link>
+  <link name="right_finger">
+    <inertial>
+      <origin xyz="0 -0.01 0.02" rpy="0 0 3.141592653589793"/>
+      <mass value="0.05"/>
+      <inertia ixx="1e-5" ixy="0" ixz="0" iyy="1.2e-5" iyz="0" izz="5e-6"/>
+    </inertial>
+    <collision><geometry><box size="0.01 0.01 0.04"/></geometry></collision>
+  </link>
+  <link name="hand_camera"/>
+  <joint name="tool0-hand" type="fixed">
+    <parent link="tool0"/><child link="hand"/>
+    <origin xyz="0 0 0.01" rpy="0 0 0.7853981633974483"/>
+  </joint>
+  <joint name="left_finger_joint" type="prismatic">
+    <parent link="hand"/><child link="left_finger"/>
+    <origin xyz="0 0 0.0584"/>
+    <axis xyz="0 1 0"/>
+    <limit lower="0.01" upper="0.04" effort="20" velocity="0.2"/>
+  </joint>
+  <joint name="right_finger_joint" type="prismatic">
+    <parent link="hand"/><child link="right_finger"/>
+    <origin xyz="0 0 0.0584"/>
+    <axis xyz="0 -1 0"/>
+    <limit lower="0" upper="0.04" effort="20" velocity="0.2"/>
+    <mimic joint="left_finger_joint" multiplier="1" offset="0.005"/>
+  </joint>
+  <joint name="hand_camera_joint" type="fixed">
+    <parent link="hand"/><child link="hand_camera"/>
+    <origin xyz="0.05 0 0.02" rpy="0 1.5707963267948966 0"/>
+  </joint>
+)";
+
+std::string WithoutToolCenter(std::string urdf) {
+  for (const auto& [from, to] :
+       {std::pair<std::string, std::string>{"<link name=\"tool_center\">", "</link>"},
+        {"<joint name=\"tool0-tool_center\"", "</joint>"}}) {
+    const size_t at = urdf.find(from);
+    urdf.erase(at, urdf.find(to, at) + to.size() - at);
+  }
+  return urdf;
+}
+
 std::string TestArmUrdf(const std::string& extra) {
   return R"(<?xml version="1.0"?>
 <robot name="test_arm">

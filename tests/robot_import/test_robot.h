@@ -25,6 +25,19 @@ std::string TestArmUrdf(const std::string& extra = "");
 // `extra` goes inside <robot>.
 std::string Ur5eUrdfWithVisuals(const std::string& extra = "");
 
+// For Ur5eUrdfWithVisuals' `extra`: ROS's root, a link "world" with a fixed "world_joint" to
+// base_link, 0.01 m down and turned about z.
+extern const char* const kWorldRoot;
+
+// For Ur5eUrdfWithVisuals' `extra`: a two-finger hand fixed on tool0 (0.6 kg, the cube scaled by
+// 0.5 as visual); prismatic fingers (0.05 kg each, a box collision, the tetrahedron scaled
+// 0.2 x 0.2 x 0.4 as visual): left_finger_joint (limits 0.01-0.04 m, so at 0.01 by default) and
+// right_finger_joint, its mimic (offset 0.005: at 0.015); a massless camera frame on the hand.
+extern const char* const kTwoFingerHand;
+
+// `urdf` without the link tool_center and its joint (a description of one's own has none).
+std::string WithoutToolCenter(std::string urdf);
+
 // Writes `urdf` as dir/robot/arm.urdf and the meshes beside it (the package test_description is
 // dir/robot); returns the URDF's path.
 std::filesystem::path WriteTestRobot(const std::filesystem::path& dir, const std::string& urdf);

@@ -114,6 +114,17 @@ target_link_libraries(mmbench_core PUBLIC
 target_compile_definitions(mmbench_core PUBLIC
   MMBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
+# reports: one self-contained HTML page of an output folder; the top layer, which only the command
+# line includes
+add_library(mmbench_report
+  src/report/html.cc
+  src/report/markdown.cc
+  src/report/folder.cc
+  src/report/parts.cc
+  src/report/report.cc
+)
+target_link_libraries(mmbench_report PUBLIC mmbench_core)
+
 # off-screen rendering (OSMesa, no display or GPU): frames, video and composite of a run
 add_library(mmbench_render
   src/render/offscreen_context.cc
@@ -140,9 +151,10 @@ add_executable(mmbench
   src/cli/cmd_coupling.cc
   src/cli/cmd_sweep.cc
   src/cli/cmd_import_urdf.cc
+  src/cli/cmd_report.cc
   src/cli/option_checks.cc
 )
-target_link_libraries(mmbench PRIVATE mmbench_core mmbench_render CLI11::CLI11)
+target_link_libraries(mmbench PRIVATE mmbench_core mmbench_render mmbench_report CLI11::CLI11)
 target_include_directories(mmbench PRIVATE src)
 
 include(CTest)

@@ -13,6 +13,7 @@ packages=(
   parallel                          # GNU parallel: the sweep test's shards at once
   slurm-wlm munge                   # a single-node Slurm 22.05: tests/scripts/slurm_test.sh
   clang libclang-rt-14-dev          # libFuzzer and clang's sanitizers: scripts/test.sh's fuzzing
+  chromium                          # headless: tests/scripts/report_chromium_test.sh loads a report
 )
 
 missing=()

@@ -39,6 +39,8 @@ mmbench_test(render_test render/render_test.cc render/render_cli_test.cc)
 target_link_libraries(render_test PRIVATE mmbench_render PkgConfig::LIBPNG)
 mmbench_test(robot_import_test robot_import/import_test.cc robot_import/import_errors_test.cc
              robot_import/import_names_test.cc robot_import/test_robot.cc)
+mmbench_test(report_test report/report_test.cc)
+target_link_libraries(report_test PRIVATE mmbench_report)
 mmbench_test(controllers_test controllers/filters_test.cc controllers/task_impedance_test.cc
              controllers/task_terms_test.cc controllers/update_allocation_test.cc
              support/allocation_counter.cc)
@@ -72,6 +74,11 @@ if(Python3_FOUND)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_run_test.sh
                    $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
   set_tests_properties(plot_run PROPERTIES SKIP_RETURN_CODE 77)
+  # mmbench report of results/paper in headless Chromium; skipped without chromium
+  add_test(NAME report_chromium
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report_chromium_test.sh
+                   $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
+  set_tests_properties(report_chromium PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # docs/cluster.md's Slurm job array and merge on a single-node Slurm that the test starts;

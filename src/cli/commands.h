@@ -31,5 +31,7 @@ void SetupCouplingCommand(CLI::App& app);
 void SetupSweepCommand(CLI::App& app);
 // mmbench import-urdf: a URDF robot turned into a scene and nominal model (src/robot_import/).
 void SetupImportUrdfCommand(CLI::App& app);
+// mmbench report: one self-contained HTML page of an output folder (src/report/).
+void SetupReportCommand(CLI::App& app);
 
 }  // namespace mmbench

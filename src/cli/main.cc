@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   mmbench::SetupCouplingCommand(app);
   mmbench::SetupSweepCommand(app);
   mmbench::SetupImportUrdfCommand(app);
+  mmbench::SetupReportCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -1,0 +1,197 @@
+#include "report/markdown.h"
+
+#include <algorithm>
+#include <regex>
+#include <sstream>
+#include <vector>
+
+#include "report/html.h"
+
+namespace mmbench {
+namespace {
+
+std::string Trim(const std::string& s) {
+  const size_t first = s.find_first_not_of(" \t\r");
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
+}
+
+bool Blank(const std::string& line) { return Trim(line).empty(); }
+
+size_t Indent(const std::string& line) {
+  const size_t n = line.find_first_not_of(' ');
+  return n == std::string::npos ? line.size() : n;
+}
+
+// Text outside code spans: links and images as their text, escaped, **bold** as <strong>.
+std::string InlineText(const std::string& text) {
+  static const std::regex link(R"(!?\[([^\]]*)\]\([^)\s]*\))");
+  static const std::regex bold(R"(\*\*([^*]+)\*\*)");
+  const std::string plain = std::regex_replace(text, link, "$1");
+  return std::regex_replace(EscapeHtml(plain), bold, "<strong>$1</strong>");
+}
+
+// The cells of a table row, split at the pipes outside code spans and not escaped.
+std::vector<std::string> Cells(const std::string& row) {
+  std::string line = Trim(row);
+  if (!line.empty() && line.front() == '|') line.erase(0, 1);
+  if (!line.empty() && line.back() == '|' && (line.size() < 2 || line[line.size() - 2] != '\\')) {
+    line.pop_back();
+  }
+  std::vector<std::string> cells(1);
+  bool code = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (c == '\\' && i + 1 < line.size() && line[i + 1] == '|') {
+      cells.back() += '|';
+      ++i;
+    } else if (c == '`') {
+      code = !code;
+      cells.back() += c;
+    } else if (c == '|' && !code) {
+      cells.emplace_back();
+    } else {
+      cells.back() += c;
+    }
+  }
+  for (std::string& cell : cells) cell = Trim(cell);
+  return cells;
+}
+
+bool TableRow(const std::string& line) { return Trim(line).rfind('|', 0) == 0; }
+
+bool SeparatorRow(const std::string& line) {
+  if (!TableRow(line)) return false;
+  for (const std::string& cell : Cells(line)) {
+    if (cell.empty() || cell.find_first_not_of(":-") != std::string::npos) return false;
+  }
+  return true;
+}
+
+// "- ", "* " or "1. " at the start of a line (after its indent): the item's text, or false.
+bool ListItem(const std::string& line, bool* ordered, std::string* text) {
+  const std::string t = Trim(line);
+  if (t.size() > 2 && (t[0] == '-' || t[0] == '*') && t[1] == ' ') {
+    *ordered = false;
+    *text = Trim(t.substr(2));
+    return true;
+  }
+  size_t digits = 0;
+  while (digits < t.size() && std::isdigit(static_cast<unsigned char>(t[digits]))) ++digits;
+  if (digits > 0 && digits + 1 < t.size() && t[digits] == '.' && t[digits + 1] == ' ') {
+    *ordered = true;
+    *text = Trim(t.substr(digits + 2));
+    return true;
+  }
+  return false;
+}
+
+int HeadingLevel(const std::string& line) {
+  size_t n = 0;
+  while (n < line.size() && line[n] == '#') ++n;
+  return n >= 1 && n <= 6 && n < line.size() && line[n] == ' ' ? static_cast<int>(n) : 0;
+}
+
+}  // namespace
+
+std::string InlineMarkdown(const std::string& text) {
+  std::string out;
+  size_t at = 0;
+  while (at < text.size()) {
+    const size_t open = text.find('`', at);
+    const size_t close = open == std::string::npos ? open : text.find('`', open + 1);
+    if (close == std::string::npos) {
+      out += InlineText(text.substr(at));
+      break;
+    }
+    out += InlineText(text.substr(at, open - at));
+    out += "<code>" + EscapeHtml(text.substr(open + 1, close - open - 1)) + "</code>";
+    at = close + 1;
+  }
+  return out;
+}
+
+std::string MarkdownToHtml(const std::string& markdown, int heading_shift) {
+  std::vector<std::string> lines;
+  std::istringstream in(markdown);
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  std::ostringstream html;
+  size_t i = 0;
+  const auto starts_block = [&](size_t k) {
+    bool ordered;
+    std::string text;
+    return HeadingLevel(lines[k]) > 0 || Trim(lines[k]).rfind("```", 0) == 0 ||
+           (TableRow(lines[k]) && k + 1 < lines.size() && SeparatorRow(lines[k + 1])) ||
+           ListItem(lines[k], &ordered, &text);
+  };
+  while (i < lines.size()) {
+    const std::string& line = lines[i];
+    bool ordered = false;
+    std::string item;
+    if (Blank(line)) {
+      ++i;
+    } else if (const int level = HeadingLevel(line)) {
+      const int h = std::min(6, level + heading_shift);
+      html << "<h" << h << '>' << InlineMarkdown(Trim(line.substr(level))) << "</h" << h << ">\n";
+      ++i;
+    } else if (Trim(line).rfind("```", 0) == 0) {  // fenced code, to the closing fence
+      std::string code;
+      for (++i; i < lines.size() && Trim(lines[i]).rfind("```", 0) != 0; ++i) {
+        code += lines[i] + '\n';
+      }
+      ++i;
+      html << "<pre><code>" << EscapeHtml(code) << "</code></pre>\n";
+    } else if (Indent(line) >= 4) {  // indented code
+      std::string code;
+      for (; i < lines.size() && (Indent(lines[i]) >= 4 || Blank(lines[i])); ++i) {
+        code += (Blank(lines[i]) ? "" : lines[i].substr(4)) + '\n';
+      }
+      while (!code.empty() && code.size() >= 2 && code[code.size() - 2] == '\n') code.pop_back();
+      html << "<pre><code>" << EscapeHtml(code) << "</code></pre>\n";
+    } else if (TableRow(line) && i + 1 < lines.size() && SeparatorRow(lines[i + 1])) {
+      html << "<div class=\"table\"><table>\n<thead><tr>";
+      for (const std::string& cell : Cells(line)) html << "<th>" << InlineMarkdown(cell) << "</th>";
+      html << "</tr></thead>\n<tbody>\n";
+      for (i += 2; i < lines.size() && TableRow(lines[i]); ++i) {
+        html << "<tr>";
+        for (const std::string& cell : Cells(lines[i])) {
+          html << "<td>" << InlineMarkdown(cell) << "</td>";
+        }
+        html << "</tr>\n";
+      }
+      html << "</tbody></table></div>\n";
+    } else if (ListItem(line, &ordered, &item)) {
+      const char* tag = ordered ? "ol" : "ul";
+      html << '<' << tag << ">\n";
+      bool again = true;
+      while (again) {
+        // the item's continuation lines: indented, not blank, not a new item
+        for (++i; i < lines.size() && !Blank(lines[i]) && Indent(lines[i]) > 0; ++i) {
+          bool o;
+          std::string t;
+          if (ListItem(lines[i], &o, &t)) break;
+          item += ' ' + Trim(lines[i]);
+        }
+        html << "<li>" << InlineMarkdown(item) << "</li>\n";
+        size_t next = i;
+        while (next < lines.size() && Blank(lines[next])) ++next;
+        bool o = false;
+        again = next < lines.size() && ListItem(lines[next], &o, &item) && o == ordered;
+        if (again) i = next;
+      }
+      html << "</" << tag << ">\n";
+    } else {  // a paragraph, to a blank line or the next block
+      std::string text = Trim(line);
+      for (++i; i < lines.size() && !Blank(lines[i]) && !starts_block(i); ++i) {
+        text += ' ' + Trim(lines[i]);
+      }
+      html << "<p>" << InlineMarkdown(text) << "</p>\n";
+    }
+  }
+  return html.str();
+}
+
+}  // namespace mmbench

@@ -1,0 +1,222 @@
+// mmbench report on small made-up folders: the tables' cells, the claims' verdicts, embedded
+// figures and videos, escaped text, nothing loaded from outside, and a folder that is not an
+// output refused (exit 2, nothing written).
+#include "report/report.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "batch/ablation.h"
+#include "config/problems.h"
+#include "report/html.h"
+#include "report/markdown.h"
+#include "support/cli.h"
+#include "support/synthetic_ablation.h"
+
+namespace mmbench {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ReadFile;
+using testing::RunMmbench;
+using testing::TempDir;
+using testing::WriteFile;
+
+// The start of a PNG, with bytes that base64 pads and that need escaping if not encoded.
+const std::string kPng = std::string("\x89PNG\r\n\x1a\n", 8) + "<&\"'>\x00\xff" + "x";
+
+bool Has(const std::string& html, const std::string& part) {
+  return html.find(part) != std::string::npos;
+}
+
+// Every src= and href= of the page is a data: URI or an anchor of the page.
+void ExpectSelfContained(const std::string& html) {
+  for (const std::string attribute : {"src=\"", "href=\""}) {
+    for (size_t at = html.find(attribute); at != std::string::npos;
+         at = html.find(attribute, at + 1)) {
+      const std::string value = html.substr(at + attribute.size(), 8);
+      EXPECT_TRUE(value.rfind("data:", 0) == 0 || value.rfind('#', 0) == 0) << value;
+    }
+  }
+  EXPECT_FALSE(Has(html, "http://"));
+  EXPECT_FALSE(Has(html, "https://"));
+}
+
+// An ablation folder: summary.json of the synthetic ablation, a table.md with markup in its text,
+// claims.txt, a figure.
+void WriteAblation(const fs::path& dir) {
+  WriteFile(dir / "summary.json", SummaryJson(testing::Synthetic(1.77, false)).dump(1));
+  WriteFile(dir / "table.md",
+            "Force <script>alert(1)</script> & co.\n\n"
+            "| Controller | low_dynamic RMSE |\n|---|---|\n"
+            "| C1 | 0.899 (64.6%) |\n| <b>C9</b> | a & b |\n\n"
+            "mmbench 0.1.0 (git abc), MuJoCo 2.2.2\n");
+  WriteFile(dir / "claims.txt",
+            "PASS (a) C1, C2 and C3 improve RMSE over C4\n     low_dynamic C1 rmse 0.899 < 2.538\n"
+            "FAIL (b) C1 cuts |SSE| by 80 %\n     28 % FAILS\n"
+            "NOT EVALUABLE (c) C1 is best (missing: C2 on high_dynamic)\n");
+  WriteFile(dir / "figures/force_low_dynamic.png", kPng);
+  WriteFile(dir / "scenarios/low_dynamic.resolved.yaml",
+            "# mmbench resolved scenario: every value this run used\n"
+            "# mmbench 0.1.0 (git abc), MuJoCo 2.2.2; scenario hash 0123456789abcdef\nname: x\n");
+}
+
+TEST(Html, EscapesAndEncodes) {
+  EXPECT_EQ(EscapeHtml("<a href=\"x\">'&'</a>"),
+            "&lt;a href=&quot;x&quot;&gt;&#39;&amp;&#39;&lt;/a&gt;");
+  EXPECT_EQ(Base64(""), "");
+  EXPECT_EQ(Base64("f"), "Zg==");
+  EXPECT_EQ(Base64("fo"), "Zm8=");
+  EXPECT_EQ(Base64("foo"), "Zm9v");
+  EXPECT_EQ(Base64("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(Base64(std::string("\xff\x00\x80", 3)), "/wCA");
+  EXPECT_EQ(DataUri("image/png", "fo"), "data:image/png;base64,Zm8=");
+}
+
+TEST(Markdown, BlocksAndInline) {
+  const std::string html = MarkdownToHtml(
+      "# Title\n\ntext `a<b` **bold** [link](http://example.org)\nmore\n\n"
+      "| k | v |\n|:--|--:|\n| `x|y` | 1 |\n\n- one\n  two\n- three\n\n    code <x>\n\n"
+      "```yaml\nkey: [1]\n```\n",
+      1);
+  EXPECT_TRUE(Has(html, "<h2>Title</h2>"));
+  EXPECT_TRUE(Has(html, "<p>text <code>a&lt;b</code> <strong>bold</strong> link more</p>"));
+  EXPECT_TRUE(Has(html, "<th>k</th><th>v</th>"));
+  EXPECT_TRUE(Has(html, "<td><code>x|y</code></td><td>1</td>"));
+  EXPECT_TRUE(Has(html, "<ul>\n<li>one two</li>\n<li>three</li>\n</ul>"));
+  EXPECT_TRUE(Has(html, "<pre><code>code &lt;x&gt;\n</code></pre>"));
+  EXPECT_TRUE(Has(html, "<pre><code>key: [1]\n</code></pre>"));
+  EXPECT_FALSE(Has(html, "example.org"));
+}
+
+TEST(Report, Ablation) {
+  const TempDir temp("report_ablation");
+  WriteAblation(temp.path());
+  EXPECT_EQ(DetectFolderKind(temp.path().string()), FolderKind::kAblation);
+  const std::string html = BuildReport(temp.path().string());
+
+  // the table, its cells escaped
+  EXPECT_TRUE(Has(html, "<th>Controller</th><th>low_dynamic RMSE</th>"));
+  EXPECT_TRUE(Has(html, "<td>C1</td><td>0.899 (64.6%)</td>"));
+  EXPECT_TRUE(Has(html, "<td>&lt;b&gt;C9&lt;/b&gt;</td><td>a &amp; b</td>"));
+  EXPECT_TRUE(Has(html, "Force &lt;script&gt;alert(1)&lt;/script&gt; &amp; co."));
+  EXPECT_FALSE(Has(html, "<script"));
+  EXPECT_FALSE(Has(html, "<b>"));
+  // the claims with their verdicts and evidence
+  EXPECT_TRUE(Has(html,
+                  "<td class=\"verdict pass\">PASS</td><td>(a)</td>"
+                  "<td>C1, C2 and C3 improve RMSE over C4</td>"));
+  EXPECT_TRUE(Has(html, "low_dynamic C1 rmse 0.899 &lt; 2.538"));
+  EXPECT_TRUE(Has(html, "<td class=\"verdict fail\">FAIL</td><td>(b)</td>"));
+  EXPECT_TRUE(Has(html, "<td class=\"verdict unevaluable\">NOT EVALUABLE</td><td>(c)</td>"));
+  EXPECT_TRUE(Has(html, "1 pass, 1 fail, 1 not evaluable"));
+  // the figure, embedded
+  EXPECT_TRUE(Has(html, "src=\"" + DataUri("image/png", kPng) + "\""));
+  EXPECT_TRUE(Has(html, "<figcaption>figures/force_low_dynamic.png</figcaption>"));
+  // the provenance: the summary's, the resolved scenario's
+  EXPECT_TRUE(Has(html, "scenario hashes"));
+  EXPECT_TRUE(Has(html, "0123456789abcdef"));
+  EXPECT_TRUE(Has(html, "scenarios/low_dynamic.resolved.yaml"));
+  ExpectSelfContained(html);
+}
+
+TEST(Report, ClaimsCheckedWithoutClaimsTxt) {
+  const TempDir temp("report_claims");
+  WriteAblation(temp.path());
+  fs::remove(temp.path() / "claims.txt");
+  const std::string html = BuildReport(temp.path().string());
+  EXPECT_TRUE(Has(html, "checked on summary.json"));
+  EXPECT_TRUE(Has(html, "<td class=\"verdict pass\">PASS</td><td>(a)</td>"));
+}
+
+TEST(Report, RunWithVideo) {
+  const TempDir temp("report_run");
+  WriteFile(temp.path() / "metrics.json",
+            R"({"status": {"state": "degraded", "reasons": ["joint 3 <fast>"]},
+                "force": {"rmse": 1.5, "mae": null, "window": {"intervals": [[20.0, 50.0]]}},
+                "provenance": {"git": "abc123", "scenario_hash": "fedcba9876543210"}})");
+  WriteFile(temp.path() / "video.mp4", "not really a video");
+  EXPECT_EQ(DetectFolderKind(temp.path().string()), FolderKind::kRun);
+  const std::string html = BuildReport(temp.path().string());
+  EXPECT_TRUE(Has(html, "<th>status</th><td>degraded</td>"));
+  EXPECT_TRUE(Has(html, "<th>degraded</th><td>joint 3 &lt;fast&gt;</td>"));
+  EXPECT_TRUE(Has(html, "<th>force.rmse</th><td>1.5</td>"));
+  EXPECT_TRUE(Has(html, "<th>force.mae</th><td>n/a</td>"));
+  EXPECT_TRUE(Has(html, "<th>force.window.intervals</th><td>[[20.0,50.0]]</td>"));
+  EXPECT_TRUE(Has(
+      html, "<video controls muted src=\"" + DataUri("video/mp4", "not really a video") + "\">"));
+  EXPECT_TRUE(Has(html, "fedcba9876543210"));
+  ExpectSelfContained(html);
+}
+
+TEST(Report, Sweep) {
+  const TempDir temp("report_sweep");
+  WriteFile(temp.path() / "sweep.json",
+            R"({"hash": "0467926c7837ec32", "provenance": {"git": "abc", "mmbench": "0.1.0"},
+                "sweep": {"axes": [{"key": "wall.stiffness", "values": ["1000", "5000"]}],
+                          "controllers": ["C1", "C4"], "name": "smoke", "scenario": "base.yaml",
+                          "seed": 7, "seeds": 2, "set": []}, "total": 8})");
+  WriteFile(temp.path() / "summary.json", R"({"total": 8, "done": 8, "degraded": 1, "failed": 0})");
+  WriteFile(
+      temp.path() / "tables/wall.stiffness.md",
+      "# smoke: wall.stiffness\n\n| wall.stiffness | C1 |\n|---|---|\n| 1000 | 0.5 ± 0.1 |\n");
+  WriteFile(temp.path() / "tables/wall.stiffness.csv", "wall.stiffness,C1\n1000,0.5\n");
+  WriteFile(temp.path() / "plots/force.rmse_vs_wall.stiffness.png", kPng);
+  EXPECT_EQ(DetectFolderKind(temp.path().string()), FolderKind::kSweep);
+  const std::string html = BuildReport(temp.path().string());
+  EXPECT_TRUE(Has(html, "<th>axis wall.stiffness</th><td>1000, 5000</td>"));
+  EXPECT_TRUE(Has(html, "8 total, 8 done, 1 degraded, 0 failed"));
+  EXPECT_TRUE(Has(html, "<td>1000</td><td>0.5 ± 0.1</td>"));
+  EXPECT_TRUE(Has(html, DataUri("image/png", kPng)));
+  EXPECT_TRUE(Has(html, "0467926c7837ec32"));
+  ExpectSelfContained(html);
+}
+
+TEST(Report, CommandWritesThePage) {
+  const TempDir temp("report_cli");
+  WriteAblation(temp.path() / "ablation");
+  const auto outcome = RunMmbench("report " + (temp.path() / "ablation").string());
+  ASSERT_EQ(outcome.code, 0) << outcome.output;
+  const std::string html = ReadFile(temp.path() / "ablation/report.html");
+  EXPECT_TRUE(Has(html, "<td>C1</td><td>0.899 (64.6%)</td>"));
+
+  const fs::path out = temp.path() / "pages/ablation.html";
+  ASSERT_EQ(
+      RunMmbench("report " + (temp.path() / "ablation").string() + " --out " + out.string()).code,
+      0);
+  EXPECT_EQ(ReadFile(out), html);
+}
+
+TEST(Report, NotAnOutputFolderIsRefused) {
+  const TempDir temp("report_bad");
+  const fs::path empty = temp.path() / "empty";
+  WriteFile(empty / "notes.txt", "not an output");
+  EXPECT_THROW(BuildReport(empty.string()), InputError);
+  for (const fs::path& dir : {empty, temp.path() / "no_such_folder", empty / "notes.txt"}) {
+    const auto outcome = RunMmbench("report " + dir.string());
+    EXPECT_EQ(outcome.code, 2) << outcome.output;
+    EXPECT_TRUE(Has(outcome.output, dir.string())) << outcome.output;
+    EXPECT_FALSE(fs::exists(dir / "report.html"));
+  }
+  EXPECT_TRUE(Has(RunMmbench("report " + empty.string()).output, "not an mmbench output folder"));
+  const fs::path out = temp.path() / "out/report.html";
+  EXPECT_EQ(RunMmbench("report " + empty.string() + " --out " + out.string()).code, 2);
+  EXPECT_FALSE(fs::exists(temp.path() / "out"));
+
+  // a summary.json or sweep.json that mmbench did not write: exit 2 naming it
+  WriteFile(temp.path() / "ablation/summary.json", "{\"runs\": 3}");
+  WriteFile(temp.path() / "sweep/sweep.json", "{\"sweep\": {\"name\": 3}}");
+  WriteFile(temp.path() / "run/metrics.json", "[1, 2");
+  for (const std::string file : {"ablation/summary.json", "sweep/sweep.json", "run/metrics.json"}) {
+    const fs::path dir = (temp.path() / file).parent_path();
+    const auto outcome = RunMmbench("report " + dir.string());
+    EXPECT_EQ(outcome.code, 2) << outcome.output;
+    EXPECT_TRUE(Has(outcome.output, (temp.path() / file).string())) << outcome.output;
+    EXPECT_FALSE(fs::exists(dir / "report.html"));
+  }
+}
+
+}  // namespace
+}  // namespace mmbench

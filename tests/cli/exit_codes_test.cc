@@ -156,6 +156,16 @@ TEST_F(ExitCodesTest, ValidateCheckClaimsImportAndCoupling) {
   EXPECT_FALSE(fs::exists(dir_.path() / "c_diverged"));  // it diverged before the base moved
 }
 
+TEST_F(ExitCodesTest, Report) {
+  Expect({
+      {"report DIR/pass --out DIR/pass.html", 0, "mmbench report: ablation", "pass.html"},
+      {"report DIR/empty", 2, "empty: not an mmbench output folder", ""},
+      {"report DIR/nowhere --out DIR/none.html", 2, "nowhere: no such folder", ""},
+  });
+  EXPECT_FALSE(fs::exists(dir_.path() / "empty" / "report.html"));
+  EXPECT_FALSE(fs::exists(dir_.path() / "none.html"));
+}
+
 // the column names of a documentation table's first cells: `a, b`, `q1..q6`, `tool_vx..tool_wz`
 std::vector<std::string> DocumentedColumns(const fs::path& doc) {
   std::vector<std::string> columns;

@@ -23,12 +23,25 @@ size_t Indent(const std::string& line) {
   return n == std::string::npos ? line.size() : n;
 }
 
-// Text outside code spans: links and images as their text, escaped, **bold** as <strong>.
-std::string InlineText(const std::string& text) {
-  static const std::regex link(R"(!?\[([^\]]*)\]\([^)\s]*\))");
+// Text outside code spans: images as `image` makes them (or their alt text), links as their
+// text, escaped, **bold** as <strong>.
+std::string InlineText(const std::string& text, const ImageHtml& image) {
+  static const std::regex picture(R"(!\[([^\]]*)\]\(([^)\s]*)\))");
+  static const std::regex link(R"(\[([^\]]*)\]\([^)\s]*\))");
   static const std::regex bold(R"(\*\*([^*]+)\*\*)");
-  const std::string plain = std::regex_replace(text, link, "$1");
-  return std::regex_replace(EscapeHtml(plain), bold, "<strong>$1</strong>");
+  const auto plain = [&](const std::string& part) {
+    return std::regex_replace(EscapeHtml(std::regex_replace(part, link, "$1")), bold,
+                              "<strong>$1</strong>");
+  };
+  std::string out;
+  size_t at = 0;
+  for (std::sregex_iterator m(text.begin(), text.end(), picture), end; m != end; ++m) {
+    out += plain(text.substr(at, m->position() - at));
+    const std::string html = image ? image((*m)[1], (*m)[2]) : "";
+    out += html.empty() ? plain((*m)[1]) : html;
+    at = m->position() + m->length();
+  }
+  return out + plain(text.substr(at));
 }
 
 // The cells of a table row, split at the pipes outside code spans and not escaped.
@@ -94,24 +107,25 @@ int HeadingLevel(const std::string& line) {
 
 }  // namespace
 
-std::string InlineMarkdown(const std::string& text) {
+std::string InlineMarkdown(const std::string& text, const ImageHtml& image) {
   std::string out;
   size_t at = 0;
   while (at < text.size()) {
     const size_t open = text.find('`', at);
     const size_t close = open == std::string::npos ? open : text.find('`', open + 1);
     if (close == std::string::npos) {
-      out += InlineText(text.substr(at));
+      out += InlineText(text.substr(at), image);
       break;
     }
-    out += InlineText(text.substr(at, open - at));
+    out += InlineText(text.substr(at, open - at), image);
     out += "<code>" + EscapeHtml(text.substr(open + 1, close - open - 1)) + "</code>";
     at = close + 1;
   }
   return out;
 }
 
-std::string MarkdownToHtml(const std::string& markdown, int heading_shift) {
+std::string MarkdownToHtml(const std::string& markdown, int heading_shift, const ImageHtml& image) {
+  const auto inline_html = [&](const std::string& text) { return InlineMarkdown(text, image); };
   std::vector<std::string> lines;
   std::istringstream in(markdown);
   for (std::string line; std::getline(in, line);) {
@@ -135,7 +149,7 @@ std::string MarkdownToHtml(const std::string& markdown, int heading_shift) {
       ++i;
     } else if (const int level = HeadingLevel(line)) {
       const int h = std::min(6, level + heading_shift);
-      html << "<h" << h << '>' << InlineMarkdown(Trim(line.substr(level))) << "</h" << h << ">\n";
+      html << "<h" << h << '>' << inline_html(Trim(line.substr(level))) << "</h" << h << ">\n";
       ++i;
     } else if (Trim(line).rfind("```", 0) == 0) {  // fenced code, to the closing fence
       std::string code;
@@ -153,12 +167,12 @@ std::string MarkdownToHtml(const std::string& markdown, int heading_shift) {
       html << "<pre><code>" << EscapeHtml(code) << "</code></pre>\n";
     } else if (TableRow(line) && i + 1 < lines.size() && SeparatorRow(lines[i + 1])) {
       html << "<div class=\"table\"><table>\n<thead><tr>";
-      for (const std::string& cell : Cells(line)) html << "<th>" << InlineMarkdown(cell) << "</th>";
+      for (const std::string& cell : Cells(line)) html << "<th>" << inline_html(cell) << "</th>";
       html << "</tr></thead>\n<tbody>\n";
       for (i += 2; i < lines.size() && TableRow(lines[i]); ++i) {
         html << "<tr>";
         for (const std::string& cell : Cells(lines[i])) {
-          html << "<td>" << InlineMarkdown(cell) << "</td>";
+          html << "<td>" << inline_html(cell) << "</td>";
         }
         html << "</tr>\n";
       }
@@ -175,7 +189,7 @@ std::string MarkdownToHtml(const std::string& markdown, int heading_shift) {
           if (ListItem(lines[i], &o, &t)) break;
           item += ' ' + Trim(lines[i]);
         }
-        html << "<li>" << InlineMarkdown(item) << "</li>\n";
+        html << "<li>" << inline_html(item) << "</li>\n";
         size_t next = i;
         while (next < lines.size() && Blank(lines[next])) ++next;
         bool o = false;
@@ -188,7 +202,7 @@ std::string MarkdownToHtml(const std::string& markdown, int heading_shift) {
       for (++i; i < lines.size() && !Blank(lines[i]) && !starts_block(i); ++i) {
         text += ' ' + Trim(lines[i]);
       }
-      html << "<p>" << InlineMarkdown(text) << "</p>\n";
+      html << "<p>" << inline_html(text) << "</p>\n";
     }
   }
   return html.str();

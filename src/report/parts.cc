@@ -92,12 +92,14 @@ std::string TableFolderHtml(const fs::path& folder) {
   return TablesHtml(folder, names);
 }
 
+std::string FigureId(const std::string& name) { return "figure-" + name; }
+
 std::string FiguresHtml(const std::vector<fs::path>& pngs, const fs::path& dir) {
   std::string html;
   for (const fs::path& png : pngs) {
-    const std::string name = Relative(png, dir);
-    html += "<figure><img alt=\"" + EscapeHtml(name) + "\" src=\"" +
-            DataUri("image/png", ReadBytes(png)) + "\"><figcaption>" + EscapeHtml(name) +
+    const std::string name = EscapeHtml(Relative(png, dir));
+    html += "<figure id=\"" + EscapeHtml(FigureId(Relative(png, dir))) + "\"><img alt=\"" + name +
+            "\" src=\"" + DataUri("image/png", ReadBytes(png)) + "\"><figcaption>" + name +
             "</figcaption></figure>\n";
   }
   return html;

@@ -27,7 +27,9 @@ std::string CsvToHtml(const std::string& text);
 std::string TablesHtml(const fs::path& dir, const std::vector<std::string>& names);
 // Every table of a folder of tables (a sweep's tables/), a CSV only where no markdown has its name.
 std::string TableFolderHtml(const fs::path& folder);
-// The PNGs, embedded, each captioned with its path relative to `dir`.
+// The id of the figure of `name` (a path relative to the report's folder) in the page.
+std::string FigureId(const std::string& name);
+// The PNGs, embedded, each captioned with its path relative to `dir` and with FigureId of it.
 std::string FiguresHtml(const std::vector<fs::path>& pngs, const fs::path& dir);
 // The videos (.mp4, .webm), embedded, each captioned with its path relative to `dir`.
 std::string VideosHtml(const std::vector<fs::path>& videos, const fs::path& dir);

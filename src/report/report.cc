@@ -230,12 +230,33 @@ td.fail { color: #fff; background: #c62828 !important; }
 td.unevaluable { color: #222; background: #f9c74f !important; }
 td.evidence { font-size: 12px; color: #444; }
 figure { margin: 1em 0; }
-figure img, figure video { max-width: 100%; border: 1px solid #ddd; }
+figure img, figure video, img.inline { max-width: 100%; border: 1px solid #ddd; }
+img.inline { display: block; margin: .5em 0; }
 figcaption { font-size: 13px; color: #555; }
 code, pre { font-family: monospace; background: #f3f3f6; }
 pre { padding: .5em; overflow-x: auto; }
 .empty { color: #777; font-style: italic; }
 )";
+
+// An image of the README: a link to the figure of the page when it is one, else the PNG of the
+// folder embedded; "" (its alt text) for anything else.
+std::string ReadmeImage(const fs::path& dir, const std::vector<Section>& sections,
+                        const std::string& alt, const std::string& target) {
+  const fs::path file = (dir / target).lexically_normal();
+  const std::string name = Relative(file, dir);
+  if (fs::path(target).is_absolute() || name.empty() || name.rfind("..", 0) == 0 ||
+      Extension(file) != ".png" || !IsFile(file)) {
+    return "";
+  }
+  const std::string id = EscapeHtml(FigureId(name));
+  for (const Section& s : sections) {
+    if (s.html.find("<figure id=\"" + id + "\">") != std::string::npos) {
+      return "<a href=\"#" + id + "\">" + EscapeHtml(alt) + " (" + EscapeHtml(name) + ")</a>";
+    }
+  }
+  return "<img class=\"inline\" alt=\"" + EscapeHtml(alt) + "\" src=\"" +
+         DataUri("image/png", ReadBytes(file)) + "\">";
+}
 
 // The file that tells a folder's kind.
 const char* KindFile(FolderKind kind) {
@@ -311,8 +332,11 @@ std::string BuildReport(const std::string& dir) {
     sections.insert(sections.end() - 1, {"videos", "Videos", VideosHtml(videos, d)});
   }
   if (IsFile(d / "README.md")) {
-    sections.insert(sections.end() - 1,
-                    {"readme", "README.md", MarkdownToHtml(ReadBytes(d / "README.md"), 2)});
+    const std::string readme = MarkdownToHtml(
+        ReadBytes(d / "README.md"), 2, [&](const std::string& alt, const std::string& target) {
+          return ReadmeImage(d, sections, alt, target);
+        });
+    sections.insert(sections.end() - 1, {"readme", "README.md", readme});
   }
   if (const std::string nested = NestedHtml(d); !nested.empty()) {
     sections.insert(sections.end() - 1, {"nested", "Folders inside", nested});
@@ -327,8 +351,9 @@ std::string BuildReport(const std::string& dir) {
       "report: " +
       EscapeHtml(title) + "</title>\n<style>" + kStyle + "</style>\n</head>\n<body>\n<h1>mmbench " +
       EscapeHtml(title) + "</h1>\n<nav>";
-  for (const Section& s : sections)
+  for (const Section& s : sections) {
     html += "<a href=\"#" + s.id + "\">" + EscapeHtml(s.title) + "</a>";
+  }
   html += "</nav>\n";
   for (const Section& s : sections) {
     html += "<section id=\"" + s.id + "\">\n<h2>" + EscapeHtml(s.title) + "</h2>\n" +

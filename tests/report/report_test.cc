@@ -58,6 +58,10 @@ void WriteAblation(const fs::path& dir) {
             "FAIL (b) C1 cuts |SSE| by 80 %\n     28 % FAILS\n"
             "NOT EVALUABLE (c) C1 is best (missing: C2 on high_dynamic)\n");
   WriteFile(dir / "figures/force_low_dynamic.png", kPng);
+  WriteFile(dir / "other/extra.png", kPng + "2");
+  WriteFile(dir / "README.md",
+            "# Notes\n\n![force](figures/force_low_dynamic.png) ![more](other/extra.png) "
+            "![far](../outside.png) ![web](https://example.org/a.png)\n");
   WriteFile(dir / "scenarios/low_dynamic.resolved.yaml",
             "# mmbench resolved scenario: every value this run used\n"
             "# mmbench 0.1.0 (git abc), MuJoCo 2.2.2; scenario hash 0123456789abcdef\nname: x\n");
@@ -82,6 +86,7 @@ TEST(Markdown, BlocksAndInline) {
       "```yaml\nkey: [1]\n```\n",
       1);
   EXPECT_TRUE(Has(html, "<h2>Title</h2>"));
+  EXPECT_TRUE(Has(MarkdownToHtml("![a &](x.png)"), "<p>a &amp;</p>"));
   EXPECT_TRUE(Has(html, "<p>text <code>a&lt;b</code> <strong>bold</strong> link more</p>"));
   EXPECT_TRUE(Has(html, "<th>k</th><th>v</th>"));
   EXPECT_TRUE(Has(html, "<td><code>x|y</code></td><td>1</td>"));
@@ -115,6 +120,14 @@ TEST(Report, Ablation) {
   // the figure, embedded
   EXPECT_TRUE(Has(html, "src=\"" + DataUri("image/png", kPng) + "\""));
   EXPECT_TRUE(Has(html, "<figcaption>figures/force_low_dynamic.png</figcaption>"));
+  // the README's images: a link to the figure above, one embedded, the others as their text
+  EXPECT_TRUE(Has(html, "<figure id=\"figure-figures/force_low_dynamic.png\">"));
+  EXPECT_TRUE(Has(html,
+                  "<a href=\"#figure-figures/force_low_dynamic.png\">force "
+                  "(figures/force_low_dynamic.png)</a>"));
+  EXPECT_TRUE(Has(html, "<img class=\"inline\" alt=\"more\" src=\"" +
+                            DataUri("image/png", kPng + "2") + "\">"));
+  EXPECT_TRUE(Has(html, "> far web</p>"));
   // the provenance: the summary's, the resolved scenario's
   EXPECT_TRUE(Has(html, "scenario hashes"));
   EXPECT_TRUE(Has(html, "0123456789abcdef"));

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git 03fbd293529a), MuJoCo 2.2.2; scenario hash f04dffc5e52579a4
+# mmbench 0.1.0 (git e4b22a4ed1e8), MuJoCo 2.2.2; scenario hash 150f68a5aecf8411
 name: "low_dynamic"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "base at 0.2 m/s with seeded random velocity changes; wiping a compliant wall"  # what the scenario is for
 duration: 65  # simulated time (s)
@@ -103,5 +103,6 @@ metrics:  # how a run is scored
   joint_speed_limits: [3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793]  # rated maximum speed of each arm joint; faster degrades the run (rad/s)
   contact_loss_time: 0.1  # the run is degraded when the tool is off the wall longer than this in the force segments, settling excluded (s)
   force_peak_factor: 3  # the run is degraded when the normal force in the force segments, settling excluded, exceeds this times the largest desired force (-)
+  link_wall_force: 0  # the run is degraded when a link of the arm (not the tool) pushes on the wall harder than this, a force the flange sensor does not measure (N)
 output:  # what a run records
   record_period: 0.008  # time between rows of timeseries.csv (s)

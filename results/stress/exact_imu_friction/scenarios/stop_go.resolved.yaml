@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git fa061b5ab73e), MuJoCo 2.2.2; scenario hash 39427f0eab7b0d24
+# mmbench 0.1.0 (git e4b22a4ed1e8), MuJoCo 2.2.2; scenario hash 9effb1cff82eeb31
 name: "stop_go"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "stop and go along the wall, 0.5 m/s, 2 m/s^2 ramps, 4 s period, while wiping"  # what the scenario is for
 duration: 65  # simulated time (s)
@@ -103,5 +103,6 @@ metrics:  # how a run is scored
   joint_speed_limits: [3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793]  # rated maximum speed of each arm joint; faster degrades the run (rad/s)
   contact_loss_time: 0.1  # the run is degraded when the tool is off the wall longer than this in the force segments, settling excluded (s)
   force_peak_factor: 3  # the run is degraded when the normal force in the force segments, settling excluded, exceeds this times the largest desired force (-)
+  link_wall_force: 0  # the run is degraded when a link of the arm (not the tool) pushes on the wall harder than this, a force the flange sensor does not measure (N)
 output:  # what a run records
   record_period: 0.008  # time between rows of timeseries.csv (s)

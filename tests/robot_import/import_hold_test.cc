@@ -265,16 +265,7 @@ TEST_F(HandImport, ScaledMeshesOfTheHandAreOnIt) {
     }
     ASSERT_GE(geom, 0) << e.mesh;
     EXPECT_EQ(m->geom_bodyid[geom], hand) << e.mesh;
-    const Eigen::Quaterniond q(m->geom_quat[4 * geom], m->geom_quat[4 * geom + 1],
-                               m->geom_quat[4 * geom + 2], m->geom_quat[4 * geom + 3]);
-    const Eigen::Vector3d p(m->geom_pos + 3 * geom);
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
-    for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
-      const float* x = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
-      const Eigen::Vector3d in_hand = p + q * Eigen::Vector3d(x[0], x[1], x[2]);
-      lo = lo.cwiseMin(in_hand);
-      hi = hi.cwiseMax(in_hand);
-    }
+    const auto [lo, hi] = testing::MeshBoxInBody(m.get(), geom, mesh);
     EXPECT_LT((lo - e.lo).cwiseAbs().maxCoeff(), 1e-6) << e.mesh << ": " << lo.transpose();
     EXPECT_LT((hi - e.hi).cwiseAbs().maxCoeff(), 1e-6) << e.mesh << ": " << hi.transpose();
   }

@@ -95,17 +95,7 @@ TEST_F(SmallRobotImport, MeshesKeepVerticesUnitsScaleAndPlace) {
     ASSERT_GE(geom, 0) << e.mesh;
     EXPECT_EQ(m->geom_contype[geom], 0);  // visuals never collide
     EXPECT_EQ(m->geom_conaffinity[geom], 0);
-    // MuJoCo 2.2 moves a mesh to its inertial frame and the geom by the inverse
-    const Eigen::Quaterniond q(m->geom_quat[4 * geom], m->geom_quat[4 * geom + 1],
-                               m->geom_quat[4 * geom + 2], m->geom_quat[4 * geom + 3]);
-    const Eigen::Vector3d p(m->geom_pos + 3 * geom);
-    Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
-    for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
-      const float* x = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
-      const Eigen::Vector3d in_link = p + q * Eigen::Vector3d(x[0], x[1], x[2]);
-      lo = lo.cwiseMin(in_link);
-      hi = hi.cwiseMax(in_link);
-    }
+    const auto [lo, hi] = testing::MeshBoxInBody(m.get(), geom, mesh);
     EXPECT_LT((lo - e.lo).cwiseAbs().maxCoeff(), 1e-6) << e.mesh << ": " << lo.transpose();
     EXPECT_LT((hi - e.hi).cwiseAbs().maxCoeff(), 1e-6) << e.mesh << ": " << hi.transpose();
     for (int k = 0; k < 4; ++k) EXPECT_FLOAT_EQ(m->geom_rgba[4 * geom + k], e.rgba(k)) << e.mesh;

@@ -1,5 +1,6 @@
 #include "robot_import/test_robot.h"
 
+#include <Eigen/Geometry>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -224,6 +225,20 @@ std::filesystem::path WriteTestRobot(const std::filesystem::path& dir, const std
   WriteFile(dir / "robot/meshes/tetra.stl", kTetraStl);
   WriteFile(dir / "robot/arm.urdf", urdf);
   return dir / "robot/arm.urdf";
+}
+
+std::pair<Eigen::Vector3d, Eigen::Vector3d> MeshBoxInBody(const mjModel* m, int geom, int mesh) {
+  const Eigen::Quaterniond q(m->geom_quat[4 * geom], m->geom_quat[4 * geom + 1],
+                             m->geom_quat[4 * geom + 2], m->geom_quat[4 * geom + 3]);
+  const Eigen::Vector3d p(m->geom_pos + 3 * geom);
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(1e9), hi = -lo;
+  for (int v = 0; v < m->mesh_vertnum[mesh]; ++v) {
+    const float* x = m->mesh_vert + 3 * (m->mesh_vertadr[mesh] + v);
+    const Eigen::Vector3d in_body = p + q * Eigen::Vector3d(x[0], x[1], x[2]);
+    lo = lo.cwiseMin(in_body);
+    hi = hi.cwiseMax(in_body);
+  }
+  return {lo, hi};
 }
 
 }  // namespace mmbench::testing

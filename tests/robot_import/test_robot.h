@@ -2,8 +2,12 @@
 // COLLADA cube (in centimetres) and an STL tetrahedron.
 #pragma once
 
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
 #include <filesystem>
 #include <string>
+#include <utility>
 
 namespace mmbench::testing {
 
@@ -41,5 +45,10 @@ std::string WithoutToolCenter(std::string urdf);
 // Writes `urdf` as dir/robot/arm.urdf and the meshes beside it (the package test_description is
 // dir/robot); returns the URDF's path.
 std::filesystem::path WriteTestRobot(const std::filesystem::path& dir, const std::string& urdf);
+
+// The corners (lowest, highest) of the box around mesh `mesh` as geom `geom` of `m` places it,
+// in the frame of the geom's body. MuJoCo 2.2 moves a mesh to its inertial frame and the geom
+// by the inverse, so this is where the mesh really is.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> MeshBoxInBody(const mjModel* m, int geom, int mesh);
 
 }  // namespace mmbench::testing

@@ -10,7 +10,7 @@
 # cannot import matplotlib and numpy.
 set -euo pipefail
 
-source "$(dirname "$0")/plot_test_setup.sh"
+source "$(dirname "$0")/test_setup.sh"
 script=$source_dir/scripts/plot_ablation.py
 
 # a tiny ablation: both paper scenarios, two controllers, one seed, up to the first contact

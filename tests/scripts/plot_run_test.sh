@@ -11,7 +11,7 @@
 # cannot import matplotlib and numpy.
 set -euo pipefail
 
-source "$(dirname "$0")/plot_test_setup.sh"
+source "$(dirname "$0")/test_setup.sh"
 script=$source_dir/scripts/plot_run.py
 
 "$build_dir/mmbench" run "$source_dir/scenarios/paper/high_dynamic.yaml" --controller C1 \

@@ -9,7 +9,7 @@
 # cannot import matplotlib and numpy.
 set -euo pipefail
 
-source "$(dirname "$0")/plot_test_setup.sh"
+source "$(dirname "$0")/test_setup.sh"
 script=$source_dir/scripts/plot_sweep.py
 
 # 2 x 2 grid points x 2 controllers x 2 seeds, up to the first second of contact; the stiff

@@ -10,24 +10,12 @@
 # or when PYTHON cannot import matplotlib and numpy.
 set -euo pipefail
 
-build_dir=$1
-source_dir=$2
-python=${3:-python3}
-fail() {
-  echo "report_chromium_test: FAIL: $*" >&2
-  exit 1
-}
 chromium=$(command -v chromium || true)
 if [[ -z $chromium ]]; then
   echo "report_chromium_test: SKIP: no chromium on the PATH (Debian's package chromium)" >&2
   exit 77
 fi
-if ! "$python" -c "import matplotlib, numpy" 2>/dev/null; then
-  echo "report_chromium_test: SKIP: $python cannot import matplotlib and numpy" >&2
-  exit 77
-fi
-tmp=$(mktemp -d)
-trap 'rm -rf "$tmp"' EXIT
+source "$(dirname "$0")/test_setup.sh"
 
 paper=$source_dir/results/paper
 page=$tmp/report.html

@@ -1,4 +1,4 @@
-# Sourced by the plot scripts' tests (NAME_test.sh BUILD_DIR SOURCE_DIR [PYTHON]): sets
+# Sourced by the scripts' tests (NAME_test.sh BUILD_DIR SOURCE_DIR [PYTHON]): sets
 # build_dir, source_dir, python (default python3) and tmp (removed at exit), defines fail, and
 # exits 77 (ctest: skipped) when PYTHON cannot import matplotlib and numpy.
 test_name=$(basename "$0" .sh)

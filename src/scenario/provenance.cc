@@ -3,6 +3,8 @@
 #include <mujoco/mujoco.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
+#include <array>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -35,12 +37,29 @@ std::string ContentName(const std::string& path) {
   return names[path] = in ? "content " + Hex(Fnv1a64(text.str())) : path;
 }
 
+// `text` as YAML writes it alone: the text itself when it needs no quotes
+bool WrittenPlain(const std::string& text) {
+  YAML::Emitter e;
+  e << text;
+  return e.good() && text == e.c_str();
+}
+
 }  // namespace
 
-// the scenario's values as YAML, without the comments of its file (units, help)
+// the scenario's values as YAML, without the comments of its file (units, help), and its dump
+// cut where the controller and the seed go: cut[0] first cut[1] second cut[2]
 struct ScenarioHashes::Values {
-  std::mutex mutex;  // Of() sets two of them
+  std::mutex mutex;  // the full dump sets two of them
   YAML::Node yaml;
+  std::array<std::string, 3> cut;
+  bool has_cut = false, seed_first = false;
+
+  std::string Dump(const std::string& controller, const std::string& seed) {
+    const std::lock_guard<std::mutex> lock(mutex);
+    yaml["control"]["controller"] = controller;
+    yaml["seed"] = seed;
+    return YAML::Dump(yaml);
+  }
 };
 
 ScenarioHashes::ScenarioHashes(const Scenario& base) : values_(std::make_unique<Values>()) {
@@ -49,15 +68,38 @@ ScenarioHashes::ScenarioHashes(const Scenario& base) : values_(std::make_unique<
   s.robot.scene = ContentName(s.robot.scene);
   s.robot.nominal_urdf = ContentName(s.robot.nominal_urdf);
   values_->yaml = YAML::Load(ToYaml(s, ""));
+
+  // a value that YAML writes plain takes the place of a plain marker, character for character
+  const std::string controller_mark = "mmbench-controller-slot", seed_mark = "mmbench-seed-slot";
+  const std::string dump = values_->Dump(controller_mark, seed_mark);
+  const size_t c = dump.find(controller_mark), k = dump.find(seed_mark);
+  if (c == std::string::npos || k == std::string::npos ||
+      dump.find(controller_mark, c + 1) != std::string::npos ||
+      dump.find(seed_mark, k + 1) != std::string::npos) {
+    return;
+  }
+  values_->has_cut = true;
+  values_->seed_first = k < c;
+  const size_t first = std::min(c, k), second = std::max(c, k);
+  const size_t first_end = first + (k < c ? seed_mark : controller_mark).size();
+  const size_t second_end = second + (k < c ? controller_mark : seed_mark).size();
+  values_->cut = {dump.substr(0, first), dump.substr(first_end, second - first_end),
+                  dump.substr(second_end)};
 }
 
 ScenarioHashes::~ScenarioHashes() = default;
 
 std::string ScenarioHashes::Of(const std::string& controller, std::uint64_t seed) const {
-  const std::lock_guard<std::mutex> lock(values_->mutex);
-  values_->yaml["control"]["controller"] = controller;
-  values_->yaml["seed"] = std::to_string(seed);
-  return Hex(Fnv1a64(YAML::Dump(values_->yaml)));
+  if (!values_->has_cut || !WrittenPlain(controller)) return FullDumpOf(controller, seed);
+  const std::string seed_text = std::to_string(seed);
+  const std::array<std::string, 3>& cut = values_->cut;
+  const bool seed_first = values_->seed_first;
+  return Hex(Fnv1a64(cut[0] + (seed_first ? seed_text : controller) + cut[1] +
+                     (seed_first ? controller : seed_text) + cut[2]));
+}
+
+std::string ScenarioHashes::FullDumpOf(const std::string& controller, std::uint64_t seed) const {
+  return Hex(Fnv1a64(values_->Dump(controller, std::to_string(seed))));
 }
 
 std::string ScenarioHash(const Scenario& scenario) {

@@ -20,14 +20,17 @@ std::string SoftwareLine();
 std::string ScenarioHash(const Scenario& scenario);
 
 // The ScenarioHash of scenarios that differ from `base` only in their controller and seed (the
-// runs of a grid point): `base` written and read back once, each hash then one dump. Threads may
-// share it.
+// runs of a grid point): `base` written and read back once, and its YAML dumped once with
+// markers in the two places; each hash then fills them in (a controller name that YAML would
+// quote takes a full dump). Threads may share it.
 class ScenarioHashes {
  public:
   explicit ScenarioHashes(const Scenario& base);
   ~ScenarioHashes();
 
   std::string Of(const std::string& controller, std::uint64_t seed) const;
+  // the same from a full dump of the YAML: what Of does for a name that YAML quotes
+  std::string FullDumpOf(const std::string& controller, std::uint64_t seed) const;
 
  private:
   struct Values;

@@ -2,12 +2,14 @@
 // defaults fill in; the resolved copy reads back to the same scenario.
 #include <gtest/gtest.h>
 
+#include <set>
 #include <string>
 #include <vector>
 
 #include "config/problems.h"
 #include "config/safe_name.h"
 #include "scenario/load.h"
+#include "scenario/provenance.h"
 
 namespace mmbench {
 namespace {
@@ -188,6 +190,26 @@ TEST(ScenarioTest, ResolvedCopyReadsBackIdentically) {
 TEST(ClosestMatchTest, SuggestsOnlyPlausibleNames) {
   EXPECT_EQ(ClosestMatch("stifness", {"stiffness", "damping"}), "stiffness");
   EXPECT_EQ(ClosestMatch("zzzzzz", {"stiffness", "damping"}), "");
+}
+
+// A grid point's hashes fill the controller and the seed into one dump: the same as a full dump
+// of the YAML for each, quoted names included, and every value moves the hash.
+TEST(ScenarioHashTest, FillingInTheControllerAndSeedEqualsAFullDump) {
+  const Scenario s = LoadScenario(std::string(MMBENCH_SOURCE_DIR) + "/scenarios/wipe.yaml", {});
+  const ScenarioHashes hashes(s);
+  std::set<std::string> seen;
+  for (const std::string controller : {"C1", "C4", "my_pd-2", "a: b", "#x", "yes", "", "0x1"}) {
+    for (const std::uint64_t seed : {0ull, 1ull, 42ull, 18446744073709551615ull}) {
+      const std::string h = hashes.Of(controller, seed);
+      EXPECT_EQ(h, hashes.FullDumpOf(controller, seed)) << controller << ' ' << seed;
+      seen.insert(h);
+    }
+  }
+  EXPECT_EQ(seen.size(), 32u);
+  Scenario c1 = s;
+  c1.control.controller = "C1";
+  c1.seed = 42;
+  EXPECT_EQ(ScenarioHash(c1), hashes.Of("C1", 42));
 }
 
 }  // namespace

@@ -85,6 +85,34 @@ struct ModelDeleter {
   void operator()(mjModel* m) const { mj_deleteModel(m); }
 };
 
+// The nominal model of an import (robot.urdf from its root "world", `armature` per joint) against
+// the plant of its scenario.yaml at random states: the mass matrix, and the tool's Jacobian when
+// `jacobian`.
+void ExpectNominalModelIsThePlant(const fs::path& imported, const std::vector<double>& armature,
+                                  bool jacobian, unsigned seed) {
+  const Scenario s = LoadScenario(imported / "scenario.yaml");
+  const Scene scene(s);
+  NominalModelOptions options;
+  options.root_link = "world";
+  options.armature = armature;
+  const NominalModel nominal = NominalModel::FromUrdfFile(imported / "robot.urdf", options);
+  NominalDynamics dynamics(nominal);
+  NominalTerms terms;
+  terms.Resize(6);
+  mjData* d = mj_makeData(scene.model());
+  std::mt19937_64 rng(seed);
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd q, qd;
+    testing::RandomArmState(scene, d, rng, q, qd);
+    dynamics.Compute(q, qd, terms);
+    EXPECT_LT((terms.M - testing::ArmMassMatrix(scene, d)).cwiseAbs().maxCoeff(), 1e-8);
+    if (jacobian) {
+      EXPECT_LT((terms.J - testing::ToolJacobianInA(scene, d)).cwiseAbs().maxCoeff(), 1e-8);
+    }
+  }
+  mj_deleteData(d);
+}
+
 TEST(ImportHoldTest, UrdfOfTheUr5eHoldsStill) {
   testing::TempDir dir("import_hold_ur5e");
   const std::string urdf = ReadFile(fs::path(MMBENCH_SOURCE_DIR) / "models/ur5e_nominal.urdf");
@@ -127,25 +155,7 @@ TEST(ImportHoldTest, WorldRootWithJointDynamicsImportsAndHoldsStill) {
   EXPECT_NE(scenario.find("joint_friction: 1"), std::string::npos) << scenario;
 
   // the nominal model (root "world", armature from the scenario) is the plant's
-  const Scenario s = LoadScenario(out / "scenario.yaml");
-  const Scene scene(s);
-  NominalModelOptions options;
-  options.root_link = "world";
-  options.armature.assign(6, 0.01);
-  const NominalModel nominal = NominalModel::FromUrdfFile(out / "robot.urdf", options);
-  NominalDynamics dynamics(nominal);
-  NominalTerms terms;
-  terms.Resize(6);
-  mjData* d = mj_makeData(scene.model());
-  std::mt19937_64 rng(5);
-  for (int trial = 0; trial < 5; ++trial) {
-    Eigen::VectorXd q, qd;
-    testing::RandomArmState(scene, d, rng, q, qd);
-    dynamics.Compute(q, qd, terms);
-    EXPECT_LT((terms.M - testing::ArmMassMatrix(scene, d)).cwiseAbs().maxCoeff(), 1e-8);
-    EXPECT_LT((terms.J - testing::ToolJacobianInA(scene, d)).cwiseAbs().maxCoeff(), 1e-8);
-  }
-  mj_deleteData(d);
+  ExpectNominalModelIsThePlant(out, std::vector<double>(6, 0.01), true, 5);
 
   EXPECT_LT(HeldSpeed(out), 1e-6);
   EXPECT_LT(HeldSpeed(out, kPushed), kPushedSpeed);
@@ -223,23 +233,7 @@ TEST_F(HandImport, HandCarriesTheFingersInertiaAtTheirDefaultPositions) {
   }
 
   // the nominal model's hand link the same, so its mass matrix is the plant's
-  const Scenario s = LoadScenario(*out_ / "scenario.yaml");
-  const Scene scene(s);
-  NominalModelOptions options;
-  options.root_link = "world";
-  const NominalModel nominal = NominalModel::FromUrdfFile(*out_ / "robot.urdf", options);
-  NominalDynamics dynamics(nominal);
-  NominalTerms terms;
-  terms.Resize(6);
-  mjData* d = mj_makeData(scene.model());
-  std::mt19937_64 rng(3);
-  for (int trial = 0; trial < 5; ++trial) {
-    Eigen::VectorXd q, qd;
-    testing::RandomArmState(scene, d, rng, q, qd);
-    dynamics.Compute(q, qd, terms);
-    EXPECT_LT((terms.M - testing::ArmMassMatrix(scene, d)).cwiseAbs().maxCoeff(), 1e-8);
-  }
-  mj_deleteData(d);
+  ExpectNominalModelIsThePlant(*out_, {}, false, 3);
 }
 
 TEST_F(HandImport, ScaledMeshesOfTheHandAreOnIt) {

@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
 
   // bare mj_step from the start pose, no control
   mjData* d = mj_makeData(scene.model());
-  for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+  for (int i = 0; i < scene.index().arm_joints(); ++i) {
     d->qpos[scene.index().arm_qpos[i]] = s.robot.initial_q[i];
   }
   mj_forward(scene.model(), d);

@@ -13,7 +13,7 @@ namespace {
 using Factory = std::function<std::unique_ptr<Controller>(const Scenario&)>;
 
 std::unique_ptr<Controller> Task(const Scenario& s, TaskControllerVariant variant) {
-  return std::make_unique<TaskImpedanceController>(s.task_control, variant);
+  return std::make_unique<TaskImpedanceController>(s.task_control, variant, s.joint_pd);
 }
 
 const std::vector<std::pair<std::string, Factory>>& Table() {

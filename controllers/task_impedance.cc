@@ -1,8 +1,11 @@
 #include "controllers/task_impedance.h"
 
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <stdexcept>
+#include <type_traits>
 
 namespace mmbench {
 namespace {
@@ -41,20 +44,48 @@ FilterBank6 Bank(const std::array<TransferFunctionConfig, 6>& config, double sca
   }
 }
 
+// J_bar = Mq^-1 J^T Lambda, Lambda = (J Mq^-1 J^T)^-1 damped as Invert() damps J: its
+// eigenvalues are the squared singular values of J Mq^-1/2
+template <int N>
+Eigen::Matrix<double, N, 6> ConsistentInverse(const Eigen::Matrix<double, 6, N>& J,
+                                              const Eigen::Matrix<double, N, N>& M_q, double eps,
+                                              double damping) {
+  const Eigen::Matrix<double, N, 6> M_inv_Jt = M_q.ldlt().solve(J.transpose());
+  const Eigen::SelfAdjointEigenSolver<Matrix6> eigen(J * M_inv_Jt);
+  const Vector6 sigma2 = eigen.eigenvalues().cwiseMax(0.0);
+  const double sigma_min2 = sigma2(0);
+  const double lambda2 =
+      sigma_min2 >= eps * eps ? 0.0 : (1.0 - sigma_min2 / (eps * eps)) * damping * damping;
+  const Vector6 inv = (sigma2.array() + lambda2).inverse().matrix();
+  return M_inv_Jt * (eigen.eigenvectors() * inv.asDiagonal() * eigen.eigenvectors().transpose());
+}
+
 }  // namespace
 
 TaskImpedanceController::TaskImpedanceController(const TaskControlConfig& config,
-                                                 TaskControllerVariant variant)
-    : config_(config), variant_(variant) {}
+                                                 TaskControllerVariant variant,
+                                                 const JointPdConfig& null_space)
+    : config_(config), variant_(variant), null_space_(null_space) {}
 
 void TaskImpedanceController::Configure(const ControllerContext& context) {
-  if (context.model->dof() != 6) {
-    throw std::invalid_argument("the task-space controllers need a 6-joint arm, the model has " +
-                                std::to_string(context.model->dof()));
+  const int n = context.model->dof();
+  if (n < 6) {
+    throw std::invalid_argument(
+        "the task-space controllers need an arm of 6 or more joints, the model has " +
+        std::to_string(n));
+  }
+  if (n > 6 && static_cast<int>(null_space_.kp.size()) != n) {
+    throw std::invalid_argument("joint_pd: the null-space gains have " +
+                                std::to_string(null_space_.kp.size()) +
+                                " entries but the robot has " + std::to_string(n) + " joints");
   }
   context_ = context;
   K_d_ = Eigen::Map<const Vector6>(config_.K_d.data());
   D_d_ = Eigen::Map<const Vector6>(config_.D_d.data());
+  if (n > 6) {
+    kp_null_ = Eigen::Map<const Eigen::VectorXd>(null_space_.kp.data(), n);
+    kd_null_ = Eigen::Map<const Eigen::VectorXd>(null_space_.kd.data(), n);
+  }
   const Discretization method = ParseDiscretization(config_.discretization);
   if (variant_.ude) {
     const double scale = config_.G_f2_bandwidth_scale;
@@ -68,21 +99,38 @@ void TaskImpedanceController::Configure(const ControllerContext& context) {
   }
   if (variant_.net_coupling) {
     reaction_ = std::make_unique<BaseReaction>(*context.model, context.X_BA);
-    tau_c_.setZero(context.model->dof());
+    tau_c_.setZero(n);
     imu_ = config_.base_acceleration == "imu";
   }
   dynamics_.emplace(*context.model);
-  terms_.Resize(6);
-  coupling_.Resize(6);
+  terms_.Resize(n);
+  coupling_.Resize(n);
+  if (n == 6) {
+    last_.emplace<TaskTermsOf<6>>();
+  } else if (n == 7) {
+    last_.emplace<TaskTermsOf<7>>();
+  } else {
+    TaskTermsOf<Eigen::Dynamic>& t = last_.emplace<TaskTermsOf<Eigen::Dynamic>>();
+    t.J.setZero(6, n);
+    t.J_dot.setZero(6, n);
+  }
 }
 
 void TaskImpedanceController::Reset(const MeasuredState&) {
   for (FilterBank6* bank : {&s_gf2_, &gf2_, &s_gf1_, &gf1_}) bank->Reset();
   s_hat_.setZero();
-  last_ = TaskTerms();
+  std::visit([](auto& t) { t = std::decay_t<decltype(t)>(); }, last_);
+  if (auto* t = std::get_if<TaskTermsOf<Eigen::Dynamic>>(&last_)) {
+    t->J.setZero(6, context_.model->dof());
+    t->J_dot.setZero(6, context_.model->dof());
+  }
 }
 
-void TaskImpedanceController::Invert(const Matrix6& J) {
+const Vector6& TaskImpedanceController::coupling_estimate() const {
+  return std::visit([](const auto& t) -> const Vector6& { return t.mu_c_hat; }, last_);
+}
+
+Matrix6 TaskImpedanceController::Invert(const Matrix6& J) const {
   const Eigen::JacobiSVD<Matrix6> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
   const Vector6 sigma = svd.singularValues();
   const double eps = config_.dls_threshold;
@@ -91,18 +139,35 @@ void TaskImpedanceController::Invert(const Matrix6& J) {
                                           : (1.0 - (sigma_min / eps) * (sigma_min / eps)) *
                                                 config_.dls_damping * config_.dls_damping;
   const Vector6 inv = sigma.cwiseQuotient((sigma.cwiseAbs2().array() + lambda2).matrix());
-  jinv_.noalias() = svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
+  Matrix6 jinv;
+  jinv.noalias() = svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
+  return jinv;
 }
 
 void TaskImpedanceController::Update(const MeasuredState& state, const TaskReference& ref,
                                      Eigen::VectorXd& tau) noexcept {
+  switch (last_.index()) {
+    case 0:
+      return UpdateOf(state, ref, tau, std::get<0>(last_));
+    case 1:
+      return UpdateOf(state, ref, tau, std::get<1>(last_));
+    default:
+      return UpdateOf(state, ref, tau, std::get<2>(last_));
+  }
+}
+
+template <int N>
+void TaskImpedanceController::UpdateOf(const MeasuredState& state, const TaskReference& ref,
+                                       Eigen::VectorXd& tau, TaskTermsOf<N>& t) noexcept {
+  using MatrixN = Eigen::Matrix<double, N, N>;
+  using VectorN = Eigen::Matrix<double, N, 1>;
   dynamics_->Compute(state.q, state.qd, terms_);
   const Eigen::Isometry3d X_IA = state.base.X_IB * context_.X_BA;
   // fixed-size copies: products of fixed-size matrices never touch the heap
-  const Vector6 qd = state.qd;
-  const Matrix6 M_q = terms_.M, C_q = terms_.C, J_A = terms_.J, J_A_dot = terms_.Jdot;
-  const Vector6 G_q = terms_.G;
-  TaskTerms& t = last_;
+  const VectorN qd = state.qd;
+  const MatrixN M_q = terms_.M, C_q = terms_.C;
+  const Eigen::Matrix<double, 6, N> J_A = terms_.J, J_A_dot = terms_.Jdot;
+  const VectorN G_q = terms_.G;
 
   // the controller's frame F: {I} with the coupling model, else the arm's mount {A}
   Eigen::Matrix3d R_FI, R_FT;
@@ -129,10 +194,15 @@ void TaskImpedanceController::Update(const MeasuredState& state, const TaskRefer
   const Matrix6 B_FI = BlockRotation(R_FI);
 
   // nominal task-space model, eq. (dynamics2.5)
-  Invert(t.J);
-  t.M0 = jinv_.transpose() * M_q * jinv_;
-  t.C0 = jinv_.transpose() * (C_q - M_q * jinv_ * t.J_dot) * jinv_;
-  t.G0 = jinv_.transpose() * G_q;
+  Eigen::Matrix<double, N, 6> jinv;
+  if constexpr (N == 6) {
+    jinv = Invert(t.J);
+  } else {
+    jinv = ConsistentInverse<N>(t.J, M_q, config_.dls_threshold, config_.dls_damping);
+  }
+  t.M0 = jinv.transpose() * M_q * jinv;
+  t.C0 = jinv.transpose() * (C_q - M_q * jinv * t.J_dot) * jinv;
+  t.G0 = jinv.transpose() * G_q;
 
   // the reference in F; in the moving mount {A}, its twist and acceleration relative to {A}
   // with the base's own acceleration (not measured) taken as zero
@@ -157,9 +227,9 @@ void TaskImpedanceController::Update(const MeasuredState& state, const TaskRefer
   const Eigen::Matrix3d R_d = R_FI * ref.R;
 
   // pose and velocity errors; orientation: the rotation vector of R R_d^T
-  t.e.head<3>() = p_FT - p_d;
+  t.e.template head<3>() = p_FT - p_d;
   const Eigen::AngleAxisd e_r(R_FT * R_d.transpose());
-  t.e.tail<3>() = e_r.angle() * e_r.axis();
+  t.e.template tail<3>() = e_r.angle() * e_r.axis();
   t.e_dot = t.x_dot - xd_d;
 
   // the environment's wrench on the tool, about the tool point, from the flange sensor: the
@@ -168,8 +238,8 @@ void TaskImpedanceController::Update(const MeasuredState& state, const TaskRefer
   const Eigen::Vector3d t_flange =
       R_FT * state.F_S.tail<3>() + (R_FT * context_.p_TS).cross(f_flange);
   const Eigen::Vector3d weight = context_.tool_mass * (R_FI * Eigen::Vector3d(0.0, 0.0, -kGravity));
-  t.f_e.head<3>() = -(f_flange + weight);
-  t.f_e.tail<3>() = -t_flange;
+  t.f_e.template head<3>() = -(f_flange + weight);
+  t.f_e.template tail<3>() = -t_flange;
   const Vector6 f_e_d = -(B_FI * ref.f);
   const Matrix6 K_f = B_FI * ref.K_f.asDiagonal() * B_FI.transpose();
 
@@ -194,7 +264,7 @@ void TaskImpedanceController::Update(const MeasuredState& state, const TaskRefer
     reaction_->Torque(state.q, state.qd, base, tau_c_);
     Vector6 v_b, v_b_dot;
     BaseShareOfToolTwist(coupling_, base, v_b, v_b_dot);
-    t.mu_c_hat = t.M0 * v_b_dot + t.C0 * v_b - jinv_.transpose() * Vector6(tau_c_);
+    t.mu_c_hat = t.M0 * v_b_dot + t.C0 * v_b - jinv.transpose() * VectorN(tau_c_);
     t.f_ff -= t.mu_c_hat;
   } else if (variant_.extended_ude) {
     const Vector6 v = t.x_dot - t.J * qd;  // eta_dot + d
@@ -205,8 +275,19 @@ void TaskImpedanceController::Update(const MeasuredState& state, const TaskRefer
   t.f = t.f_ff + t.u - t.s_hat;
 
   // joint torques within the limits, and the feedback force that was really applied
-  tau = (t.J.transpose() * t.f).cwiseMax(-context_.torque_limit).cwiseMin(context_.torque_limit);
-  t.f_fb = jinv_.transpose() * tau - t.f_ff;
+  if constexpr (N == 6) {
+    tau = (t.J.transpose() * t.f).cwiseMax(-context_.torque_limit).cwiseMin(context_.torque_limit);
+  } else {
+    // the self-motion: a joint PD towards the start configuration, its Coriolis and gravity
+    // torques, projected into the null space of the task (J_bar^T of it is zero)
+    const int n = static_cast<int>(qd.size());
+    const MatrixN null = MatrixN::Identity(n, n) - t.J.transpose() * jinv.transpose();
+    const VectorN tau_0 = C_q * qd + G_q + kp_null_.cwiseProduct(context_.q_initial - state.q) -
+                          kd_null_.cwiseProduct(qd);
+    const VectorN tau_task = t.J.transpose() * t.f + null * tau_0;
+    tau = tau_task.cwiseMax(-context_.torque_limit).cwiseMin(context_.torque_limit);
+  }
+  t.f_fb = jinv.transpose() * tau - t.f_ff;
   if (variant_.ude) s_hat_ = s_gf2_.Step(t.M0 * t.x_dot) - gf2_.Step(t.f_fb);
 }
 

@@ -12,7 +12,10 @@
 //       c = G_f1_factor                                     eq. (f_ff)
 //   C1_full: as C1 with mu_c_hat the net coupling (model/base_reaction.h) at the base twist and
 //       acceleration estimated as [G_f1] and [s G_f1] of the odometry twist
-//   tau = J^T f, clipped to the actuator limits.
+//   tau = J^T f, clipped to the actuator limits. An arm of n > 6 joints takes J^-1 as the
+//   dynamically consistent inverse J_bar = Mq^-1 J^T (J Mq^-1 J^T)^-1 and adds a joint PD
+//   towards its start configuration in the null space of the task:
+//   tau = J^T f + (I - J^T J_bar^T) (Cq qd + Gq + Kp (q_0 - q) - Kd qd).
 //
 // f_fb is the feedback part f - (C0 xd_d + G0 - f_e [- mu_c_hat]) as applied after the torque
 // limits, so the UDE does not wind up. docs/controllers.md gives every term and its equation.
@@ -22,6 +25,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 
 #include "controllers/controller.h"
 #include "controllers/filters.h"
@@ -40,10 +44,13 @@ struct TaskControllerVariant {
   bool net_coupling = false;    // C1_full: that prediction the net coupling, not the paper's mu_c
 };
 
-// Every intermediate term of one update, in the controller's frame F (docs/controllers.md).
-struct TaskTerms {
+// Every intermediate term of one update, in the controller's frame F, for an arm of N joints
+// (Eigen::Dynamic: any number) (docs/controllers.md).
+template <int N>
+struct TaskTermsOf {
   // tool Jacobian and its derivative; nominal task-space inertia, Coriolis matrix and gravity
-  Matrix6 J = Matrix6::Zero(), J_dot = Matrix6::Zero();
+  Eigen::Matrix<double, 6, N> J = Eigen::Matrix<double, 6, N>::Zero(6, N == Eigen::Dynamic ? 0 : N);
+  Eigen::Matrix<double, 6, N> J_dot = J;
   Matrix6 M0 = Matrix6::Zero(), C0 = Matrix6::Zero();
   Vector6 G0 = Vector6::Zero();
   Vector6 x_dot = Vector6::Zero();                       // measured tool twist
@@ -56,39 +63,51 @@ struct TaskTerms {
   Vector6 f = Vector6::Zero();         // commanded task wrench, before the torque limits
   Vector6 f_fb = Vector6::Zero();      // feedback part of the wrench the limited torques apply
 };
+using TaskTerms = TaskTermsOf<6>;
 
 class TaskImpedanceController final : public Controller {
  public:
-  TaskImpedanceController(const TaskControlConfig& config, TaskControllerVariant variant);
+  // `null_space`: the joint PD towards the start configuration that an arm of more than six
+  // joints follows in the task's null space (joint_pd's gains)
+  TaskImpedanceController(const TaskControlConfig& config, TaskControllerVariant variant,
+                          const JointPdConfig& null_space = {});
 
   void Configure(const ControllerContext& context) override;
   void Reset(const MeasuredState& state) override;
   void Update(const MeasuredState& state, const TaskReference& reference,
               Eigen::VectorXd& tau) noexcept override;
 
-  // the terms of the last update
-  const TaskTerms& terms() const { return last_; }
+  // the terms of the last update, on a 6-joint arm (std::bad_variant_access on another)
+  const TaskTerms& terms() const { return std::get<TaskTerms>(last_); }
+  // the coupling predicted at the last update (zero but for C1, C1_full), in the controller's
+  // frame
+  const Vector6& coupling_estimate() const;
   // the feedback UDE's lumped uncertainty estimated at the last update, applied at the next one
   // (zero without UDE), in the controller's frame
   const Vector6& uncertainty_estimate() const { return s_hat_; }
 
  private:
-  // damped least-squares inverse of J_hat into jinv_
-  void Invert(const Matrix6& J);
+  template <int N>
+  void UpdateOf(const MeasuredState& state, const TaskReference& reference, Eigen::VectorXd& tau,
+                TaskTermsOf<N>& t) noexcept;
+  // damped least-squares inverse of a square J
+  Matrix6 Invert(const Matrix6& J) const;
 
   TaskControlConfig config_;
   TaskControllerVariant variant_;
+  JointPdConfig null_space_;
   ControllerContext context_;
   std::optional<NominalDynamics> dynamics_;
   NominalTerms terms_;
   CouplingTerms coupling_;
   Vector6 K_d_, D_d_;
+  Eigen::VectorXd kp_null_, kd_null_;
   FilterBank6 s_gf2_, gf2_, s_gf1_, gf1_;
   std::unique_ptr<BaseReaction> reaction_;  // C1_full
   Eigen::VectorXd tau_c_;
   bool imu_ = false;  // C1_full's base acceleration from the base IMU
-  Matrix6 jinv_;
-  TaskTerms last_;
+  // fixed sizes for six and seven joints: their updates never touch the heap
+  std::variant<TaskTermsOf<6>, TaskTermsOf<7>, TaskTermsOf<Eigen::Dynamic>> last_;
   Vector6 s_hat_ = Vector6::Zero();
 };
 

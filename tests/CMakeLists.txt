@@ -39,11 +39,13 @@ mmbench_test(render_test render/render_test.cc render/render_cli_test.cc)
 target_link_libraries(render_test PRIVATE mmbench_render PkgConfig::LIBPNG)
 mmbench_test(robot_import_test robot_import/import_test.cc robot_import/import_errors_test.cc
              robot_import/import_names_test.cc robot_import/import_hold_test.cc
+             robot_import/import_task_test.cc
              robot_import/test_robot.cc)
 mmbench_test(report_test report/report_test.cc)
 target_link_libraries(report_test PRIVATE mmbench_report)
 mmbench_test(controllers_test controllers/filters_test.cc controllers/task_impedance_test.cc
              controllers/task_terms_test.cc controllers/update_allocation_test.cc
+             controllers/redundant_test.cc
              support/allocation_counter.cc)
 
 # smoke tests of the binary itself

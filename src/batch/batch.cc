@@ -54,6 +54,7 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
         const std::shared_ptr<const SharedScene> shared = scenes.Acquire(
             scene, [&] { return std::make_shared<const SharedScene>(plan.scene(scene)); });
         spec = plan.spec(i, shared->scenario);
+        record = Timeseries(shared->scene.index().arm_joints());
         const Scenario& s = spec.scenario;
         const std::unique_ptr<Controller> controller = MakeController(s.control.controller, s);
         const auto t0 = std::chrono::steady_clock::now();

@@ -1,4 +1,5 @@
 // mmbench coupling [SCENARIO] [--out DIR] [--seed N] [--set key=value ...]
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -180,7 +181,10 @@ std::string Markdown(const CouplingStudy& study, const CouplingErrors& settled,
        "by the controller itself from the same measurements, its torques unused. The nominal "
        "model: "
     << std::filesystem::path(scenario.robot.nominal_urdf).filename().string() << ", armature "
-    << (scenario.nominal.armature == Vec6{} ? "none" : "nominal.armature")
+    << (std::all_of(scenario.nominal.armature.begin(), scenario.nominal.armature.end(),
+                    [](double a) { return a == 0.0; })
+            ? "none"
+            : "nominal.armature")
     << "; C1_full's base acceleration: " << scenario.task_control.base_acceleration << ".\n\n";
   TaskSpaceTable(study.errors, s);
   TaskSpaceTable(settled, s);

@@ -26,7 +26,7 @@ void Run(const RunOptions& o) {
   OutputDir out(o.out, {o.render.enabled ? "render" : "run", o.force});
   const std::unique_ptr<RenderSession> render = MakeRenderSession(o.render, scene, scenario, out);
 
-  Timeseries record;
+  Timeseries record(scene.index().arm_joints());
   const EpisodeResult result = RunScenario(scene, scenario, &record, render.get());
   const std::string rendered = render ? render->Finish() : "";
 

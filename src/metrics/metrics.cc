@@ -219,12 +219,12 @@ void CheckHealth(const Timeseries& r, const Scenario& s, const Window& tracking,
       link_at = r.at(i, t);
     }
     bool at_limit = false;
-    for (int j = 0; j < 6; ++j) {
+    for (size_t j = 0; j < s.robot.torque_limits.size(); ++j) {
       at_limit = at_limit || std::abs(r.at(i, tau + j)) >= s.robot.torque_limits[j] * (1.0 - 1e-9);
       const double ratio = std::abs(r.at(i, qd + j)) / m.joint_speed_limits[j];
       if (ratio > h.speed_ratio) {
         h.speed_ratio = ratio;
-        fastest_joint = j;
+        fastest_joint = static_cast<int>(j);
         fastest_at = r.at(i, t);
       }
     }

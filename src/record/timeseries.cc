@@ -9,14 +9,14 @@
 
 namespace mmbench {
 
-Timeseries::Timeseries() {
+Timeseries::Timeseries(int arm_joints) : arm_joints_(arm_joints) {
   const auto add = [this](const std::string& prefix, std::initializer_list<const char*> names) {
     for (const char* n : names) columns_.push_back(prefix + n);
   };
   add("", {"t"});
   add("base_", {"x", "y", "yaw", "vx", "vy", "wz"});
   for (const char* kind : {"q", "qd", "tau"}) {
-    for (int i = 1; i <= SceneIndex::kArmDof; ++i) columns_.push_back(kind + std::to_string(i));
+    for (int i = 1; i <= arm_joints; ++i) columns_.push_back(kind + std::to_string(i));
   }
   add("tool_", {"x", "y", "z", "qw", "qx", "qy", "qz", "vx", "vy", "vz", "wx", "wy", "wz"});
   add("flange_", {"fx", "fy", "fz", "tx", "ty", "tz"});
@@ -29,6 +29,10 @@ void Timeseries::Record(const Scene& scene, const WallContactState& wall, double
                         const TaskReference& reference, const mjData* d) {
   const mjModel* m = scene.model();
   const SceneIndex& x = scene.index();
+  const int n = x.arm_joints();
+  if (n != arm_joints_) {
+    throw std::logic_error("a time series of another arm's columns");
+  }
   const size_t start = data_.size();
   data_.resize(start + columns_.size());
   double* row = data_.data() + start;
@@ -41,9 +45,9 @@ void Timeseries::Record(const Scene& scene, const WallContactState& wall, double
   *row++ = base.V_IB(0);
   *row++ = base.V_IB(1);
   *row++ = base.V_IB(5);
-  for (int i = 0; i < SceneIndex::kArmDof; ++i) *row++ = d->qpos[x.arm_qpos[i]];
-  for (int i = 0; i < SceneIndex::kArmDof; ++i) *row++ = d->qvel[x.arm_dof[i]];
-  for (int i = 0; i < SceneIndex::kArmDof; ++i) *row++ = d->ctrl[x.arm_actuator[i]];
+  for (int i = 0; i < n; ++i) *row++ = d->qpos[x.arm_qpos[i]];
+  for (int i = 0; i < n; ++i) *row++ = d->qvel[x.arm_dof[i]];
+  for (int i = 0; i < n; ++i) *row++ = d->ctrl[x.arm_actuator[i]];
 
   // tool centre pose and twist in {I}; mj_objectVelocity gives [angular; linear]
   for (int k = 0; k < 3; ++k) *row++ = d->site_xpos[3 * x.site_tool + k];

@@ -15,7 +15,8 @@ namespace mmbench {
 
 class Timeseries {
  public:
-  Timeseries();
+  // the columns of an arm of `arm_joints` joints (docs/timeseries.md)
+  explicit Timeseries(int arm_joints = SceneIndex::kMinArmDof);
   // Appends the state of `d` after mj_step1 (positions and velocities of time d->time; wrenches
   // of the previous physics step), the wall contact of this step, the largest force of the
   // arm's links on the wall over the steps since the last row, and the current reference.
@@ -36,6 +37,7 @@ class Timeseries {
   void WriteCsv(const std::string& path) const;
 
  private:
+  int arm_joints_;
   std::vector<std::string> columns_;
   std::vector<double> data_;
 };

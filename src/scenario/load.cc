@@ -1,7 +1,9 @@
 #include "scenario/load.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <tuple>
 
 #include "config/overrides.h"
@@ -108,6 +110,37 @@ void CheckCrossFields(const Scenario& s, ReadContext& ctx) {
   }
 }
 
+// Every per-joint list as long as robot.initial_q: one left out whose default is one value for
+// every joint takes that value for each; any other is an error at its key (or at initial_q's
+// when it was left out: its default is the UR5e's).
+void FitJointLists(Scenario& s, ReadContext& ctx) {
+  const size_t n = s.robot.initial_q.size();
+  if (n == 0) {
+    ctx.problems.Add(LocationOf(ctx, "robot.initial_q"), "robot.initial_q",
+                     "needs one value per arm joint, got none");
+    return;
+  }
+  for (const auto& [key, values] :
+       {std::pair{"robot.joint_torque_disturbance", &s.robot.joint_torque_disturbance},
+        std::pair{"robot.torque_limits", &s.robot.torque_limits},
+        std::pair{"nominal.armature", &s.nominal.armature},
+        std::pair{"joint_pd.kp", &s.joint_pd.kp}, std::pair{"joint_pd.kd", &s.joint_pd.kd},
+        std::pair{"metrics.joint_speed_limits", &s.metrics.joint_speed_limits}}) {
+    if (values->size() == n) continue;
+    const bool given = ctx.located.count(key) > 0;
+    const bool uniform =
+        std::adjacent_find(values->begin(), values->end(), std::not_equal_to<>()) == values->end();
+    if (!given && uniform && !values->empty()) {
+      values->assign(n, values->front());
+      continue;
+    }
+    ctx.problems.Add(LocationOf(ctx, given ? key : "robot.initial_q"), key,
+                     "needs one value per arm joint, as many as robot.initial_q has (" +
+                         std::to_string(n) + "), got " + std::to_string(values->size()) +
+                         (given ? "" : " (its default, the UR5e's)"));
+  }
+}
+
 }  // namespace
 
 Scenario LoadScenarioText(const std::string& text, const std::string& file, const std::string& dir,
@@ -127,6 +160,7 @@ Scenario LoadScenarioText(const std::string& text, const std::string& file, cons
   const std::string models = std::string(MMBENCH_SOURCE_DIR) + "/models/";
   s.robot.scene = ResolvePath(s.robot.scene, dir, models + "scene.xml");
   s.robot.nominal_urdf = ResolvePath(s.robot.nominal_urdf, dir, models + "ur5e_nominal.urdf");
+  FitJointLists(s, ctx);
   CheckCrossFields(s, ctx);
   if (!ctx.problems.empty()) throw InputError(ctx.problems);
   return s;

@@ -13,6 +13,10 @@
 namespace mmbench {
 
 using Vec6 = std::array<double, 6>;
+// One value per arm joint, in the order of the scene's arm joints; the defaults are the UR5e's
+// six, and a list whose default is one value for every joint takes as many as robot.initial_q
+// has when left out (scenario/load.h).
+using JointValues = std::vector<double>;
 
 struct PhysicsConfig {
   double timestep = 0.001;  // physics step (s)
@@ -47,11 +51,12 @@ struct RobotConfig {
   std::string nominal_root_link = "base_link";  // its link at the arm's mount (body arm_base)
   // start configuration (rad): inverse kinematics of the flange at (0.2, 0.4, 0.45) m in the
   // arm's mount frame, tool z along +y (docs/paper_facts.md#start-pose)
-  Vec6 initial_q{0.6051, -1.5177, 2.1652, 2.4940, -0.6051, 0.0};
-  double tool_extra_mass = 0.0;     // payload on the plant's tool, beyond the F/T sensor (kg)
-  Vec6 joint_torque_disturbance{};  // constant torque on the arm joints, unknown to the controllers
-                                    // (N m)
-  Vec6 torque_limits{150.0, 150.0, 150.0, 28.0, 28.0, 28.0};  // actuator limits (N m), UR5e
+  JointValues initial_q{0.6051, -1.5177, 2.1652, 2.4940, -0.6051, 0.0};
+  double tool_extra_mass = 0.0;  // payload on the plant's tool, beyond the F/T sensor (kg)
+  JointValues joint_torque_disturbance{0.0, 0.0, 0.0, 0.0,
+                                       0.0, 0.0};  // constant torque on the arm joints, unknown to
+                                                   // the controllers (N m)
+  JointValues torque_limits{150.0, 150.0, 150.0, 28.0, 28.0, 28.0};  // actuator limits (N m), UR5e
   // joint friction of the paper's code (docs/paper_facts.md#ur5e-arm)
   double joint_friction = 2.0;  // Coulomb friction of every arm joint (N m)
   double joint_damping = 0.2;   // viscous friction of every arm joint (N m s/rad)
@@ -87,7 +92,7 @@ constexpr double kMaxArmature = 10.0;
 struct NominalConfig {
   double mass_scale = 1.0;    // scales every nominal link mass and inertia (-)
   double payload_mass = 0.0;  // point mass the nominal model adds at the tool point (kg)
-  Vec6 armature{};            // nominal rotor inertia per joint (kg m^2)
+  JointValues armature{0.0, 0.0, 0.0, 0.0, 0.0, 0.0};  // nominal rotor inertia per joint (kg m^2)
 
   template <class V>
   void Visit(V& v) {
@@ -212,8 +217,8 @@ constexpr double kMaxJointPdKp = 1e5, kMaxJointPdKd = 1e4;
 
 // Joint-space PD about the initial configuration, with nominal gravity compensation.
 struct JointPdConfig {
-  Vec6 kp{2000.0, 2000.0, 1000.0, 200.0, 200.0, 100.0};  // N m/rad
-  Vec6 kd{80.0, 80.0, 40.0, 8.0, 8.0, 4.0};              // N m s/rad
+  JointValues kp{2000.0, 2000.0, 1000.0, 200.0, 200.0, 100.0};  // N m/rad
+  JointValues kd{80.0, 80.0, 40.0, 8.0, 8.0, 4.0};              // N m s/rad
 
   template <class V>
   void Visit(V& v) {
@@ -344,6 +349,9 @@ struct TaskControlConfig {
   }
 };
 
+// The largest rated joint speed a scenario takes (rad/s; m/s).
+constexpr double kMaxJointSpeedLimit = 100.0;
+
 // How a run is scored and what makes it degraded (docs/metrics.md).
 struct MetricsConfig {
   double steady_fraction = 0.5;  // the steady part of each constant-force segment: its last half
@@ -354,7 +362,7 @@ struct MetricsConfig {
   double settling_band = 1.0;    // the force has settled within this of the desired one (N)
   double saturation_time = 0.1;  // degraded: any joint torque at its limit longer than this (s)
   // degraded: any joint faster than its rated maximum; UR5e: 180 deg/s on every joint
-  Vec6 joint_speed_limits{M_PI, M_PI, M_PI, M_PI, M_PI, M_PI};
+  JointValues joint_speed_limits{M_PI, M_PI, M_PI, M_PI, M_PI, M_PI};
   double contact_loss_time = 0.1;  // degraded: off the wall longer than this in the force
                                    // segments, settling excluded (s)
   double force_peak_factor = 3.0;  // degraded: a force in the force segments, settling excluded,
@@ -386,7 +394,7 @@ struct MetricsConfig {
             Check::Range(0.0, 3600.0));
     v.Field("joint_speed_limits", joint_speed_limits,
             "rated maximum speed of each arm joint; faster degrades the run (rad/s)",
-            Check::Range(0.01, 100.0));
+            Check::Range(0.01, kMaxJointSpeedLimit));
     v.Field("contact_loss_time", contact_loss_time,
             "the run is degraded when the tool is off the wall longer than this in the force "
             "segments, settling excluded (s)",

@@ -45,13 +45,24 @@ Scene::Scene(const Scenario& s) {
       while (b > 0 && b != x.body_arm_base) b = model_->body_parentid[b];
       if (b == x.body_arm_base) arm_joints.push_back(j);
     }
-    if (arm_joints.size() != SceneIndex::kArmDof) {
+    const int n = static_cast<int>(arm_joints.size());
+    if (n < SceneIndex::kMinArmDof) {
       throw InputError({s.robot.scene, 0, 0}, "",
-                       "the arm (body 'arm_base' and below) has " +
-                           std::to_string(arm_joints.size()) + " joints; mmbench runs arms of " +
-                           std::to_string(SceneIndex::kArmDof));
+                       "the arm (body 'arm_base' and below) has " + std::to_string(n) +
+                           " joints; mmbench runs arms of " +
+                           std::to_string(SceneIndex::kMinArmDof) + " or more");
     }
-    for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+    if (n != static_cast<int>(s.robot.initial_q.size())) {
+      throw InputError({s.robot.scene, 0, 0}, "robot.initial_q",
+                       "has " + std::to_string(s.robot.initial_q.size()) +
+                           " values, one per arm joint, but the arm (body 'arm_base' and below) "
+                           "has " +
+                           std::to_string(n) + " joints");
+    }
+    x.arm_qpos.resize(n);
+    x.arm_dof.resize(n);
+    x.arm_actuator.resize(n);
+    for (int i = 0; i < n; ++i) {
       const int j = arm_joints[i];
       const char* name = mj_id2name(model_, mjOBJ_JOINT, j);
       if (!name)
@@ -89,7 +100,7 @@ Scene::Scene(const Scenario& s) {
     model_->opt.timestep = s.physics.timestep;
     model_->geom_pos[3 * x.geom_wall + 1] = s.wall.face_y;
 
-    for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+    for (int i = 0; i < n; ++i) {
       model_->actuator_ctrlrange[2 * x.arm_actuator[i]] = -s.robot.torque_limits[i];
       model_->actuator_ctrlrange[2 * x.arm_actuator[i] + 1] = s.robot.torque_limits[i];
       model_->dof_frictionloss[x.arm_dof[i]] = s.robot.joint_friction;
@@ -142,8 +153,8 @@ Scene::Scene(const Scenario& s) {
 Scene::~Scene() { mj_deleteModel(model_); }
 
 Eigen::VectorXd Scene::TorqueLimits() const {
-  Eigen::VectorXd limit(SceneIndex::kArmDof);
-  for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+  Eigen::VectorXd limit(index_.arm_joints());
+  for (int i = 0; i < index_.arm_joints(); ++i) {
     limit(i) = model_->actuator_ctrlrange[2 * index_.arm_actuator[i] + 1];
   }
   return limit;

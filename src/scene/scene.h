@@ -9,16 +9,18 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "scenario/scenario.h"
 
 namespace mmbench {
 
 // Indices of the named elements the code uses, resolved once at load. The arm joints are the
-// joints below body arm_base in tree order (kArmDof of them), each driven by "<joint>_motor".
+// joints below body arm_base in tree order (kMinArmDof or more), each driven by "<joint>_motor".
 struct SceneIndex {
-  static constexpr int kArmDof = 6;
-  std::array<int, kArmDof> arm_qpos{}, arm_dof{}, arm_actuator{};
+  static constexpr int kMinArmDof = 6;  // the tool's pose takes six
+  std::vector<int> arm_qpos, arm_dof, arm_actuator;
+  int arm_joints() const { return static_cast<int>(arm_qpos.size()); }
   std::array<int, 3> base_qpos{}, base_dof{}, base_actuator{};  // x, y, yaw
   int site_flange = -1, site_tool = -1, site_mount = -1, site_base = -1;
   int body_tool = -1, body_arm_base = -1;

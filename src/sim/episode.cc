@@ -44,7 +44,7 @@ ControllerContext MakeControllerContext(const Scene& scene, const NominalModel& 
   context.X_BA = scene.X_BA();
   context.torque_limit = scene.TorqueLimits();
   context.q_initial =
-      Eigen::Map<const Eigen::VectorXd>(s.robot.initial_q.data(), SceneIndex::kArmDof);
+      Eigen::Map<const Eigen::VectorXd>(s.robot.initial_q.data(), scene.index().arm_joints());
   context.period = s.control.period;
   context.tool_mass = scene.ToolMass();
   context.p_TS = scene.SensorPositionInTool();
@@ -60,7 +60,7 @@ EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const 
   mjData* d = data.get();
 
   // initial state: arm at initial_q, base at rest; the unmodelled joint torques act throughout
-  for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+  for (int i = 0; i < x.arm_joints(); ++i) {
     d->qpos[x.arm_qpos[i]] = s.robot.initial_q[i];
     d->qfrc_applied[x.arm_dof[i]] = s.robot.joint_torque_disturbance[i];
   }
@@ -72,7 +72,7 @@ EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const 
   BaseDriver base(s.base, s.seed);
   PlantIo io(scene, s.sensors, s.seed);
   MeasuredState measured;
-  measured.Resize(SceneIndex::kArmDof);
+  measured.Resize(x.arm_joints());
   io.Measure(d, measured);
   controller.Reset(measured);
 
@@ -88,7 +88,7 @@ EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const 
   const int record_every =
       static_cast<int>(std::lround(s.output.record_period / s.physics.timestep));
   const long steps = std::lround(s.duration / s.physics.timestep);
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(SceneIndex::kArmDof);
+  Eigen::VectorXd tau = Eigen::VectorXd::Zero(x.arm_joints());
 
   EpisodeResult result;
   double link_force = 0.0;  // the largest force of the links on the wall since the last row

@@ -48,7 +48,7 @@ PlantIo::PlantIo(const Scene& scene, const SensorConfig& noise, std::uint64_t se
 void PlantIo::Measure(const mjData* d, MeasuredState& out) {
   const SceneIndex& x = scene_.index();
   out.t = d->time;
-  for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+  for (int i = 0; i < x.arm_joints(); ++i) {
     out.q(i) = d->qpos[x.arm_qpos[i]];
     out.qd(i) = d->qvel[x.arm_dof[i]];
   }
@@ -73,7 +73,8 @@ void PlantIo::Measure(const mjData* d, MeasuredState& out) {
 }
 
 void PlantIo::ApplyTorques(const Eigen::VectorXd& tau, mjData* d) const {
-  for (int i = 0; i < SceneIndex::kArmDof; ++i) d->ctrl[scene_.index().arm_actuator[i]] = tau(i);
+  const SceneIndex& x = scene_.index();
+  for (int i = 0; i < x.arm_joints(); ++i) d->ctrl[x.arm_actuator[i]] = tau(i);
 }
 
 void PlantIo::CommandBase(const Eigen::Vector3d& velocity, mjData* d) const {

@@ -92,7 +92,7 @@ void CouplingObserver::OnStep(const mjData* d, const TaskReference& reference) {
     io_.Measure(d, measured_);
     const auto feedforward = [&](Controller& c) {
       c.Update(measured_, reference, tau_);
-      return dynamic_cast<const TaskImpedanceController&>(c).terms().mu_c_hat;
+      return dynamic_cast<const TaskImpedanceController&>(c).coupling_estimate();
     };
     pending_.paper_mu_c = feedforward(*c1_);
     pending_.net_predicted = feedforward(*c1_full_);

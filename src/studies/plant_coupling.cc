@@ -1,6 +1,8 @@
 #include "studies/plant_coupling.h"
 
 #include <Eigen/LU>
+#include <stdexcept>
+#include <string>
 
 #include "model/base_reaction.h"
 #include "sim/plant_io.h"
@@ -8,7 +10,7 @@
 namespace mmbench {
 namespace {
 
-constexpr int kN = SceneIndex::kArmDof;
+constexpr int kN = 6;  // the study's arms: six joints, the tool's square Jacobian
 using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 // the time step of J_dot's central difference (s): J moves by about 1e-6 of itself
@@ -24,7 +26,13 @@ PlantNetCoupling::PlantNetCoupling(const Scene& scene)
       full_(scene.model()->nv * scene.model()->nv),
       jp_(3 * scene.model()->nv),
       jr_(3 * scene.model()->nv),
-      rne_(scene.model()->nv) {}
+      rne_(scene.model()->nv) {
+  if (scene.index().arm_joints() != kN) {
+    mj_deleteData(d_);
+    throw std::invalid_argument("the net coupling study needs a 6-joint arm, the scene's has " +
+                                std::to_string(scene.index().arm_joints()));
+  }
+}
 
 PlantNetCoupling::~PlantNetCoupling() { mj_deleteData(d_); }
 

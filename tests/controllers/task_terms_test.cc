@@ -31,7 +31,7 @@ using testing::Put;
 using testing::SiteTwist;
 using testing::WorldJacobian;
 
-constexpr int kN = SceneIndex::kArmDof;
+constexpr int kN = 6;  // the UR5e
 
 const std::vector<std::pair<const char*, TaskControllerVariant>> kVariants = {
     {"C1", {true, true, true}},

@@ -29,7 +29,7 @@ using testing::Put;
 using testing::SiteTwist;
 using testing::WorldJacobian;
 
-constexpr int kN = SceneIndex::kArmDof;
+constexpr int kN = 6;  // the UR5e
 
 // A state of base and arm with accelerations: eta_dd (x, y, yaw) and qdd.
 struct Motion {

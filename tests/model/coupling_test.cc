@@ -22,9 +22,9 @@ TEST(CouplingTest, ToolTwistEqualsMujocoWhileTheBaseMoves) {
   const NominalModel nominal = NominalModel::FromUrdfFile(scenario.robot.nominal_urdf, {});
   NominalDynamics dynamics(nominal);
   NominalTerms terms;
-  terms.Resize(SceneIndex::kArmDof);
+  terms.Resize(nominal.dof());
   CouplingTerms coupling;
-  coupling.Resize(SceneIndex::kArmDof);
+  coupling.Resize(nominal.dof());
 
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(-1.5, 1.5);

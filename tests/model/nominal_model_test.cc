@@ -17,7 +17,7 @@
 namespace mmbench {
 namespace {
 
-constexpr int kN = SceneIndex::kArmDof;
+constexpr int kN = 6;  // the UR5e
 
 class NominalModelTest : public ::testing::Test {
  protected:

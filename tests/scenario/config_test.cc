@@ -48,8 +48,15 @@ INSTANTIATE_TEST_SUITE_P(
         Fault{"UnknownTopKey", "durration: 1\n", "durration", 1, "did you mean 'duration'?"},
         Fault{"WrongType", "duration: long\n", "duration", 1, "must be a number, got 'long'"},
         Fault{"WrongTypeSection", "wall: 5\n", "wall", 1, "must be a map"},
-        Fault{"WrongSize", "robot:\n  initial_q: [0, 1, 2]\n", "robot.initial_q", 2,
-              "must have 6 values, got 3"},
+        Fault{"WrongSize",
+              "robot:\n  initial_q: [0, 1, 2]\n  torque_limits: [1, 1, 1, 1, 1, 1]\n"
+              "joint_pd: {kp: [1, 1, 1], kd: [1, 1, 1]}\n",
+              "robot.torque_limits", 3,
+              "needs one value per arm joint, as many as robot.initial_q has (3), got 6"},
+        Fault{"WrongSizeOfADefault",
+              "robot:\n  initial_q: [0, 1, 2]\n  torque_limits: [1, 1, 1]\njoint_pd:\n  kd: [1, 1, "
+              "1]\n",
+              "joint_pd.kp", 2, "got 6 (its default, the UR5e's)"},
         Fault{"WrongElement", "robot:\n  initial_q: [0, 1, x, 0, 0, 0]\n", "robot.initial_q", 2,
               "[2] must be a number"},
         Fault{"OutOfRange", "seed: 3\nwall:\n  stiffness: -10\n", "wall.stiffness", 3,

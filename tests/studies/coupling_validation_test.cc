@@ -76,7 +76,7 @@ class FeedforwardRecorder : public Controller {
   void Update(const MeasuredState& state, const TaskReference& reference,
               Eigen::VectorXd& tau) noexcept override {
     c1_->Update(state, reference, tau);
-    fed.push_back(dynamic_cast<const TaskImpedanceController&>(*c1_).terms().mu_c_hat);
+    fed.push_back(dynamic_cast<const TaskImpedanceController&>(*c1_).coupling_estimate());
   }
   std::vector<Vector6> fed;
 

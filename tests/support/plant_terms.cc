@@ -6,7 +6,7 @@
 
 namespace mmbench::testing {
 
-constexpr int kN = SceneIndex::kArmDof;
+constexpr int kN = 6;  // the UR5e
 
 void RandomArmState(const Scene& scene, mjData* d, std::mt19937_64& rng, Eigen::VectorXd& q,
                     Eigen::VectorXd& qd) {

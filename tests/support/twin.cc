@@ -73,7 +73,7 @@ std::string TwinUrdf(const Scene& scene) {
 
 DataPtr StartState(const mjModel* m, const Scene& scene, const Scenario& scenario) {
   DataPtr d(mj_makeData(m));
-  for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+  for (int i = 0; i < scene.index().arm_joints(); ++i) {
     d->qpos[scene.index().arm_qpos[i]] = scenario.robot.initial_q[i];
   }
   mj_forward(m, d.get());

@@ -101,6 +101,7 @@ add_library(mmbench_core
   src/robot_import/mjcf_writer.cc
   src/robot_import/link_geoms.cc
   src/robot_import/nominal_urdf.cc
+  src/robot_import/task_layout.cc
   src/robot_import/import.cc
   src/robot_import/visuals_onto.cc
   controllers/joint_pd_hold.cc

@@ -1,6 +1,7 @@
 // mmbench import-urdf ROBOT.urdf --out DIR [--tool-link NAME] [--base-mount x,y,z]
 //   [--package-path NAME=DIR ...] [--initial-q q1,...]: a robot of its own for mmbench run;
 // with --visuals-onto SCENE.xml: the URDF's visuals onto that scene's robot.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -111,10 +112,27 @@ void SetupImportUrdfCommand(CLI::App& app) {
                 << list(s.kd) << "]\n";
     }
     if (s.scenario) {
+      const TaskLayout& l = s.layout;
+      if (s.start_given) {
+        std::cout << "wiping task: the start configuration --initial-q's, the wall at y "
+                  << FormatDouble(l.face_y) << " m (unchecked)\n";
+      } else {
+        std::cout << "wiping task: initial_q by inverse kinematics, the tool where the UR5e "
+                     "scenarios start it"
+                  << (l.shift > 0.0
+                          ? ", the task moved " + FormatDouble(std::round(l.shift * 1e3) / 1e3) +
+                                " m towards the arm (wall at y " + FormatDouble(l.face_y) + " m)"
+                          : ", the wall at y " + FormatDouble(l.face_y) + " m")
+                  << "; " << l.path_points << " poses of its path within reach and the joint "
+                  << "limits (smallest singular value of the tool Jacobian "
+                  << FormatDouble(std::round(l.min_singular * 1e3) / 1e3) << ")\n";
+      }
       std::cout << "run it:  mmbench run " << out << "/scenario.yaml --out out/"
-                << SafeName(s.robot) << " [--controller C1 ...]\n";
+                << SafeName(s.robot) << "   [--controller C4 ...]: the paper's high-dynamic "
+                << "wipe\nhold it: mmbench run " << out << "/hold.yaml --out out/"
+                << SafeName(s.robot) << "_hold   : a joint PD hold of its start, base still\n";
     } else {
-      std::cout << "no scenario written: mmbench run drives arms of 6 joints\n";
+      std::cout << "no scenario written: mmbench run drives arms of 6 joints or more\n";
     }
   });
 }

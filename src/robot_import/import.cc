@@ -80,16 +80,32 @@ void HoldGains(const std::string& nominal_urdf, const ArmTree& arm, const std::v
   }
 }
 
-void WriteScenario(const ArmTree& arm, const std::vector<double>& q, const ImportSummary& summary,
-                   const std::optional<double>& damping, const std::optional<double>& friction,
-                   const std::string& path) {
+std::vector<double> EffortLimits(const ArmTree& arm) {
   std::vector<double> limits;
   for (const urdf::JointConstSharedPtr& j : arm.moving_joints) limits.push_back(EffortLimit(*j));
+  return limits;
+}
+
+// the URDF's velocity limits, where it gives them, else the scenario's default
+std::vector<double> SpeedLimits(const ArmTree& arm) {
+  std::vector<double> limits;
+  for (const urdf::JointConstSharedPtr& j : arm.moving_joints) {
+    limits.push_back(j->limits && j->limits->velocity > 0.0
+                         ? std::min(j->limits->velocity, kMaxJointSpeedLimit)
+                         : MetricsConfig().joint_speed_limits.front());
+  }
+  return limits;
+}
+
+void WriteHold(const ArmTree& arm, const std::vector<double>& q, const ImportSummary& summary,
+               const std::optional<double>& damping, const std::optional<double>& friction,
+               const std::string& path) {
+  const std::vector<double> limits = EffortLimits(arm);
   YAML::Emitter y;
   y << YAML::Comment("The robot " + arm.model->getName() +
                      " imported by mmbench import-urdf from " + arm.source +
-                     ":\nthe default scenario (joint PD hold of initial_q, base still) "
-                     "on it; every value not given\nhere takes its default (mmbench run writes "
+                     ":\na joint PD hold of initial_q (the wiping task's start), base still; "
+                     "every value not given\nhere takes its default (mmbench run writes "
                      "them all into scenario.resolved.yaml).");
   y << YAML::BeginMap << YAML::Key << "name" << YAML::Value << SafeName(arm.model->getName());
   y << YAML::Key << "description" << YAML::Value
@@ -125,6 +141,54 @@ void WriteScenario(const ArmTree& arm, const std::vector<double>& q, const Impor
   numbers("kp", summary.kp, "m_i wn^2, m_i = 1 / (M(initial_q)^-1)_ii, wn = 20 rad/s (N m/rad)");
   numbers("kd", summary.kd, "2 zeta wn m_i, zeta = 1 (N m s/rad)");
   y << YAML::EndMap << YAML::EndMap;
+  WriteFileAtomic(path, std::string(y.c_str()) + "\n");
+}
+
+// The paper's high-dynamic scenario (`task`) on the imported arm: its robot section the
+// import's, with the start configuration and the wall of `layout`, the hold gains for the
+// null-space term of arms with more than six joints, the URDF's joint speed limits.
+void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& layout,
+               const ImportSummary& summary, const std::optional<double>& damping,
+               const std::optional<double>& friction, const std::string& path) {
+  YAML::Node root = YAML::LoadFile(task);
+  const auto list = [](const std::vector<double>& xs) {
+    YAML::Node node(YAML::NodeType::Sequence);
+    for (double x : xs) node.push_back(FormatDouble(x));
+    node.SetStyle(YAML::EmitterStyle::Flow);
+    return node;
+  };
+  const int n = static_cast<int>(layout.initial_q.size());
+  root["name"] = SafeName(arm.model->getName()) + "_high_dynamic";
+  root["description"] =
+      "the paper's high-dynamic wiping task on the imported arm " + arm.model->getName();
+  YAML::Node robot;
+  robot["scene"] = "scene.xml";
+  robot["nominal_urdf"] = "robot.urdf";
+  robot["nominal_root_link"] = arm.root;
+  robot["initial_q"] = list(layout.initial_q);
+  robot["torque_limits"] = list(EffortLimits(arm));
+  if (damping) {
+    robot["joint_damping"] = FormatDouble(*damping);
+    robot["joint_friction"] = FormatDouble(*friction);
+  }
+  root["robot"] = robot;
+  if (summary.armature > 0.0) {
+    root["nominal"]["armature"] = list(std::vector<double>(n, summary.armature));
+  }
+  root["joint_pd"]["kp"] = list(summary.kp);
+  root["joint_pd"]["kd"] = list(summary.kd);
+  root["metrics"]["joint_speed_limits"] = list(SpeedLimits(arm));
+  root["wall"]["face_y"] = FormatDouble(layout.face_y);
+  YAML::Emitter y;
+  y << YAML::Comment("The robot " + arm.model->getName() +
+                     " imported by mmbench import-urdf from " + arm.source +
+                     ":\nthe paper's high-dynamic scenario (mmbench's " +
+                     "scenarios/paper/high_dynamic.yaml: base motion, wall,\nsensors, timeline, "
+                     "gains) on it, with its robot section, initial_q solved so that the tool\n"
+                     "starts where the UR5e's does, joint_pd's gains (the null-space term of an "
+                     "arm of more\nthan six joints) and the URDF's joint speed limits "
+                     "(docs/robot_import.md#the-task).")
+    << root;
   WriteFileAtomic(path, std::string(y.c_str()) + "\n");
 }
 
@@ -204,13 +268,30 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
   mj_deleteModel(m);
   std::optional<double> damping, friction;
   summary.dynamics = JointDynamics(arm, damping, friction);
-  summary.scenario = n == SceneIndex::kArmDof;
+  summary.scenario = n >= SceneIndex::kMinArmDof;
   if (summary.scenario) {
-    std::vector<double> q = o.initial_q;
-    q.resize(n, 0.0);
-    HoldGains(out.File("robot.urdf"), arm, q, o.armature, summary.kp, summary.kd);
-    WriteScenario(arm, q, summary, damping, friction, out.File("scenario.yaml"));
-    const Scene check(LoadScenario(out.File("scenario.yaml")));  // what mmbench run will load
+    const Scenario task = LoadScenario(o.task);
+    Scenario mine = task;
+    mine.robot.scene = out.File("scene.xml");
+    mine.robot.nominal_urdf = out.File("robot.urdf");
+    mine.robot.nominal_root_link = arm.root;
+    mine.robot.torque_limits = EffortLimits(arm);
+    mine.nominal.armature.assign(n, o.armature);
+    TaskLayout layout;
+    if (o.initial_q.empty()) {
+      layout = PlaceTask(arm, task, mine);
+    } else {
+      layout.initial_q = o.initial_q;
+      layout.face_y = task.wall.face_y;
+    }
+    summary.layout = layout;
+    summary.start_given = !o.initial_q.empty();
+    HoldGains(out.File("robot.urdf"), arm, layout.initial_q, o.armature, summary.kp, summary.kd);
+    WriteWipe(arm, o.task, layout, summary, damping, friction, out.File("scenario.yaml"));
+    WriteHold(arm, layout.initial_q, summary, damping, friction, out.File("hold.yaml"));
+    for (const char* file : {"scenario.yaml", "hold.yaml"}) {
+      const Scene check(LoadScenario(out.File(file)));  // what mmbench run will load
+    }
   }
   out.Commit();
   return summary;

@@ -1,6 +1,7 @@
 // mmbench import-urdf: a ROS-style URDF (meshes in any format assimp reads) turned into what
 // mmbench runs: DIR/scene.xml (mmbench's world with this arm), DIR/meshes/ (binary STL),
-// DIR/robot.urdf (the controllers' nominal model) and, for a 6-joint arm, DIR/scenario.yaml.
+// DIR/robot.urdf (the controllers' nominal model) and, for an arm of six or more joints,
+// DIR/scenario.yaml (the paper's high-dynamic wiping task on it) and DIR/hold.yaml.
 #pragma once
 
 #include <array>
@@ -9,6 +10,7 @@
 #include <vector>
 
 #include "robot_import/mesh_convert.h"
+#include "robot_import/task_layout.h"
 
 namespace mmbench {
 
@@ -35,13 +37,17 @@ struct ImportOptions {
   std::vector<double> initial_q;                    // the scenario's; empty: zeros
   double armature = kDefaultArmature;               // on every moving joint (kg m^2; kg)
   std::string world = std::string(MMBENCH_SOURCE_DIR) + "/models/scene.xml";
+  // the task of the wiping scenario, laid out for the arm (robot_import/task_layout.h)
+  std::string task = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/high_dynamic.yaml";
 };
 
 struct ImportSummary {
   std::string robot;  // the URDF's robot name
   int moving_joints = 0;
-  int mesh_files = 0;               // STL files written
-  bool scenario = false;            // whether DIR/scenario.yaml was written (6 moving joints)
+  int mesh_files = 0;        // STL files written
+  bool scenario = false;     // whether DIR/scenario.yaml and hold.yaml were written (6+ joints)
+  TaskLayout layout;         // the wiping task's start and wall (when written)
+  bool start_given = false;  // the start configuration --initial-q's, not solved
   std::vector<std::string> lumped;  // the links lumped onto the tool link
   double lumped_mass = 0.0;         // their mass (kg)
   std::string tool;                 // the tool link

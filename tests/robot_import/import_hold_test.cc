@@ -45,13 +45,13 @@ fs::path Import(const testing::TempDir& dir, const std::string& urdf, const std:
   return out;
 }
 
-// runs the scenario of `imported` for 2 s with `sets`; returns the largest |qd| over its last
+// runs the hold scenario of `imported` for 2 s with `sets`; returns the largest |qd| over its last
 // second (rad/s), -1 when the run failed
 double HeldSpeed(const fs::path& imported, const std::string& sets = "") {
   const fs::path run = imported.parent_path() / "run";
   const testing::Outcome r =
-      testing::RunMmbench("run " + (imported / "scenario.yaml").string() + " --out " +
-                          run.string() + " --set duration=2" + sets);
+      testing::RunMmbench("run " + (imported / "hold.yaml").string() + " --out " + run.string() +
+                          " --set duration=2" + sets);
   EXPECT_EQ(r.code, 0) << r.output;
   EXPECT_NE(ReadFile(run / "metrics.json").find("\"state\": \"ok\""), std::string::npos);
   std::istringstream csv(ReadFile(run / "timeseries.csv"));

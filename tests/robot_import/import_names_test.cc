@@ -80,12 +80,16 @@ TEST(ImportNamesTest, RobotNameThatIsAPathMakesASafeScenarioName) {
                  "<robot name=\"../../escape/evil arm\"");
   const testing::Outcome r = Import(temp.path(), urdf);
   ASSERT_EQ(r.code, 0) << r.output;
-  const fs::path scenario = temp.path() / "work/out/scenario.yaml";
-  EXPECT_NE(ReadFile(scenario).find("name: _._.._escape_evil_arm\n"), std::string::npos)
-      << ReadFile(scenario);
+  for (const auto& [file, name] :
+       {std::pair{"hold.yaml", "_._.._escape_evil_arm"},
+        std::pair{"scenario.yaml", "_._.._escape_evil_arm_high_dynamic"}}) {
+    const fs::path scenario = temp.path() / "work/out" / file;
+    EXPECT_NE(ReadFile(scenario).find("name: " + std::string(name) + "\n"), std::string::npos)
+        << ReadFile(scenario);
+    const testing::Outcome check = testing::RunMmbench("validate " + scenario.string());
+    EXPECT_EQ(check.code, 0) << check.output;
+  }
   EXPECT_NE(r.output.find("--out out/_._.._escape_evil_arm "), std::string::npos) << r.output;
-  const testing::Outcome check = testing::RunMmbench("validate " + scenario.string());
-  EXPECT_EQ(check.code, 0) << check.output;
 }
 
 }  // namespace

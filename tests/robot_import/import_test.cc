@@ -187,7 +187,7 @@ TEST_F(Ur5eImport, MujocoModelMatchesTheNominalMassMatrixAndJacobian) {
     const NominalModel nominal = NominalModel::FromUrdfFile(urdf, {});
     NominalDynamics dynamics(nominal);
     NominalTerms terms;
-    terms.Resize(SceneIndex::kArmDof);
+    terms.Resize(nominal.dof());
     for (int trial = 0; trial < 10; ++trial) {
       Eigen::VectorXd q, qd;
       testing::RandomArmState(scene, d, rng, q, qd);

@@ -220,6 +220,65 @@ std::string Ur5eUrdfWithVisuals(const std::string& extra) {
   return urdf.insert(urdf.find("</robot>"), extra);
 }
 
+std::string SevenJointArmUrdf(const std::string& extra) {
+  struct Joint {
+    const char* origin;
+    double lower, upper, effort;
+  };
+  // the Franka Emika panda's joint frames and limits (franka_description, panda_arm.xacro)
+  const Joint joints[] = {
+      {"xyz=\"0 0 0.333\"", -2.8973, 2.8973, 87},
+      {"rpy=\"-1.5707963267948966 0 0\"", -1.7628, 1.7628, 87},
+      {"xyz=\"0 -0.316 0\" rpy=\"1.5707963267948966 0 0\"", -2.8973, 2.8973, 87},
+      {"xyz=\"0.0825 0 0\" rpy=\"1.5707963267948966 0 0\"", -3.0718, -0.0698, 87},
+      {"xyz=\"-0.0825 0.384 0\" rpy=\"-1.5707963267948966 0 0\"", -2.8973, 2.8973, 12},
+      {"rpy=\"1.5707963267948966 0 0\"", -0.0175, 3.7525, 12},
+      {"xyz=\"0.088 0 0\" rpy=\"1.5707963267948966 0 0\"", -2.8973, 2.8973, 12}};
+  // masses, centres of mass and principal inertias rounded from a published identification of
+  // the panda (Gaz et al., IEEE RA-L 2019)
+  struct Link {
+    double mass;
+    const char* com;
+    double ixx, iyy, izz;
+  };
+  const Link links[] = {{4.97, "0.0039 0.0021 -0.0476", 0.70, 0.71, 0.012},
+                        {0.65, "-0.0031 -0.0287 0.0035", 0.0080, 0.028, 0.026},
+                        {3.23, "0.0275 0.0393 -0.0665", 0.037, 0.036, 0.011},
+                        {3.59, "-0.0532 0.1044 0.0275", 0.026, 0.020, 0.028},
+                        {1.23, "-0.0120 0.0411 -0.0384", 0.036, 0.029, 0.0086},
+                        {1.67, "0.0601 -0.0141 -0.0105", 0.0020, 0.0043, 0.0055},
+                        {0.74, "0.0105 -0.0043 0.0616", 0.0125, 0.0100, 0.0048}};
+  std::ostringstream u;
+  u << "<?xml version=\"1.0\"?>\n<robot name=\"seven\">\n"
+    << "  <link name=\"base_link\"><inertial><mass value=\"0.63\"/>"
+    << "<inertia ixx=\"0.003\" ixy=\"0\" ixz=\"0\" iyy=\"0.003\" iyz=\"0\" izz=\"0.003\"/>"
+    << "</inertial>\n    <visual><geometry><mesh filename=\"meshes/tetra.stl\" scale=\"1.5 1.5 "
+       "1\"/>"
+    << "</geometry></visual></link>\n";
+  for (int i = 0; i < 7; ++i) {
+    const Link& l = links[i];
+    u << "  <link name=\"link" << i + 1 << "\"><inertial><origin xyz=\"" << l.com << "\"/>"
+      << "<mass value=\"" << l.mass << "\"/><inertia ixx=\"" << l.ixx
+      << "\" ixy=\"0\" ixz=\"0\" iyy=\"" << l.iyy << "\" iyz=\"0\" izz=\"" << l.izz
+      << "\"/></inertial>";
+    if (i == 3) {
+      u << "<visual><geometry><mesh filename=\"package://test_description/meshes/cube.dae\" "
+           "scale=\"0.4 0.4 0.4\"/></geometry></visual>";
+    }
+    u << "</link>\n";
+    u << "  <joint name=\"joint" << i + 1 << "\" type=\"revolute\"><parent link=\""
+      << (i == 0 ? std::string("base_link") : "link" + std::to_string(i))
+      << "\"/><child link=\"link" << i + 1 << "\"/><origin " << joints[i].origin
+      << "/><axis xyz=\"0 0 1\"/><limit lower=\"" << joints[i].lower << "\" upper=\""
+      << joints[i].upper << "\" effort=\"" << joints[i].effort
+      << "\" velocity=\"2.5\"/><dynamics damping=\"0.5\" friction=\"0.5\"/></joint>\n";
+  }
+  u << "  <link name=\"tool0\"/>\n  <joint name=\"flange\" type=\"fixed\"><parent link=\"link7\"/>"
+    << "<child link=\"tool0\"/><origin xyz=\"0 0 0.107\"/></joint>\n"
+    << extra << "</robot>\n";
+  return u.str();
+}
+
 std::filesystem::path WriteTestRobot(const std::filesystem::path& dir, const std::string& urdf) {
   WriteFile(dir / "robot/meshes/cube.dae", kCubeDae);
   WriteFile(dir / "robot/meshes/tetra.stl", kTetraStl);

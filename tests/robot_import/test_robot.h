@@ -39,6 +39,13 @@ extern const char* const kWorldRoot;
 // right_finger_joint, its mimic (offset 0.005: at 0.015); a massless camera frame on the hand.
 extern const char* const kTwoFingerHand;
 
+// A 7-joint arm with the Franka Emika panda's kinematics, joint limits and rounded inertias,
+// rooted at base_link, its flange the link tool0 (fixed 0.107 m beyond link7: where
+// kTwoFingerHand goes); joint <dynamics damping="0.5" friction="0.5">, velocity limits 2.5
+// rad/s; the tetrahedron (scaled 1.5 x 1.5 x 1) on base_link and the cube (package://, scaled
+// 0.4) on link4 as visuals, no collisions. `extra` goes inside <robot>.
+std::string SevenJointArmUrdf(const std::string& extra = "");
+
 // `urdf` without the link tool_center and its joint (a description of one's own has none).
 std::string WithoutToolCenter(std::string urdf);
 

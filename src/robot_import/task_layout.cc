@@ -1,0 +1,206 @@
+#include "robot_import/task_layout.h"
+
+#include <mujoco/mujoco.h>
+
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <kdl/chainiksolverpos_lma.hpp>
+#include <limits>
+#include <memory>
+#include <random>
+
+#include "config/problems.h"
+#include "config/yaml_writer.h"
+#include "model/nominal_model.h"
+#include "scene/scene.h"
+#include "sim/plant_io.h"
+#include "sim/run_scenario.h"
+
+namespace mmbench {
+namespace {
+
+// a pose counts as reached within these (m; rad)
+constexpr double kPositionTolerance = 1e-4, kOrientationTolerance = 1e-3;
+// start configurations tried for the first pose, beside zeros (a fixed draw: the same layout
+// every time)
+constexpr int kRestarts = 200;
+// the task moves towards the arm in these steps until the wall would be nearer the base than
+// the scenario allows (wall.face_y >= 0.3 m)
+constexpr double kShiftStep = 0.05, kMinFaceY = 0.3;
+
+struct Bounds {
+  Eigen::VectorXd lower, upper;
+  bool Hold(const Eigen::VectorXd& q) const {
+    return (q.array() >= lower.array()).all() && (q.array() <= upper.array()).all();
+  }
+};
+
+Bounds JointBounds(const ArmTree& arm) {
+  const int n = static_cast<int>(arm.moving_joints.size());
+  Bounds b{Eigen::VectorXd::Constant(n, -M_PI), Eigen::VectorXd::Constant(n, M_PI)};
+  for (int i = 0; i < n; ++i) {
+    const urdf::Joint& j = *arm.moving_joints[i];
+    if (j.type != urdf::Joint::CONTINUOUS && j.limits) {
+      b.lower(i) = std::max(j.limits->lower, -kInitialQLimit);
+      b.upper(i) = std::min(j.limits->upper, kInitialQLimit);
+    }
+  }
+  return b;
+}
+
+// The start configuration of `s` and the pose its tool takes there, in {I}, with its mount's.
+struct Placed {
+  Eigen::Isometry3d X_IT, X_IA;
+};
+Placed Place(const Scenario& s) {
+  const Scene scene(s);
+  mjData* d = mj_makeData(scene.model());
+  for (int i = 0; i < scene.index().arm_joints(); ++i) {
+    d->qpos[scene.index().arm_qpos[i]] = s.robot.initial_q[i];
+  }
+  mj_forward(scene.model(), d);
+  const Placed p{SitePose(d, scene.index().site_tool), TrueBaseState(scene, d).X_IB * scene.X_BA()};
+  mj_deleteData(d);
+  return p;
+}
+
+class Solver {
+ public:
+  Solver(const NominalModel& model, Bounds bounds)
+      : ik_(model.chain(), Eigen::Matrix<double, 6, 1>::Ones(), 1e-12, 1000),
+        dynamics_(model),
+        bounds_(std::move(bounds)) {
+    terms_.Resize(model.dof());
+  }
+
+  // a configuration near `seed` at which the tool is at `X_AT` within the limits; its tool
+  // Jacobian's smallest singular value into `sigma`
+  bool Solve(const Eigen::VectorXd& seed, const Eigen::Isometry3d& X_AT, Eigen::VectorXd& q,
+             double& sigma) {
+    KDL::JntArray in(seed.size()), out(seed.size());
+    in.data = seed;
+    KDL::Frame goal;
+    for (int r = 0; r < 3; ++r) {
+      goal.p(r) = X_AT.translation()(r);
+      for (int c = 0; c < 3; ++c) goal.M(r, c) = X_AT.linear()(r, c);
+    }
+    ik_.CartToJnt(in, goal, out);
+    q = out.data;
+    if (!q.allFinite() || !bounds_.Hold(q)) return false;
+    dynamics_.Compute(q, Eigen::VectorXd::Zero(q.size()), terms_);
+    const double position = (terms_.X_AT.translation() - X_AT.translation()).norm();
+    const double angle =
+        Eigen::AngleAxisd(terms_.X_AT.linear() * X_AT.linear().transpose()).angle();
+    if (position > kPositionTolerance || angle > kOrientationTolerance) return false;
+    sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(terms_.J).singularValues().minCoeff();
+    return true;
+  }
+
+  const Bounds& bounds() const { return bounds_; }
+
+ private:
+  KDL::ChainIkSolverPos_LMA ik_;
+  NominalDynamics dynamics_;
+  NominalTerms terms_;
+  Bounds bounds_;
+};
+
+// The tool poses of the task in {I}: the start; half way to the wall; at the wall (its face,
+// the contact depth) at the wipe's lowest, middle and highest point, each also with the mount
+// swayed sideways by the base's lateral amplitude towards and away from the wall.
+std::vector<Eigen::Isometry3d> PathPoses(const Scenario& s, const Eigen::Isometry3d& X_IT0,
+                                         double face_y, double tool_radius) {
+  std::vector<Eigen::Isometry3d> poses{X_IT0};
+  const double y_contact = face_y - tool_radius + s.task.contact_depth;
+  Eigen::Isometry3d at = X_IT0;
+  at.translation().y() = 0.5 * (X_IT0.translation().y() + y_contact);
+  poses.push_back(at);
+  const double sway = std::abs(s.base.motion.lateral_amplitude);
+  for (double z : {s.task.wipe_center - s.task.wipe_amplitude, s.task.wipe_center,
+                   s.task.wipe_center + s.task.wipe_amplitude}) {
+    for (double dy : {0.0, sway, -sway}) {
+      at.translation() << X_IT0.translation().x(), y_contact + dy, z;
+      poses.push_back(at);
+    }
+  }
+  return poses;
+}
+
+}  // namespace
+
+TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario mine) {
+  const Placed ur5e = Place(task_scenario);
+  const int n = static_cast<int>(arm.moving_joints.size());
+  mine.robot.initial_q.assign(n, 0.0);
+  const Placed start = Place(mine);
+  const NominalModel model = MakeNominalModel(mine);
+  const double radius = Scene(mine).ToolRadius();
+  Solver solver(model, JointBounds(arm));
+
+  std::mt19937_64 rng(1);
+  std::vector<Eigen::VectorXd> seeds{Eigen::VectorXd::Zero(n)};
+  for (int k = 0; k < kRestarts; ++k) {
+    Eigen::VectorXd q(n);
+    for (int i = 0; i < n; ++i) {
+      q(i) = std::uniform_real_distribution<double>(solver.bounds().lower(i),
+                                                    solver.bounds().upper(i))(rng);
+    }
+    seeds.push_back(q);
+  }
+
+  std::string reached_start;  // what the best failure reached, for the message
+  for (double shift = 0.0; task_scenario.wall.face_y - shift >= kMinFaceY - 1e-12;
+       shift += kShiftStep) {
+    Eigen::Isometry3d X_IT0 = ur5e.X_IT;
+    X_IT0.translation().y() -= shift;
+    const double face_y = task_scenario.wall.face_y - shift;
+    const std::vector<Eigen::Isometry3d> poses = PathPoses(task_scenario, X_IT0, face_y, radius);
+    TaskLayout best;
+    best.min_singular = -1.0;
+    int most_reached = 0;
+    for (const Eigen::VectorXd& seed : seeds) {
+      Eigen::VectorXd q0, q;
+      double sigma = 0.0, worst = std::numeric_limits<double>::infinity();
+      if (!solver.Solve(seed, start.X_IA.inverse() * poses[0], q0, sigma)) continue;
+      worst = sigma;
+      int reached = 1;
+      // every other pose from the start configuration: the arm's own branch
+      for (size_t p = 1; p < poses.size(); ++p, ++reached) {
+        if (!solver.Solve(q0, start.X_IA.inverse() * poses[p], q, sigma)) break;
+        worst = std::min(worst, sigma);
+      }
+      most_reached = std::max(most_reached, reached);
+      if (reached == static_cast<int>(poses.size()) && worst > best.min_singular) {
+        best.initial_q.assign(q0.data(), q0.data() + n);
+        best.min_singular = worst;
+      }
+    }
+    if (best.min_singular >= 0.0) {
+      best.face_y = face_y;
+      best.shift = shift;
+      best.path_points = static_cast<int>(poses.size());
+      return best;
+    }
+    if (shift == 0.0) {
+      reached_start = most_reached == 0 ? "it cannot put the tool at the start pose"
+                                        : "it reaches " + std::to_string(most_reached - 1) +
+                                              " of the " + std::to_string(poses.size() - 1) +
+                                              " wiping poses from the start pose";
+    }
+  }
+  throw InputError(
+      {arm.source, 0, 0}, "",
+      "the arm cannot do the wiping task within its joint limits: with the UR5e scenarios' "
+      "layout (the tool " +
+          FormatDouble(task_scenario.wall.face_y - ur5e.X_IT.translation().y()) +
+          " m from the wall, the wipe at z " +
+          FormatDouble(task_scenario.task.wipe_center - task_scenario.task.wipe_amplitude) +
+          " to " +
+          FormatDouble(task_scenario.task.wipe_center + task_scenario.task.wipe_amplitude) +
+          " m) " + reached_start + ", nor with the wall and the start moved up to " +
+          FormatDouble(task_scenario.wall.face_y - kMinFaceY) +
+          " m towards it; try --base-mount (docs/robot_import.md#the-task)");
+}
+
+}  // namespace mmbench

@@ -1,0 +1,145 @@
+// The wiping task of an import: descriptions written by the project (a UR5e rooted at ROS's
+// "world" with a two-finger hand, mimic finger and scaled meshes; a 7-joint arm with the panda's
+// kinematics and that hand) import, their start configuration is solved by
+// inverse kinematics to the UR5e scenarios' tool pose, the hold holds it, and the printed run
+// command, run as printed, wipes the wall under C1 and C4 on the paper's high-dynamic timeline
+// with the tool on the wall through the force segments, status ok. An arm too short for the task
+// is refused with the reason.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "robot_import/test_robot.h"
+#include "scenario/load.h"
+#include "scene/scene.h"
+#include "sim/plant_io.h"
+#include "support/cli.h"
+
+namespace mmbench {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::ReadFile;
+
+struct Case {
+  const char* name;
+  std::string (*urdf)();
+  const char* options;
+  int joints;
+};
+
+std::string Ur5eWorldRootHand() {
+  return testing::WithoutToolCenter(
+      testing::Ur5eUrdfWithVisuals(std::string(testing::kWorldRoot) + testing::kTwoFingerHand));
+}
+std::string SevenJointsWorldRootHand() {
+  return testing::SevenJointArmUrdf(std::string(testing::kWorldRoot) + testing::kTwoFingerHand);
+}
+
+class ImportTaskTest : public ::testing::TestWithParam<Case> {
+ protected:
+  void SetUp() override {
+    const Case& c = GetParam();
+    const fs::path urdf = testing::WriteTestRobot(dir_.path(), c.urdf());
+    const testing::Outcome r = testing::RunMmbench(
+        "import-urdf " + urdf.string() + " --out " + (dir_.path() / "imported").string() +
+        " --package-path test_description=" + (dir_.path() / "robot").string() + c.options);
+    ASSERT_EQ(r.code, 0) << r.output;
+    output_ = r.output;
+  }
+  // the command the import printed after `label`, up to its bracketed options
+  std::string Printed(const std::string& label) const {
+    const size_t at = output_.find(label);
+    EXPECT_NE(at, std::string::npos) << output_;
+    const size_t from = output_.find("mmbench ", at) + 8;
+    return output_.substr(from, output_.find("  ", from) - from);
+  }
+  // runs `args` in the test's folder (the printed commands name out/ relative to it)
+  nlohmann::json Run(const std::string& args) const {
+    const testing::Outcome r = testing::RunShell("cd " + dir_.path().string() + " && " +
+                                                 MMBENCH_BINARY + " " + args + " --force");
+    EXPECT_EQ(r.code, 0) << args << "\n" << r.output;
+    const std::string out = args.substr(args.find("--out ") + 6);
+    return nlohmann::json::parse(
+        ReadFile(dir_.path() / out.substr(0, out.find(' ')) / "metrics.json"));
+  }
+
+  testing::TempDir dir_{"import_task"};
+  std::string output_;
+};
+
+TEST_P(ImportTaskTest, StartsTheToolWhereTheUr5eScenariosDo) {
+  const Scenario paper =
+      LoadScenario(std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/high_dynamic.yaml");
+  const Scenario mine = LoadScenario(dir_.path() / "imported/scenario.yaml");
+  ASSERT_EQ(static_cast<int>(mine.robot.initial_q.size()), GetParam().joints);
+  const auto tool = [](const Scenario& s) {
+    const Scene scene(s);
+    mjData* d = mj_makeData(scene.model());
+    for (int i = 0; i < scene.index().arm_joints(); ++i) {
+      d->qpos[scene.index().arm_qpos[i]] = s.robot.initial_q[i];
+    }
+    mj_forward(scene.model(), d);
+    const Eigen::Isometry3d X = SitePose(d, scene.index().site_tool);
+    mj_deleteData(d);
+    return X;
+  };
+  // in the plant (MuJoCo), the tool at the UR5e's start pose less the task's shift towards the
+  // arm, as far from the wall
+  const Eigen::Isometry3d want = tool(paper), got = tool(mine);
+  const double shift = paper.wall.face_y - mine.wall.face_y;
+  EXPECT_GE(shift, 0.0);
+  EXPECT_NEAR((got.translation() - want.translation() + Eigen::Vector3d(0, shift, 0)).norm(), 0.0,
+              1e-4);
+  EXPECT_LT(Eigen::AngleAxisd(got.linear() * want.linear().transpose()).angle(), 1e-3);
+  EXPECT_EQ(mine.duration, paper.duration);  // the paper's high-dynamic timeline
+  EXPECT_EQ(mine.base.motion.lateral_amplitude, paper.base.motion.lateral_amplitude);
+}
+
+TEST_P(ImportTaskTest, HoldsItsStartStill) {
+  const nlohmann::json m = Run(Printed("hold it:") + " --set duration=2");
+  EXPECT_EQ(m["status"]["state"], "ok") << m.dump(2);
+  EXPECT_LT(m["health"]["speed_ratio"].get<double>(), 1e-4) << m.dump(2);
+}
+
+TEST_P(ImportTaskTest, ThePrintedRunWipesTheWallUnderC1AndC4) {
+  for (const char* controller : {"", " --controller C4"}) {
+    const nlohmann::json m = Run(Printed("run it:") + controller);
+    EXPECT_EQ(m["status"]["state"], "ok") << controller << m.dump(2);
+    EXPECT_EQ(m["health"]["contact_loss_time"].get<double>(), 0.0) << controller;
+    EXPECT_EQ(m["health"]["link_contact_time"].get<double>(), 0.0) << controller;
+    // below the smallest force level (5 N): the force is tracked, not merely touched
+    EXPECT_LT(m["force"]["rmse"].get<double>(), 5.0) << controller;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Fixtures, ImportTaskTest,
+                         ::testing::Values(Case{"Ur5eWorldRootHand", Ur5eWorldRootHand,
+                                                " --tool-link hand", 6},
+                                           Case{"SevenJointsWorldRootHand",
+                                                SevenJointsWorldRootHand, " --tool-link tool0", 7}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+TEST(ImportTaskRefusal, AnArmThatCannotReachTheWallIsRefusedWithTheReason) {
+  const testing::TempDir dir("import_short_arm");
+  std::string urdf = testing::SevenJointArmUrdf();
+  for (const char* length : {"-0.316", "0.384"}) {  // the upper arm and forearm cut to 0.1 m
+    const std::string from = std::string(length) + " 0\"";
+    urdf.replace(urdf.find(from), from.size(),
+                 std::string(length[0] == '-' ? "-" : "") + "0.1 0\"");
+  }
+  const fs::path file = testing::WriteTestRobot(dir.path(), urdf);
+  const testing::Outcome r = testing::RunMmbench(
+      "import-urdf " + file.string() + " --out " + (dir.path() / "out").string() +
+      " --package-path test_description=" + (dir.path() / "robot").string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find(file.string() + ": the arm cannot do the wiping task"), std::string::npos)
+      << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
+}  // namespace
+}  // namespace mmbench

@@ -39,6 +39,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
+pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
 
 # version string with the git commit ("-dirty" with uncommitted changes), baked in at configure
 # time; a commit or a checkout re-runs the configuration
@@ -129,6 +130,7 @@ target_link_libraries(mmbench_report PUBLIC mmbench_core)
 # off-screen rendering (OSMesa, no display or GPU): frames, video and composite of a run
 add_library(mmbench_render
   src/render/offscreen_context.cc
+  src/render/scene_setup.cc
   src/render/frame_renderer.cc
   src/render/png_writer.cc
   src/render/overlay.cc
@@ -140,6 +142,20 @@ add_library(mmbench_render
 target_link_libraries(mmbench_render
   PUBLIC mmbench_core PkgConfig::OSMESA
   PRIVATE PkgConfig::LIBPNG)
+
+# the viewer: a window with its own GL context (GLFW, which loads libGL). MuJoCo loads its GL
+# functions from the context current at mjr_makeContext, process-wide, so one process draws
+# either in a window or off screen (OSMesa), never both at once; each command does one
+add_library(mmbench_view
+  src/view/window.cc
+  src/view/window_scene.cc
+  src/view/controls.cc
+  src/view/force_plot.cc
+  src/view/live_playback.cc
+  src/view/replay_playback.cc
+  src/view/viewer.cc
+)
+target_link_libraries(mmbench_view PUBLIC mmbench_render PRIVATE PkgConfig::GLFW)
 
 add_executable(mmbench
   src/cli/main.cc
@@ -153,9 +169,11 @@ add_executable(mmbench
   src/cli/cmd_sweep.cc
   src/cli/cmd_import_urdf.cc
   src/cli/cmd_report.cc
+  src/cli/cmd_view.cc
   src/cli/option_checks.cc
 )
-target_link_libraries(mmbench PRIVATE mmbench_core mmbench_render mmbench_report CLI11::CLI11)
+target_link_libraries(mmbench PRIVATE mmbench_core mmbench_render mmbench_view mmbench_report
+                                      CLI11::CLI11)
 target_include_directories(mmbench PRIVATE src)
 
 include(CTest)

@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev liborocos-kdl-dev liburdfdom-dev
   libyaml-cpp-dev libcli11-dev nlohmann-json3-dev googletest libgtest-dev
   libosmesa6-dev libpng-dev libassimp-dev libtinyxml2-dev
+  libglfw3-dev xvfb xauth           # mmbench view; its test runs under Xvfb
   python3-matplotlib python3-numpy  # scripts/plot_*.py
   parallel                          # GNU parallel: the sweep test's shards at once
   slurm-wlm munge                   # a single-node Slurm 22.05: tests/scripts/slurm_test.sh

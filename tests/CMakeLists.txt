@@ -80,6 +80,11 @@ if(Python3_FOUND)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/report_chromium_test.sh
                    $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
   set_tests_properties(report_chromium PROPERTIES SKIP_RETURN_CODE 77)
+  # mmbench view's screenshots, live and replayed, under Xvfb; skipped without xvfb-run
+  add_test(NAME view_xvfb
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/view_test.sh
+                   $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
+  set_tests_properties(view_xvfb PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # docs/cluster.md's Slurm job array and merge on a single-node Slurm that the test starts;

@@ -16,12 +16,17 @@
 #include "sim/run_scenario.h"
 
 namespace mmbench {
-void Run(const RunOptions& o) {
+Scenario LoadRunScenario(const RunOptions& o) {
   std::vector<std::string> overrides = o.sets;
   if (o.seed) overrides.push_back("seed=" + std::to_string(*o.seed));
   if (!o.controller.empty()) overrides.push_back("control.controller=" + o.controller);
   const Scenario scenario = LoadScenario(o.scenario, overrides);
   for (const std::string& w : WindowWarnings(scenario)) std::cerr << "warning: " << w << '\n';
+  return scenario;
+}
+
+void Run(const RunOptions& o) {
+  const Scenario scenario = LoadRunScenario(o);
   const Scene scene(scenario);
   OutputDir out(o.out, {o.render.enabled ? "render" : "run", o.force});
   const std::unique_ptr<RenderSession> render = MakeRenderSession(o.render, scene, scenario, out);
@@ -47,16 +52,24 @@ void Run(const RunOptions& o) {
   if (!metrics.status.ok()) throw CLI::RuntimeError(kExitDegraded);
 }
 
+std::vector<CLI::Option*> AddScenarioOptions(CLI::App* cmd, RunOptions& o, bool optional) {
+  CLI::Option* scenario = cmd->add_option("scenario", o.scenario, "scenario file (YAML)");
+  if (!optional) scenario->required();
+  std::string ids;
+  for (const std::string& id : ControllerIds()) ids += (ids.empty() ? "" : ", ") + id;
+  return {
+      scenario,
+      cmd->add_option("--seed", o.seed, "override the scenario's seed")
+          ->check(WholeIn(0, UINT64_MAX)),
+      cmd->add_option("--controller", o.controller, "override the scenario's controller: " + ids),
+      cmd->add_option("--set", o.sets, "override a scenario value, key.path=value (repeatable)")};
+}
+
 void AddRunOptions(CLI::App* cmd, RunOptions& o) {
-  cmd->add_option("scenario", o.scenario, "scenario file (YAML)")->required();
+  AddScenarioOptions(cmd, o);
   cmd->add_option("--out", o.out, "output directory (created when the run is complete)")
       ->required();
   cmd->add_flag("--force", o.force, kForceHelp);
-  cmd->add_option("--seed", o.seed, "override the scenario's seed")->check(WholeIn(0, UINT64_MAX));
-  std::string ids;
-  for (const std::string& id : ControllerIds()) ids += (ids.empty() ? "" : ", ") + id;
-  cmd->add_option("--controller", o.controller, "override the scenario's controller: " + ids);
-  cmd->add_option("--set", o.sets, "override a scenario value, key.path=value (repeatable)");
 }
 
 void SetupRunCommand(CLI::App& app) {

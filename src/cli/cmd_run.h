@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "cli/render_options.h"
+#include "scenario/scenario.h"
 
 namespace mmbench {
 
@@ -24,6 +25,13 @@ struct RunOptions {
 
 // Registers SCENARIO, --out, --seed, --controller and --set on `cmd`, storing into `o`.
 void AddRunOptions(CLI::App* cmd, RunOptions& o);
+
+// Registers SCENARIO (required unless `optional`), --seed, --controller and --set on `cmd`,
+// storing into `o`; returns SCENARIO and the three overrides.
+std::vector<CLI::Option*> AddScenarioOptions(CLI::App* cmd, RunOptions& o, bool optional = false);
+
+// The scenario of `o` with its overrides; prints the warnings about its metric windows.
+Scenario LoadRunScenario(const RunOptions& o);
 
 // Runs the scenario and writes timeseries.csv, metrics.json, scenario.resolved.yaml and, when
 // rendering, frames/, video.mp4 and composite.png into the output directory, which appears only

@@ -6,14 +6,16 @@
 namespace mmbench {
 
 // Exit codes shared by every subcommand. kExitDiverged and kExitDegraded: the outputs are
-// written; kExitNotEvaluable: check-claims found no claim failing but some it cannot evaluate.
+// written; kExitNotEvaluable: check-claims found no claim failing but some it cannot evaluate;
+// kExitNoDisplay: view found no display to open its window on.
 enum ExitCode {
   kExitOk = 0,
   kExitFailure = 1,
   kExitBadInput = 2,
   kExitDiverged = 3,
   kExitDegraded = 4,
-  kExitNotEvaluable = 5
+  kExitNotEvaluable = 5,
+  kExitNoDisplay = 6
 };
 
 // The help of --force, which every command that writes a folder has.
@@ -33,5 +35,7 @@ void SetupSweepCommand(CLI::App& app);
 void SetupImportUrdfCommand(CLI::App& app);
 // mmbench report: one self-contained HTML page of an output folder (src/report/).
 void SetupReportCommand(CLI::App& app);
+// mmbench view: an episode live in a window, or a recorded run replayed (src/view/).
+void SetupViewCommand(CLI::App& app);
 
 }  // namespace mmbench

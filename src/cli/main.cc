@@ -33,6 +33,7 @@ int main(int argc, char** argv) {
   mmbench::SetupSweepCommand(app);
   mmbench::SetupImportUrdfCommand(app);
   mmbench::SetupReportCommand(app);
+  mmbench::SetupViewCommand(app);
 
   try {
     app.parse(argc, argv);

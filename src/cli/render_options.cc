@@ -18,7 +18,8 @@ std::string Number(double t) {
   return text;
 }
 
-// the camera named `name`; a problem that lists the scene's cameras otherwise
+}  // namespace
+
 int ResolveCamera(const std::string& name, const mjModel* m, Problems& problems) {
   const int id = mj_name2id(m, mjOBJ_CAMERA, name.c_str());
   if (id >= 0) return id;
@@ -36,7 +37,6 @@ int ResolveCamera(const std::string& name, const mjModel* m, Problems& problems)
   return -1;
 }
 
-// WIDTHxHEIGHT within the scene's off-screen buffer into width and height; a problem otherwise
 void ResolveSize(const std::string& size, const mjModel* m, int& width, int& height,
                  Problems& problems) {
   static const std::regex kSize("([0-9]{1,7})x([0-9]{1,7})");
@@ -56,8 +56,6 @@ void ResolveSize(const std::string& size, const mjModel* m, int& width, int& hei
             " (the scene's off-screen buffer, <visual><global offwidth offheight>); got " + size);
   }
 }
-
-}  // namespace
 
 void AddRenderOptions(CLI::App* cmd, RenderOptions& o, CLI::Option* enable) {
   const std::vector<CLI::Option*> options = {

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "config/problems.h"
 #include "record/output_dir.h"
 #include "render/render_session.h"
 #include "scenario/scenario.h"
@@ -28,6 +29,15 @@ struct RenderOptions {
 
 // Registers the options on `cmd`, storing into `o`; with `enable`, each needs that flag.
 void AddRenderOptions(CLI::App* cmd, RenderOptions& o, CLI::Option* enable = nullptr);
+
+// The camera named `name` of `m`; -1 and a problem naming --camera (with the model's cameras)
+// otherwise.
+int ResolveCamera(const std::string& name, const mjModel* m, Problems& problems);
+
+// WIDTHxHEIGHT within the off-screen buffer of `m` into width and height; a problem naming --size
+// otherwise.
+void ResolveSize(const std::string& size, const mjModel* m, int& width, int& height,
+                 Problems& problems);
 
 // The settings of `o` for a run of `scenario` on `scene`. Every fault is reported at once in one
 // InputError, each naming its option.

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <charconv>
+#include <fstream>
 #include <stdexcept>
 
+#include "config/problems.h"
 #include "record/write_file.h"
 #include "sim/plant_io.h"
 
@@ -97,6 +99,38 @@ void Timeseries::WriteCsv(const std::string& path) const {
     out += '\n';
   }
   WriteFileAtomic(path, out);
+}
+
+Timeseries Timeseries::ReadCsv(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError({path, 0, 0}, "timeseries.csv", "cannot be read");
+  Timeseries series;
+  std::string header, expected;
+  for (size_t c = 0; c < series.columns_.size(); ++c) {
+    expected += (c ? "," : "") + series.columns_[c];
+  }
+  if (!std::getline(in, header) || header != expected) {
+    throw InputError({path, 1, 0}, "timeseries.csv",
+                     "its header is not the columns of docs/timeseries.md: " + expected);
+  }
+  std::vector<double> row(series.columns_.size());
+  std::string line;
+  for (int number = 2; std::getline(in, line); ++number) {
+    const char* p = line.data();
+    const char* end = p + line.size();
+    size_t c = 0;
+    for (; c < row.size() && p <= end; ++c) {
+      const auto res = std::from_chars(p, end, row[c]);
+      if (res.ec != std::errc() || (res.ptr != end && *res.ptr != ',')) break;
+      p = res.ptr + 1;
+    }
+    if (c != row.size() || p != end + 1) {
+      throw InputError({path, number, 0}, "timeseries.csv",
+                       "a row must be " + std::to_string(row.size()) + " numbers");
+    }
+    series.Append(row);
+  }
+  return series;
 }
 
 }  // namespace mmbench

@@ -34,6 +34,9 @@ class Timeseries {
   size_t Column(const std::string& name) const;
 
   void WriteCsv(const std::string& path) const;
+  // The series of a CSV file that WriteCsv wrote (the same columns in the same order). Throws
+  // InputError naming the file, and the line of a row that is not one number per column.
+  static Timeseries ReadCsv(const std::string& path);
 
  private:
   std::vector<std::string> columns_;

@@ -9,23 +9,13 @@
 
 #include "render/image.h"
 #include "render/offscreen_context.h"
+#include "render/scene_setup.h"
 
 namespace mmbench {
 
-// What a picture looks through: one of the model's cameras, or MuJoCo's free camera.
-struct CameraView {
-  int camera = -1;                 // id of a camera of the model; -1: the free camera below
-  std::array<double, 3> lookat{};  // free camera: the point it looks at, in {I} (m)
-  double distance = 3.0;           // free camera: its distance from lookat (m)
-  double azimuth = 90.0;           // free camera: heading of its view, from +x about +z (deg)
-  double elevation = -15.0;        // free camera: pitch of its view, negative looks down (deg)
-};
-
 // Owns an OpenGL context and its own mjvScene, mjvOption, mjvCamera and mjrContext; every state
 // it is given is copied before MuJoCo's visualiser sees it (that API takes mjData mutably), so
-// the simulation it watches is only read. Shadows, reflections and multisampling are off: on
-// llvmpipe together they slow frames about fivefold and add little to a picture of the task.
-// The near clipping plane is 5 cm away, close enough for a close-up of the tool.
+// the simulation it watches is only read. Visual settings: render/scene_setup.h.
 class FrameRenderer {
  public:
   // Renders `m` (which must outlive this) at width x height pixels, with room for `max_geoms`
@@ -54,24 +44,16 @@ class FrameRenderer {
   int height() const { return height_; }
 
  private:
-  // room for one more geom; std::runtime_error when the scene is full
-  mjvGeom& NextGeom();
-
-  struct ModelDeleter {
-    void operator()(mjModel* m) const { mj_deleteModel(m); }
-  };
   struct DataDeleter {
     void operator()(mjData* d) const { mj_deleteData(d); }
   };
-
-  static constexpr double kNear = 0.05;  // distance of the near clipping plane (m)
 
   const mjModel* model_;
   int width_;
   int height_;
   OffscreenContext context_;
-  std::unique_ptr<mjModel, ModelDeleter> visual_;  // model_ with the renderer's visual settings
-  std::unique_ptr<mjData, DataDeleter> scratch_;   // the copy of each state for the visualiser
+  ModelPtr visual_;                               // model_ with the renderer's visual settings
+  std::unique_ptr<mjData, DataDeleter> scratch_;  // the copy of each state for the visualiser
   mjvScene scene_;
   mjvOption option_;
   mjvCamera camera_;

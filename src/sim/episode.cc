@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 
 #include "scenario/load.h"
 #include "sim/base_command.h"
@@ -51,76 +52,126 @@ ControllerContext MakeControllerContext(const Scene& scene, const NominalModel& 
   return context;
 }
 
+struct Episode::State {
+  State(const Scene& scene, const NominalModel& nominal, const Scenario& s, Controller& controller,
+        Timeseries* record, EpisodeObserver* observer, const ReferenceSource* reference_source)
+      : scene(scene),
+        s(s),
+        controller(controller),
+        record(record),
+        observer(observer),
+        data(mj_makeData(scene.model())),
+        wall(scene, s.wall),
+        base(s.base, s.seed),
+        io(scene, s.sensors, s.seed),
+        control_every(StepsPerControl(s)),
+        record_every(static_cast<int>(std::lround(s.output.record_period / s.physics.timestep))),
+        steps(std::lround(s.duration / s.physics.timestep)),
+        tau(Eigen::VectorXd::Zero(SceneIndex::kArmDof)) {
+    const mjModel* m = scene.model();
+    const SceneIndex& x = scene.index();
+    mjData* d = data.get();
+
+    // initial state: arm at initial_q, base at rest; the unmodelled joint torques act throughout
+    for (int i = 0; i < SceneIndex::kArmDof; ++i) {
+      d->qpos[x.arm_qpos[i]] = s.robot.initial_q[i];
+      d->qfrc_applied[x.arm_dof[i]] = s.robot.joint_torque_disturbance[i];
+    }
+    mj_forward(m, d);
+
+    controller.Configure(MakeControllerContext(scene, nominal, s));
+    measured.Resize(SceneIndex::kArmDof);
+    io.Measure(d, measured);
+    controller.Reset(measured);
+
+    // the task timeline starts from the initial tool pose
+    const Eigen::Isometry3d X_IT0 = SitePose(d, x.site_tool);
+    timeline.emplace(s.task, s.base.motion, X_IT0,
+                     s.wall.face_y - scene.ToolRadius() + s.task.contact_depth);
+    task = reference_source ? reference_source : &*timeline;
+    task->At(0.0, reference);
+  }
+
+  const Scene& scene;
+  const Scenario& s;
+  Controller& controller;
+  Timeseries* record;
+  EpisodeObserver* observer;
+  std::unique_ptr<mjData, DataDeleter> data;
+  WallContact wall;
+  BaseDriver base;
+  PlantIo io;
+  MeasuredState measured;
+  std::optional<TaskReferenceGenerator> timeline;
+  const ReferenceSource* task = nullptr;
+  TaskReference reference;
+  const int control_every;
+  const int record_every;
+  const long steps;
+  Eigen::VectorXd tau;
+  EpisodeResult result;
+  long k = 0;               // the next physics step
+  double link_force = 0.0;  // the largest force of the links on the wall since the last row
+};
+
+Episode::Episode(const Scene& scene, const NominalModel& nominal, const Scenario& s,
+                 Controller& controller, Timeseries* record, EpisodeObserver* observer,
+                 const ReferenceSource* reference)
+    : state_(std::make_unique<State>(scene, nominal, s, controller, record, observer, reference)) {}
+
+Episode::~Episode() = default;
+
+bool Episode::done() const {
+  return state_->k >= state_->steps || state_->result.status.diverged();
+}
+const mjData* Episode::data() const { return state_->data.get(); }
+const WallContactState& Episode::wall() const { return state_->wall.state(); }
+const TaskReference& Episode::reference() const { return state_->reference; }
+const EpisodeResult& Episode::result() const { return state_->result; }
+
+bool Episode::Step() {
+  if (done()) return false;
+  State& e = *state_;
+  const Scenario& s = e.s;
+  const mjModel* m = e.scene.model();
+  const SceneIndex& x = e.scene.index();
+  mjData* d = e.data.get();
+  const long k = e.k++;
+
+  mj_step1(m, d);
+  e.wall.Apply(m, d);
+  if (k % e.control_every == 0) {
+    e.task->At(d->time, e.reference);
+    e.io.Measure(d, e.measured);
+    e.controller.Update(e.measured, e.reference, e.tau);
+    e.io.ApplyTorques(e.tau, d);
+    ++e.result.control_ticks;
+  }
+  const Eigen::Vector3d base_pose(d->qpos[x.base_qpos[0]], d->qpos[x.base_qpos[1]],
+                                  d->qpos[x.base_qpos[2]]);
+  e.io.CommandBase(e.base.Step(d->time, s.physics.timestep, base_pose), d);
+  if (e.record && k % e.record_every == 0) {
+    e.record->Record(e.scene, e.wall.state(), e.link_force, e.reference, d);
+    e.link_force = 0.0;
+  }
+  if (e.observer) e.observer->OnStep(d, e.reference);
+  const double t = d->time;  // MuJoCo resets mjData when it finds a bad acceleration
+  mj_step2(m, d);
+  e.link_force = std::max(e.link_force, LinkWallForce(m, d));
+  ++e.result.physics_steps;
+  const std::string reason = Divergence(m, d, e.scene, e.reference, s.metrics.runaway_error);
+  if (!reason.empty()) e.result.status = {"diverged", t, reason};
+  return true;
+}
+
 EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const Scenario& s,
                          Controller& controller, Timeseries* record, EpisodeObserver* observer,
                          const ReferenceSource* reference_source) {
-  const mjModel* m = scene.model();
-  const SceneIndex& x = scene.index();
-  std::unique_ptr<mjData, DataDeleter> data(mj_makeData(m));
-  mjData* d = data.get();
-
-  // initial state: arm at initial_q, base at rest; the unmodelled joint torques act throughout
-  for (int i = 0; i < SceneIndex::kArmDof; ++i) {
-    d->qpos[x.arm_qpos[i]] = s.robot.initial_q[i];
-    d->qfrc_applied[x.arm_dof[i]] = s.robot.joint_torque_disturbance[i];
-  }
-  mj_forward(m, d);
-
-  controller.Configure(MakeControllerContext(scene, nominal, s));
-
-  WallContact wall(scene, s.wall);
-  BaseDriver base(s.base, s.seed);
-  PlantIo io(scene, s.sensors, s.seed);
-  MeasuredState measured;
-  measured.Resize(SceneIndex::kArmDof);
-  io.Measure(d, measured);
-  controller.Reset(measured);
-
-  // the task timeline starts from the initial tool pose
-  const Eigen::Isometry3d X_IT0 = SitePose(d, x.site_tool);
-  const TaskReferenceGenerator timeline(s.task, s.base.motion, X_IT0,
-                                        s.wall.face_y - scene.ToolRadius() + s.task.contact_depth);
-  const ReferenceSource& task = reference_source ? *reference_source : timeline;
-  TaskReference reference;
-  task.At(0.0, reference);
-
-  const int control_every = StepsPerControl(s);
-  const int record_every =
-      static_cast<int>(std::lround(s.output.record_period / s.physics.timestep));
-  const long steps = std::lround(s.duration / s.physics.timestep);
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(SceneIndex::kArmDof);
-
-  EpisodeResult result;
-  double link_force = 0.0;  // the largest force of the links on the wall since the last row
+  Episode episode(scene, nominal, s, controller, record, observer, reference_source);
   const auto start = std::chrono::steady_clock::now();
-  for (long k = 0; k < steps; ++k) {
-    mj_step1(m, d);
-    wall.Apply(m, d);
-    if (k % control_every == 0) {
-      task.At(d->time, reference);
-      io.Measure(d, measured);
-      controller.Update(measured, reference, tau);
-      io.ApplyTorques(tau, d);
-      ++result.control_ticks;
-    }
-    const Eigen::Vector3d base_pose(d->qpos[x.base_qpos[0]], d->qpos[x.base_qpos[1]],
-                                    d->qpos[x.base_qpos[2]]);
-    io.CommandBase(base.Step(d->time, s.physics.timestep, base_pose), d);
-    if (record && k % record_every == 0) {
-      record->Record(scene, wall.state(), link_force, reference, d);
-      link_force = 0.0;
-    }
-    if (observer) observer->OnStep(d, reference);
-    const double t = d->time;  // MuJoCo resets mjData when it finds a bad acceleration
-    mj_step2(m, d);
-    link_force = std::max(link_force, LinkWallForce(m, d));
-    ++result.physics_steps;
-    const std::string reason = Divergence(m, d, scene, reference, s.metrics.runaway_error);
-    if (!reason.empty()) {
-      result.status = {"diverged", t, reason};
-      break;
-    }
+  while (episode.Step()) {
   }
+  EpisodeResult result = episode.result();
   result.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   result.realtime_factor = result.wall_seconds > 0.0

@@ -3,6 +3,7 @@
 // the base driven by its command, the recorder at its period, and divergence detection.
 #pragma once
 
+#include <memory>
 #include <string>
 
 #include "controllers/controller.h"
@@ -10,6 +11,7 @@
 #include "record/timeseries.h"
 #include "scene/scene.h"
 #include "sim/task_reference.h"
+#include "sim/wall_contact.h"
 
 namespace mmbench {
 
@@ -44,9 +46,40 @@ class EpisodeObserver {
 ControllerContext MakeControllerContext(const Scene& scene, const NominalModel& nominal,
                                         const Scenario& scenario);
 
-// Runs `scenario` on `scene` with `controller` (configured here against `nominal`); records
-// into `record` and reports to `observer` when given. The reference is the scenario's task
-// timeline unless `reference` is given.
+// One episode, stepped by its caller: RunEpisode steps it to the end; the viewer steps it live.
+// Builds the initial state and configures and resets `controller` against `nominal`; all the
+// arguments must outlive it. Records into `record` and reports to `observer` when given. The
+// reference is the scenario's task timeline unless `reference` is given.
+class Episode {
+ public:
+  Episode(const Scene& scene, const NominalModel& nominal, const Scenario& scenario,
+          Controller& controller, Timeseries* record, EpisodeObserver* observer = nullptr,
+          const ReferenceSource* reference = nullptr);
+  ~Episode();
+  Episode(const Episode&) = delete;
+  Episode& operator=(const Episode&) = delete;
+
+  // One physics step (with its control tick, base command and record row when due); false,
+  // doing nothing, once the episode is over (its duration reached or diverged).
+  bool Step();
+  bool done() const;
+
+  // The plant after the last step (d->time its time), the wall contact and the reference of the
+  // latest step and control tick.
+  const mjData* data() const;
+  const WallContactState& wall() const;
+  const TaskReference& reference() const;
+  // The status and counters so far (wall_seconds and realtime_factor: RunEpisode's).
+  const EpisodeResult& result() const;
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// Runs `scenario` on `scene` with `controller` (configured here against `nominal`) to its end;
+// records into `record` and reports to `observer` when given. The reference is the scenario's
+// task timeline unless `reference` is given.
 EpisodeResult RunEpisode(const Scene& scene, const NominalModel& nominal, const Scenario& scenario,
                          Controller& controller, Timeseries* record,
                          EpisodeObserver* observer = nullptr,

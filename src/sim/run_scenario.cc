@@ -26,4 +26,10 @@ EpisodeResult RunScenario(const Scene& scene, const Scenario& s, Timeseries* rec
   return RunEpisode(scene, nominal, s, *controller, record, observer);
 }
 
+ScenarioEpisode::ScenarioEpisode(const Scene& scene, const Scenario& s, Timeseries* record,
+                                 EpisodeObserver* observer)
+    : nominal_(MakeNominalModel(s)),
+      controller_(MakeController(s.control.controller, s)),
+      episode_(scene, nominal_, s, *controller_, record, observer) {}
+
 }  // namespace mmbench

@@ -1,0 +1,51 @@
+#include "view/force_plot.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace mmbench {
+
+ForcePlot::ForcePlot(double window) : window_(window), figure_(std::make_unique<mjvFigure>()) {
+  mjvFigure& f = *figure_;
+  mjv_defaultFigure(&f);
+  std::snprintf(f.title, sizeof(f.title), "normal force (N)");
+  std::snprintf(f.xlabel, sizeof(f.xlabel), "time (s)");
+  std::snprintf(f.linename[0], sizeof(f.linename[0]), "desired");
+  std::snprintf(f.linename[1], sizeof(f.linename[1]), "measured");
+  const float desired[3] = {0.3f, 0.6f, 1.0f}, measured[3] = {1.0f, 0.45f, 0.2f};
+  std::copy(desired, desired + 3, f.linergb[0]);
+  std::copy(measured, measured + 3, f.linergb[1]);
+  f.figurergba[3] = 0.5f;
+  f.gridsize[0] = 6;
+  f.gridsize[1] = 5;
+  f.flg_extend = 1;
+  f.flg_legend = 1;
+}
+
+void ForcePlot::Add(double t, double desired, double measured) {
+  while (!samples_.empty() && samples_.back().t >= t) samples_.pop_back();
+  samples_.push_back({t, desired, measured});
+  while (samples_.front().t < t - window_) samples_.pop_front();
+}
+
+void ForcePlot::Draw(const mjrRect& viewport, const mjrContext& gl) {
+  mjvFigure& f = *figure_;
+  // at most mjMAXLINEPNT points a line: every n-th sample
+  const size_t n = samples_.size();
+  const size_t every = n / mjMAXLINEPNT + 1;
+  int points = 0;
+  for (size_t i = 0; i < n; i += every, ++points) {
+    const Sample& s = samples_[i];
+    f.linedata[0][2 * points] = f.linedata[1][2 * points] = static_cast<float>(s.t);
+    f.linedata[0][2 * points + 1] = static_cast<float>(s.desired);
+    f.linedata[1][2 * points + 1] = static_cast<float>(s.measured);
+  }
+  f.linepnt[0] = f.linepnt[1] = points;
+  // the time axis spans the window
+  const double last = n ? samples_.back().t : 0.0;
+  f.range[0][0] = static_cast<float>(std::max(0.0, last - window_));
+  f.range[0][1] = static_cast<float>(std::max(window_, last));
+  mjr_figure(viewport, &f, &gl);
+}
+
+}  // namespace mmbench

@@ -16,12 +16,14 @@
 #include "sim/run_scenario.h"
 
 namespace mmbench {
-Scenario LoadRunScenario(const RunOptions& o) {
+Scenario LoadRunScenario(const RunOptions& o, bool warn) {
   std::vector<std::string> overrides = o.sets;
   if (o.seed) overrides.push_back("seed=" + std::to_string(*o.seed));
   if (!o.controller.empty()) overrides.push_back("control.controller=" + o.controller);
   const Scenario scenario = LoadScenario(o.scenario, overrides);
-  for (const std::string& w : WindowWarnings(scenario)) std::cerr << "warning: " << w << '\n';
+  if (warn) {
+    for (const std::string& w : WindowWarnings(scenario)) std::cerr << "warning: " << w << '\n';
+  }
   return scenario;
 }
 

@@ -30,8 +30,9 @@ void AddRunOptions(CLI::App* cmd, RunOptions& o);
 // storing into `o`; returns SCENARIO and the three overrides.
 std::vector<CLI::Option*> AddScenarioOptions(CLI::App* cmd, RunOptions& o, bool optional = false);
 
-// The scenario of `o` with its overrides; prints the warnings about its metric windows.
-Scenario LoadRunScenario(const RunOptions& o);
+// The scenario of `o` with its overrides; prints the warnings about its metric windows when
+// `warn` (a run computes the metrics, the viewer does not).
+Scenario LoadRunScenario(const RunOptions& o, bool warn = true);
 
 // Runs the scenario and writes timeseries.csv, metrics.json, scenario.resolved.yaml and, when
 // rendering, frames/, video.mp4 and composite.png into the output directory, which appears only

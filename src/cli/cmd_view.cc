@@ -36,7 +36,7 @@ void View(const ViewOptions& o) {
     throw InputError(kCommandLine, "scenario",
                      "give a scenario file to run live, or --replay DIR of a recorded run");
   }
-  const Scenario scenario = o.replay.empty() ? LoadRunScenario(o.run)
+  const Scenario scenario = o.replay.empty() ? LoadRunScenario(o.run, false)
                                              : LoadScenario(o.replay + "/scenario.resolved.yaml");
   const Scene scene(scenario);
 

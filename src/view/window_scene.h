@@ -47,7 +47,7 @@ class WindowScene {
     void operator()(mjData* d) const { mj_deleteData(d); }
   };
   // arrow scales: length per newton of wall force, per m/s of base velocity (m)
-  static constexpr double kForceScale = 0.01;
+  static constexpr double kForceScale = 0.02;
   static constexpr double kVelocityScale = 1.0;
 
   void UseFree();  // the free camera, framing the robot the first time

@@ -166,6 +166,19 @@ TEST_F(ExitCodesTest, Report) {
   EXPECT_FALSE(fs::exists(dir_.path() / "none.html"));
 }
 
+// view: its refusals before any window opens, and no display (6); its windows:
+// tests/scripts/view_test.sh
+TEST_F(ExitCodesTest, View) {
+  Expect({
+      {"view " + kHold + " --speed 100", 2, "--speed: must be a number from", ""},
+      {"view " + kHold + " --camera nowhere", 2, "--camera: the scene has no camera 'nowhere'", ""},
+      {"view --replay DIR/nowhere", 2, "nowhere/scenario.resolved.yaml", ""},
+  });
+  const testing::Outcome r = RunMmbench("view " + kHold, "env -u DISPLAY -u WAYLAND_DISPLAY");
+  EXPECT_EQ(r.code, 6) << r.output;
+  EXPECT_NE(r.output.find("no display"), std::string::npos) << r.output;
+}
+
 // the column names of a documentation table's first cells: `a, b`, `q1..q6`, `tool_vx..tool_wz`
 std::vector<std::string> DocumentedColumns(const fs::path& doc) {
   std::vector<std::string> columns;

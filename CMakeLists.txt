@@ -144,8 +144,9 @@ target_link_libraries(mmbench_render
   PRIVATE PkgConfig::LIBPNG)
 
 # the viewer: a window with its own GL context (GLFW, which loads libGL). MuJoCo loads its GL
-# functions from the context current at mjr_makeContext, process-wide, so one process draws
-# either in a window or off screen (OSMesa), never both at once; each command does one
+# functions from the context current at mjr_makeContext, process-wide: OSMesa and libGL share
+# the binary without clashing, but a process draws in one kind of context at a time (each
+# command draws in one)
 add_library(mmbench_view
   src/view/window.cc
   src/view/window_scene.cc

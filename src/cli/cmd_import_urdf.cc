@@ -57,7 +57,7 @@ void SetupImportUrdfCommand(CLI::App& app) {
   CLI::Option* armature =
       cmd->add_option("--armature", a->options.armature,
                       "rotor inertia added to every moving joint of the plant and of the "
-                      "scenario's nominal model (kg m^2; kg for a prismatic joint; default 0)")
+                      "scenario's nominal model (kg m^2; kg for a prismatic joint; default 0.1)")
           ->check(NumberIn(0.0, kMaxArmature));
   cmd->add_option("--visuals-onto", a->visuals_onto,
                   "instead: put the URDF's visuals onto the bodies of this MJCF scene's robot "
@@ -125,7 +125,16 @@ void SetupImportUrdfCommand(CLI::App& app) {
                           : ", the wall at y " + FormatDouble(l.face_y) + " m")
                   << "; " << l.path_points << " poses of its path within reach and the joint "
                   << "limits (smallest singular value of the tool Jacobian "
-                  << FormatDouble(std::round(l.min_singular * 1e3) / 1e3) << ")\n";
+                  << FormatDouble(std::round(l.min_singular * 1e3) / 1e3) << "; the links "
+                  << (l.clearance >= kClearanceHorizon
+                          ? "more than " + FormatDouble(kClearanceHorizon)
+                          : "at least " + FormatDouble(std::round(l.clearance * 1e3) / 1e3))
+                  << " m from the wall"
+                  << (l.clearance < kLayoutClearance
+                          ? ", nearer than " + FormatDouble(kLayoutClearance) +
+                                " m: they may strike it"
+                          : "")
+                  << ")\n";
       }
       std::cout << "run it:  mmbench run " << out << "/scenario.yaml --out out/"
                 << SafeName(s.robot) << "   [--controller C4 ...]: the paper's high-dynamic "

@@ -15,8 +15,10 @@
 namespace mmbench {
 
 // The rotor inertia the import adds to every moving joint of the plant (and of the scenario's
-// nominal model) unless --armature says otherwise: none, the URDF's own rigid bodies.
-inline constexpr double kDefaultArmature = 0.0;
+// nominal model) unless --armature says otherwise: MuJoCo Menagerie's for the UR5e, which
+// models/scene.xml gives it. A URDF carries none, and on an arm's bare rigid bodies the task-space
+// controllers at 125 Hz can shake a light wrist apart (docs/robot_import.md).
+inline constexpr double kDefaultArmature = 0.1;
 // The joint-PD hold of the scenario: per joint, kp = m wn^2 and kd = 2 zeta wn m with
 // m = 1 / (M^-1)_ii, M the nominal joint-space inertia at initial_q (armature included): the
 // inertia the joint meets when the others give way, never more than M_ii. Each joint is then

@@ -65,6 +65,43 @@ Placed Place(const Scenario& s) {
   return p;
 }
 
+// The arm's nearest approach to the wall at a configuration (m, negative: into it; at most
+// kClearanceHorizon), from MuJoCo's collision of the plant's links with the wall, its margin
+// widened so that contacts within the horizon are reported.
+class Clearance {
+ public:
+  explicit Clearance(const Scene& scene)
+      : scene_(scene), m_(mj_copyModel(nullptr, scene.model())), d_(mj_makeData(m_)) {
+    m_->geom_margin[scene.index().geom_wall] = kClearanceHorizon;
+  }
+  ~Clearance() {
+    mj_deleteData(d_);
+    mj_deleteModel(m_);
+  }
+  Clearance(const Clearance&) = delete;
+  Clearance& operator=(const Clearance&) = delete;
+
+  // with the wall's face at `face_y`
+  double At(const Eigen::VectorXd& q, double face_y) {
+    m_->geom_pos[3 * scene_.index().geom_wall + 1] = face_y;
+    mj_resetData(m_, d_);
+    for (int i = 0; i < q.size(); ++i) d_->qpos[scene_.index().arm_qpos[i]] = q(i);
+    mj_fwdPosition(m_, d_);
+    double nearest = kClearanceHorizon;
+    for (int i = 0; i < d_->ncon; ++i) {
+      const mjContact& c = d_->contact[i];
+      const int wall = scene_.index().geom_wall;
+      if (c.geom1 == wall || c.geom2 == wall) nearest = std::min(nearest, c.dist);
+    }
+    return nearest;
+  }
+
+ private:
+  const Scene& scene_;
+  mjModel* m_;
+  mjData* d_;
+};
+
 class Solver {
  public:
   Solver(const NominalModel& model, Bounds bounds)
@@ -106,22 +143,28 @@ class Solver {
   Bounds bounds_;
 };
 
-// The tool poses of the task in {I}: the start; half way to the wall; at the wall (its face,
-// the contact depth) at the wipe's lowest, middle and highest point, each also with the mount
-// swayed sideways by the base's lateral amplitude towards and away from the wall.
-std::vector<Eigen::Isometry3d> PathPoses(const Scenario& s, const Eigen::Isometry3d& X_IT0,
-                                         double face_y, double tool_radius) {
-  std::vector<Eigen::Isometry3d> poses{X_IT0};
+// A tool pose of the task in {I}, with the mount at its start, and where the wall is then.
+struct PathPose {
+  Eigen::Isometry3d X_IT;
+  double face_y;
+};
+
+// The start; half way to the wall; at the wall (its face, the contact depth) at the wipe's
+// lowest, middle and highest point, each also with the base swayed sideways by its lateral
+// amplitude towards and away from the wall (tool and wall move together relative to the mount).
+std::vector<PathPose> PathPoses(const Scenario& s, const Eigen::Isometry3d& X_IT0, double face_y,
+                                double tool_radius) {
+  std::vector<PathPose> poses{{X_IT0, face_y}};
   const double y_contact = face_y - tool_radius + s.task.contact_depth;
   Eigen::Isometry3d at = X_IT0;
   at.translation().y() = 0.5 * (X_IT0.translation().y() + y_contact);
-  poses.push_back(at);
+  poses.push_back({at, face_y});
   const double sway = std::abs(s.base.motion.lateral_amplitude);
   for (double z : {s.task.wipe_center - s.task.wipe_amplitude, s.task.wipe_center,
                    s.task.wipe_center + s.task.wipe_amplitude}) {
     for (double dy : {0.0, sway, -sway}) {
       at.translation() << X_IT0.translation().x(), y_contact + dy, z;
-      poses.push_back(at);
+      poses.push_back({at, face_y + dy});
     }
   }
   return poses;
@@ -135,8 +178,10 @@ TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario
   mine.robot.initial_q.assign(n, 0.0);
   const Placed start = Place(mine);
   const NominalModel model = MakeNominalModel(mine);
-  const double radius = Scene(mine).ToolRadius();
+  const Scene scene(mine);
+  const double radius = scene.ToolRadius();
   Solver solver(model, JointBounds(arm));
+  Clearance clearance(scene);
 
   std::mt19937_64 rng(1);
   std::vector<Eigen::VectorXd> seeds{Eigen::VectorXd::Zero(n)};
@@ -155,25 +200,36 @@ TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario
     Eigen::Isometry3d X_IT0 = ur5e.X_IT;
     X_IT0.translation().y() -= shift;
     const double face_y = task_scenario.wall.face_y - shift;
-    const std::vector<Eigen::Isometry3d> poses = PathPoses(task_scenario, X_IT0, face_y, radius);
+    const std::vector<PathPose> poses = PathPoses(task_scenario, X_IT0, face_y, radius);
+    // the best: clear of the wall by kLayoutClearance where any is, then the farthest from a
+    // singularity
     TaskLayout best;
     best.min_singular = -1.0;
+    const auto better = [](const TaskLayout& a, const TaskLayout& b) {
+      const bool a_clear = a.clearance >= kLayoutClearance,
+                 b_clear = b.clearance >= kLayoutClearance;
+      return a_clear != b_clear ? a_clear : a.min_singular > b.min_singular;
+    };
     int most_reached = 0;
     for (const Eigen::VectorXd& seed : seeds) {
       Eigen::VectorXd q0, q;
-      double sigma = 0.0, worst = std::numeric_limits<double>::infinity();
-      if (!solver.Solve(seed, start.X_IA.inverse() * poses[0], q0, sigma)) continue;
-      worst = sigma;
+      TaskLayout candidate;
+      double sigma = 0.0;
+      if (!solver.Solve(seed, start.X_IA.inverse() * poses[0].X_IT, q0, sigma)) continue;
+      candidate.min_singular = sigma;
+      candidate.clearance = clearance.At(q0, poses[0].face_y);
       int reached = 1;
       // every other pose from the start configuration: the arm's own branch
       for (size_t p = 1; p < poses.size(); ++p, ++reached) {
-        if (!solver.Solve(q0, start.X_IA.inverse() * poses[p], q, sigma)) break;
-        worst = std::min(worst, sigma);
+        if (!solver.Solve(q0, start.X_IA.inverse() * poses[p].X_IT, q, sigma)) break;
+        candidate.min_singular = std::min(candidate.min_singular, sigma);
+        candidate.clearance = std::min(candidate.clearance, clearance.At(q, poses[p].face_y));
       }
       most_reached = std::max(most_reached, reached);
-      if (reached == static_cast<int>(poses.size()) && worst > best.min_singular) {
-        best.initial_q.assign(q0.data(), q0.data() + n);
-        best.min_singular = worst;
+      if (reached == static_cast<int>(poses.size()) &&
+          (best.min_singular < 0.0 || better(candidate, best))) {
+        candidate.initial_q.assign(q0.data(), q0.data() + n);
+        best = candidate;
       }
     }
     if (best.min_singular >= 0.0) {

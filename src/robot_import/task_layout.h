@@ -13,12 +13,18 @@
 
 namespace mmbench {
 
+// A layout keeps the arm's links this far from the wall along its path where it can (m); their
+// clearance is measured up to kClearanceHorizon.
+inline constexpr double kLayoutClearance = 0.02, kClearanceHorizon = 0.2;
+
 struct TaskLayout {
   std::vector<double> initial_q;  // the start configuration (rad; m)
   double face_y = 0.0;            // the wall's face (m, world y)
   double shift = 0.0;             // how far the task moved towards the arm from the UR5e's (m)
   double min_singular = 0.0;      // the smallest singular value of the tool's Jacobian on the
                                   // path (m/rad): how far the arm keeps from a singularity
+  double clearance = 0.0;         // the links' nearest approach to the wall on the path (m; at
+                                  // most kClearanceHorizon: farther is not measured)
   int path_points = 0;            // the poses checked
 };
 

@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "model/nominal_model.h"
+#include "robot_import/import.h"
 #include "robot_import/test_robot.h"
 #include "scenario/load.h"
 #include "scene/scene.h"
@@ -233,7 +234,7 @@ TEST_F(HandImport, HandCarriesTheFingersInertiaAtTheirDefaultPositions) {
   }
 
   // the nominal model's hand link the same, so its mass matrix is the plant's
-  ExpectNominalModelIsThePlant(*out_, {}, false, 3);
+  ExpectNominalModelIsThePlant(*out_, std::vector<double>(6, kDefaultArmature), false, 3);
 }
 
 TEST_F(HandImport, ScaledMeshesOfTheHandAreOnIt) {

@@ -184,7 +184,9 @@ TEST_F(Ur5eImport, MujocoModelMatchesTheNominalMassMatrixAndJacobian) {
   std::mt19937_64 rng(20261214);
   for (const fs::path& urdf :
        {fs::path(MMBENCH_SOURCE_DIR) / "models/ur5e_nominal.urdf", Out() / "robot.urdf"}) {
-    const NominalModel nominal = NominalModel::FromUrdfFile(urdf, {});
+    NominalModelOptions options;  // the plant's armature, which the scenario gives the model
+    options.armature = s.nominal.armature;
+    const NominalModel nominal = NominalModel::FromUrdfFile(urdf, options);
     NominalDynamics dynamics(nominal);
     NominalTerms terms;
     terms.Resize(nominal.dof());

@@ -186,6 +186,7 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
   }
   const ArmGeometry geometry =
       PlaceGeoms(arm, ConvertGeoms(pending, (staging / "meshes").string(), summary.mesh_files));
+  RebaseAssetFiles(world, o.world);  // the world's own files, wherever DIR is
   ReplaceArm(world, o.world, arm, geometry, o.base_mount, o.armature);
   SetHeaderComment(world, "\n  Written by mmbench import-urdf from " + o.urdf + ": the world of " +
                               o.world + "\n  (see its comments) with its arm replaced by " +

@@ -201,12 +201,45 @@ XMLElement* MujocoRoot(XMLDocument& world, const std::string& world_file) {
   return mujoco;
 }
 
-bool DefinesClass(const XMLElement* e, const char* cls) {
-  for (const XMLElement* c = e->FirstChildElement("default"); c;
-       c = c->NextSiblingElement("default")) {
-    if (c->Attribute("class", cls) || DefinesClass(c, cls)) return true;
+// the geoms of class `cls` at or below `e` deleted
+void DeleteGeomsOfClass(XMLElement* e, const char* cls) {
+  for (XMLElement* c = e->FirstChildElement(); c;) {
+    XMLElement* next = c->NextSiblingElement();
+    if (std::string(c->Name()) == "geom" && c->Attribute("class", cls)) {
+      e->DeleteChild(c);
+    } else {
+      DeleteGeomsOfClass(c, cls);
+    }
+    c = next;
   }
-  return false;
+}
+
+// the meshes that geoms at or below `e`, outside `skip`, name
+void MeshesNamed(const XMLElement* e, const XMLElement* skip, std::set<std::string>& names) {
+  if (e == skip) return;
+  if (std::string(e->Name()) == "geom" && e->Attribute("mesh")) names.insert(e->Attribute("mesh"));
+  for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
+    MeshesNamed(c, skip, names);
+  }
+}
+
+// the mesh assets that no geom outside `skip` names deleted (an unnamed mesh is named after its
+// file, as MuJoCo names it), so that a robot's meshes go with it
+void DeleteUnusedMeshes(XMLElement* mujoco, const XMLElement* skip) {
+  std::set<std::string> used;
+  MeshesNamed(mujoco, skip, used);
+  for (XMLElement* asset = mujoco->FirstChildElement("asset"); asset;
+       asset = asset->NextSiblingElement("asset")) {
+    for (XMLElement* mesh = asset->FirstChildElement("mesh"); mesh;) {
+      XMLElement* next = mesh->NextSiblingElement("mesh");
+      const char* name = mesh->Attribute("name");
+      const char* file = mesh->Attribute("file");
+      if (!used.count(name ? std::string(name) : file ? MeshName(file) : "")) {
+        asset->DeleteChild(mesh);
+      }
+      mesh = next;
+    }
+  }
 }
 
 // the file attributes of `e` and below made absolute: `dirs` maps a tag to its folder
@@ -247,10 +280,13 @@ void ReplaceArm(XMLDocument& world, const std::string& world_file, const ArmTree
   XMLElement* old_arm = FindArm(world, world_file);
   const XMLElement* tool = FindTool(world, world_file);
 
+  // the old arm's classes and the meshes only it used go with it (the new ones may reuse a name);
   // visuals never collide; collisions meet the wall (its conaffinity is 1) as the UR5e's links do
   if (const char* cls = old_arm->Attribute("childclass")) {
     DeleteDefaultClass(Section(world, "default"), cls);
   }
+  DeleteDefaultClass(Section(world, "default"), kVisualClass);
+  DeleteUnusedMeshes(MujocoRoot(world, world_file), old_arm);
   AddGeomClass(world, kVisualClass, 0, 2);
   AddGeomClass(world, "arm_collision", 1, 3);
   AddMeshAssets(world, geometry);
@@ -287,11 +323,11 @@ void AddVisuals(XMLDocument& world, const std::string& world_file, const ArmGeom
   XMLElement* mujoco = MujocoRoot(world, world_file);
   XMLElement* worldbody = mujoco->FirstChildElement("worldbody");
   if (!worldbody) throw InputError({world_file, 0, 0}, "", "the model has no <worldbody>");
-  if (const XMLElement* defaults = mujoco->FirstChildElement("default");
-      defaults && DefinesClass(defaults, kVisualClass)) {
-    throw InputError({world_file, 0, 0}, "",
-                     std::string("defines the default class '") + kVisualClass +
-                         "' itself (is it an imported scene already?)");
+  // a scene dressed before: its visuals and the meshes only they used are replaced
+  DeleteGeomsOfClass(worldbody, kVisualClass);
+  DeleteUnusedMeshes(mujoco, nullptr);
+  if (XMLElement* defaults = mujoco->FirstChildElement("default")) {
+    DeleteDefaultClass(defaults, kVisualClass);
   }
   AddGeomClass(world, kVisualClass, 0, 2);
   AddMeshAssets(world, geometry);

@@ -45,18 +45,20 @@ inline constexpr std::array<double, 4> kToolQuatInToolLink = {0.0, 0.0, 0.0, 1.0
 // Reads the tool body of `world`; throws InputError naming `world_file` if it has none.
 ToolSpec ReadTool(tinyxml2::XMLDocument& world, const std::string& world_file);
 
-// Replaces the arm of `world` (body arm_base, its subtree and default class, the motors of its
-// joints) by `arm`, mounted at `base_mount` in the base's frame (default: where the world's arm
-// sits), with `armature` (kg m^2; kg) on every moving joint and mmbench's tool on the tool link,
-// and adds the mesh assets of `geometry` (keyed by the link whose body carries them; the root's
-// go on arm_base). The root and the links fixed to it are arm_base itself.
+// Replaces the arm of `world` (body arm_base, its subtree, its default class and class arm_visual,
+// the meshes only it uses, the motors of its joints) by `arm`, mounted at `base_mount` in the
+// base's frame (default: where the world's arm sits), with `armature` (kg m^2; kg) on every moving
+// joint and mmbench's tool on the tool link, and adds the mesh assets of `geometry` (keyed by the
+// link whose body carries them; the root's go on arm_base). The root and the links fixed to it are
+// arm_base itself.
 void ReplaceArm(tinyxml2::XMLDocument& world, const std::string& world_file, const ArmTree& arm,
                 const ArmGeometry& geometry, const std::optional<std::array<double, 3>>& base_mount,
                 double armature);
 
 // Adds the visuals of `geometry` (keyed by body name, posed in those bodies' frames) to the
 // bodies of `world` as geoms of class arm_visual (group 2, no contact, no mass), with their mesh
-// assets. Throws InputError naming `world_file` if it defines that class itself or lacks a body.
+// assets, in place of the geoms of that class it has (a scene dressed before) and the meshes only
+// they used. Throws InputError naming `world_file` if it lacks a body.
 void AddVisuals(tinyxml2::XMLDocument& world, const std::string& world_file,
                 const ArmGeometry& geometry);
 

@@ -1,22 +1,25 @@
 // mmbench import-urdf on a small test-written description (a COLLADA and an STL mesh) and on the
 // UR5e's nominal URDF: the scene loads, the meshes keep their vertices, units, scale and place,
 // the imported kinematics and dynamics equal KDL's of the URDF, and C1 runs on the imported arm.
-// With --visuals-onto models/scene.xml: the visuals sit where the URDF puts them, and a run on
-// the dressed scene is bit-identical to one on the plain scene.
+// With --visuals-onto models/scene.xml: the visuals sit where the URDF puts them in place of the
+// scene's own (UR's meshes), and a run on the dressed scene is bit-identical to one on
+// models/scene.xml, as is a run on models/scene.xml without any of its visual geoms.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
 #include <filesystem>
-#include <fstream>
+#include <functional>
 #include <kdl/chainfksolverpos_recursive.hpp>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "model/kdl_eigen.h"
 #include "model/nominal_model.h"
 #include "model/urdf_chain.h"
 #include "robot_import/test_robot.h"
+#include "robot_import/xml_util.h"
 #include "scenario/load.h"
 #include "scene/scene.h"
 #include "sim/plant_io.h"
@@ -38,6 +41,22 @@ ModelPtr Load(const fs::path& scene) {
   ModelPtr m(mj_loadXML(scene.c_str(), nullptr, error, sizeof(error)));
   EXPECT_TRUE(m) << error;
   return m;
+}
+
+// whether geom `g` hangs on body `ancestor` or below it
+bool Below(const mjModel* m, int g, int ancestor) {
+  for (int b = m->geom_bodyid[g]; b > 0; b = m->body_parentid[b]) {
+    if (b == ancestor) return true;
+  }
+  return false;
+}
+
+// the visual geoms of the arm (group 2 below arm_base)
+int ArmVisuals(const mjModel* m) {
+  const int arm_base = mj_name2id(m, mjOBJ_BODY, "arm_base");
+  int n = 0;
+  for (int g = 0; g < m->ngeom; ++g) n += m->geom_group[g] == 2 && Below(m, g, arm_base);
+  return n;
 }
 
 // pose of `tip` in `root` from the URDF's KDL chain, joints set from `q` by name
@@ -244,7 +263,11 @@ TEST_F(Ur5eVisuals, OnlyVisualGeomsWithoutMassOrContactAreAdded) {
   EXPECT_FALSE(fs::exists(Out() / "scenario.yaml"));
   const ModelPtr plain = Load(Scene()), dressed = Load(Out() / "scene.xml");
   ASSERT_TRUE(plain && dressed);
-  ASSERT_EQ(dressed->ngeom, plain->ngeom + 5);
+  // the scene's own visuals (UR's 20 submeshes) replaced, with their meshes
+  EXPECT_EQ(ArmVisuals(plain.get()), 20);
+  EXPECT_EQ(ArmVisuals(dressed.get()), 5);
+  ASSERT_EQ(dressed->ngeom, plain->ngeom - 20 + 5);
+  EXPECT_EQ(dressed->nmesh, 4);
   ASSERT_EQ(dressed->nbody, plain->nbody);
   for (int b = 0; b < plain->nbody; ++b) {
     EXPECT_EQ(dressed->body_mass[b], plain->body_mass[b]);
@@ -346,13 +369,89 @@ TEST_F(Ur5eVisuals, RunOnTheDressedSceneGivesTheSameTimeSeries) {
       testing::RunMmbench(wipe + (runs.path() / "dressed").string() +
                           " --set robot.scene=" + (Out() / "scene.xml").string());
   ASSERT_EQ(dressed.code, 0) << dressed.output;
-  const auto read = [](const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  const std::string a = read(runs.path() / "plain/timeseries.csv");
+  const std::string a = testing::ReadFile(runs.path() / "plain/timeseries.csv");
   EXPECT_GT(a.size(), 1000u);
-  EXPECT_TRUE(a == read(runs.path() / "dressed/timeseries.csv"));
+  EXPECT_TRUE(a == testing::ReadFile(runs.path() / "dressed/timeseries.csv"));
+}
+
+// models/scene.xml without its visual geoms (classes arm_visual and base_visual) and meshes: the
+// same bodies and collision geoms, and a run through contact with the wall gives the same time
+// series and metrics (every digit of metrics.json), bit for bit
+TEST(SceneVisuals, ARunOnTheSceneWithoutItsVisualsIsTheSame) {
+  testing::TempDir dir("scene_without_visuals");
+  const fs::path scene = fs::path(MMBENCH_SOURCE_DIR) / "models/scene.xml";
+  tinyxml2::XMLDocument doc;
+  LoadXml(doc, scene);
+  const std::function<void(tinyxml2::XMLElement*)> strip = [&](tinyxml2::XMLElement* e) {
+    for (tinyxml2::XMLElement* c = e->FirstChildElement(); c;) {
+      tinyxml2::XMLElement* next = c->NextSiblingElement();
+      const std::string tag = c->Name();
+      if ((tag == "geom" &&
+           (c->Attribute("class", "arm_visual") || c->Attribute("class", "base_visual"))) ||
+          tag == "mesh") {
+        e->DeleteChild(c);
+      } else {
+        strip(c);
+      }
+      c = next;
+    }
+  };
+  strip(doc.RootElement());
+  const fs::path bare = dir.path() / "scene.xml";
+  SaveXml(doc, bare);
+  const ModelPtr dressed = Load(scene), plain = Load(bare);
+  ASSERT_TRUE(dressed && plain);
+  EXPECT_EQ(ArmVisuals(dressed.get()), 20);
+  EXPECT_GT(dressed->nmesh, 0);
+  EXPECT_EQ(plain->nmesh, 0);
+  ASSERT_EQ(plain->nbody, dressed->nbody);
+  for (int g = 0; g < plain->ngeom; ++g) EXPECT_NE(plain->geom_group[g], 2);
+  // the geoms that collide, in the same order, the same
+  const auto colliding = [](const mjModel* m) {
+    std::vector<std::vector<double>> geoms;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (!m->geom_contype[g] && !m->geom_conaffinity[g]) continue;
+      geoms.push_back({double(m->geom_bodyid[g]), double(m->geom_type[g]),
+                       double(m->geom_contype[g]), double(m->geom_conaffinity[g])});
+      for (int k = 0; k < 3; ++k) {
+        geoms.back().push_back(m->geom_size[3 * g + k]);
+        geoms.back().push_back(m->geom_pos[3 * g + k]);
+      }
+    }
+    return geoms;
+  };
+  EXPECT_EQ(colliding(plain.get()), colliding(dressed.get()));
+  for (int b = 0; b < plain->nbody; ++b) {
+    EXPECT_EQ(plain->body_mass[b], dressed->body_mass[b]);
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(plain->body_inertia[3 * b + k], dressed->body_inertia[3 * b + k]);
+  }
+
+  // C1 pressing the wall from 4 s to 7 s while the base drives on
+  const std::string wipe = "run " + std::string(MMBENCH_SOURCE_DIR) +
+                           "/scenarios/wipe.yaml --controller C1 --set duration=9"
+                           " --set base.motion.start_time=1 --set base.motion.forward_speed=0.2"
+                           " --set task.approach_start=2 --set task.contact_start=4"
+                           " --set task.release_start=7 --set task.release_end=8"
+                           " --set 'task.force_times=[4]' --set 'task.force_levels=[5]' --out ";
+  const testing::Outcome a = testing::RunMmbench(wipe + (dir.path() / "with").string());
+  ASSERT_EQ(a.code, 0) << a.output;
+  const testing::Outcome b = testing::RunMmbench(wipe + (dir.path() / "without").string() +
+                                                 " --set robot.scene=" + bare.string());
+  ASSERT_EQ(b.code, 0) << b.output;
+  const std::string series = testing::ReadFile(dir.path() / "with/timeseries.csv");
+  EXPECT_GT(series.size(), 1000u);
+  EXPECT_TRUE(series == testing::ReadFile(dir.path() / "without/timeseries.csv"));
+  // every metric; not the provenance (the scenario's hash covers the scene's path) or the timing
+  const auto metrics = [&](const char* run) {
+    nlohmann::json m = nlohmann::json::parse(testing::ReadFile(dir.path() / run / "metrics.json"));
+    m.erase("provenance");
+    m.erase("timing");
+    return m;
+  };
+  const nlohmann::json with = metrics("with");
+  EXPECT_TRUE(with.contains("force") && with.contains("health")) << with.dump();
+  EXPECT_EQ(with.dump(), metrics("without").dump());
 }
 
 }  // namespace

@@ -11,13 +11,10 @@
   scenario's robot.joint_friction and robot.joint_damping replace them at load).
   Torque-controlled: motor actuators with the UR5e's torque limits (150/28 N m; the scenario's
   robot.torque_limits replace them at load).
-  Looks: the links collide as capsules (group 3, not drawn) and are drawn with Universal Robots'
-  visual meshes (class arm_visual, group 2; meshes/ur5e/README.md), which touch and weigh nothing.
 
   Base: 80 kg box, 0.898 x 0.584 x 0.35 m, moving in x, y and yaw through velocity actuators of
   finite gain, so the arm's reaction moves it. Its frame {b} lies on the floor under the centre of
-  the footprint; the arm is mounted on top, 0.35 m up. Drawn in the MiR-100's colours (light grey
-  body, dark bumper band, blue light strip; class base_visual adds those, touching nothing).
+  the footprint; the arm is mounted on top, 0.35 m up.
 
   Wall: a static plane, y = 0.8 m. The tool-wall contact is not MuJoCo's
   soft contact (its solref acts at acceleration level, so its numbers are not N/m): mmbench applies
@@ -36,7 +33,7 @@
   tool_tip, wall_face.
 -->
 <mujoco model="mmbench_ur5e_mir100">
-  <compiler angle="radian" autolimits="true" meshdir="meshes"/>
+  <compiler angle="radian" autolimits="true"/>
   <option timestep="0.001" gravity="0 0 -9.81" integrator="Euler"/>
   <size nconmax="100" njmax="300"/>
 
@@ -49,17 +46,9 @@
     <geom contype="0" conaffinity="0"/>
     <default class="ur5e">
       <joint axis="0 1 0" range="-6.28319 6.28319" armature="0.1" damping="0.2" frictionloss="2"/>
-      <!-- the links' collision capsules, in group 3: pictures show the visual meshes -->
       <default class="link">
-        <geom type="capsule" contype="1" conaffinity="0" group="3" rgba="0.82 0.82 0.82 1"/>
+        <geom type="capsule" contype="1" conaffinity="0" rgba="0.82 0.82 0.82 1"/>
       </default>
-    </default>
-    <!-- visual geoms (mmbench import-urdf's class): group 2, no contact, no mass -->
-    <default class="arm_visual">
-      <geom type="mesh" contype="0" conaffinity="0" group="2" mass="0"/>
-    </default>
-    <default class="base_visual">
-      <geom type="box" contype="0" conaffinity="0" group="2" mass="0"/>
     </default>
   </default>
 
@@ -67,35 +56,9 @@
     <texture name="grid" type="2d" builtin="checker" rgb1="0.25 0.27 0.3" rgb2="0.32 0.34 0.37"
              width="512" height="512"/>
     <material name="floor" texture="grid" texrepeat="8 8" reflectance="0.1"/>
-    <material name="mir" rgba="0.84 0.85 0.86 1"/>
-    <material name="mir_dark" rgba="0.16 0.17 0.18 1"/>
-    <material name="mir_light" rgba="0.15 0.45 1 1" emission="0.6"/>
+    <material name="mir" rgba="0.55 0.56 0.58 1"/>
     <material name="urblue" rgba="0.49 0.678 0.8 1"/>
-    <material name="ur_black" rgba="0.033 0.033 0.033 1"/>
-    <material name="ur_grey" rgba="0.278 0.278 0.278 1"/>
-    <material name="ur_silver" rgba="0.82 0.82 0.82 1"/>
     <material name="wall" rgba="0.93 0.9 0.82 1"/>
-    <!-- UR's visual meshes of the UR5e (meshes/ur5e/README.md) -->
-    <mesh name="base_link_inertia_visual0_0" file="ur5e/base_link_inertia_visual0_0.stl"/>
-    <mesh name="base_link_inertia_visual0_1" file="ur5e/base_link_inertia_visual0_1.stl"/>
-    <mesh name="shoulder_link_visual0_0" file="ur5e/shoulder_link_visual0_0.stl"/>
-    <mesh name="shoulder_link_visual0_1" file="ur5e/shoulder_link_visual0_1.stl"/>
-    <mesh name="shoulder_link_visual0_2" file="ur5e/shoulder_link_visual0_2.stl"/>
-    <mesh name="upper_arm_link_visual0_0" file="ur5e/upper_arm_link_visual0_0.stl"/>
-    <mesh name="upper_arm_link_visual0_1" file="ur5e/upper_arm_link_visual0_1.stl"/>
-    <mesh name="upper_arm_link_visual0_2" file="ur5e/upper_arm_link_visual0_2.stl"/>
-    <mesh name="upper_arm_link_visual0_3" file="ur5e/upper_arm_link_visual0_3.stl"/>
-    <mesh name="forearm_link_visual0_0" file="ur5e/forearm_link_visual0_0.stl"/>
-    <mesh name="forearm_link_visual0_1" file="ur5e/forearm_link_visual0_1.stl"/>
-    <mesh name="forearm_link_visual0_2" file="ur5e/forearm_link_visual0_2.stl"/>
-    <mesh name="forearm_link_visual0_3" file="ur5e/forearm_link_visual0_3.stl"/>
-    <mesh name="wrist_1_link_visual0_0" file="ur5e/wrist_1_link_visual0_0.stl"/>
-    <mesh name="wrist_1_link_visual0_1" file="ur5e/wrist_1_link_visual0_1.stl"/>
-    <mesh name="wrist_1_link_visual0_2" file="ur5e/wrist_1_link_visual0_2.stl"/>
-    <mesh name="wrist_2_link_visual0_0" file="ur5e/wrist_2_link_visual0_0.stl"/>
-    <mesh name="wrist_2_link_visual0_1" file="ur5e/wrist_2_link_visual0_1.stl"/>
-    <mesh name="wrist_2_link_visual0_2" file="ur5e/wrist_2_link_visual0_2.stl"/>
-    <mesh name="wrist_3_link_visual0_0" file="ur5e/wrist_3_link_visual0_0.stl"/>
   </asset>
 
   <worldbody>
@@ -109,13 +72,6 @@
       <!-- 80 kg solid box: Ixx = m (b^2 + h^2)/12 etc. -->
       <inertial pos="0 0 0.175" mass="80" diaginertia="3.090 6.193 7.650"/>
       <geom name="mir_body" type="box" size="0.449 0.292 0.175" pos="0 0 0.175" material="mir"/>
-      <!-- the MiR-100's look, drawn only: a dark bumper band, its blue light strip, two laser
-           scanner windows at opposite corners, the plate the arm stands on -->
-      <geom class="base_visual" size="0.451 0.294 0.06" pos="0 0 0.06" material="mir_dark"/>
-      <geom class="base_visual" size="0.4505 0.2935 0.007" pos="0 0 0.127" material="mir_light"/>
-      <geom class="base_visual" size="0.05 0.05 0.03" pos="0.402 -0.245 0.17" material="mir_dark"/>
-      <geom class="base_visual" size="0.05 0.05 0.03" pos="-0.402 0.245 0.17" material="mir_dark"/>
-      <geom class="base_visual" size="0.085 0.085 0.003" pos="0 0 0.35" rgba="0.55 0.56 0.58 1"/>
       <site name="base_frame" size="0.02"/>
       <!-- cameras that go with the robot (mmbench render --camera): a photo from ahead of it,
            along the wall; a close-up aimed at the tool; a high view that follows the robot -->
@@ -131,55 +87,31 @@
         <geom name="base_link" class="link" type="cylinder" size="0.06 0.04" pos="0 0 0.04"
               material="urblue"/>
         <site name="arm_mount" size="0.01"/>
-        <geom class="arm_visual" mesh="base_link_inertia_visual0_0" material="ur_black"/>
-        <geom class="arm_visual" mesh="base_link_inertia_visual0_1" material="ur_grey"/>
         <body name="shoulder_link" pos="0 0 0.1625">
           <inertial mass="3.7" pos="0 0 0" diaginertia="0.0102675 0.0102675 0.00666"/>
           <joint name="shoulder_pan_joint" axis="0 0 1"/>
           <geom class="link" size="0.06 0.06" pos="0 0 -0.04" material="urblue"/>
-          <geom class="arm_visual" mesh="shoulder_link_visual0_0" material="ur_black"/>
-          <geom class="arm_visual" mesh="shoulder_link_visual0_1" material="ur_grey"/>
-          <geom class="arm_visual" mesh="shoulder_link_visual0_2" material="urblue"/>
           <body name="upper_arm_link" pos="0 0.138 0" quat="1 0 1 0">
             <inertial mass="8.393" pos="0 0 0.2125" diaginertia="0.133886 0.133886 0.0151074"/>
             <joint name="shoulder_lift_joint"/>
             <geom class="link" size="0.05 0.2" pos="0 0 0.2"/>
-            <geom class="arm_visual" mesh="upper_arm_link_visual0_0" material="ur_black"/>
-            <geom class="arm_visual" mesh="upper_arm_link_visual0_1" material="ur_grey"/>
-            <geom class="arm_visual" mesh="upper_arm_link_visual0_2" material="ur_silver"/>
-            <geom class="arm_visual" mesh="upper_arm_link_visual0_3" material="urblue"/>
             <body name="forearm_link" pos="0 -0.131 0.425">
               <inertial mass="2.275" pos="0 0 0.196" diaginertia="0.0311796 0.0311796 0.004095"/>
               <joint name="elbow_joint" range="-3.1415 3.1415"/>
               <geom class="link" size="0.038 0.19" pos="0 0 0.2"/>
-              <geom class="arm_visual" mesh="forearm_link_visual0_0" material="ur_black"/>
-              <geom class="arm_visual" mesh="forearm_link_visual0_1" material="ur_grey"/>
-              <geom class="arm_visual" mesh="forearm_link_visual0_2" material="ur_silver"/>
-              <geom class="arm_visual" mesh="forearm_link_visual0_3" material="urblue"/>
               <body name="wrist_1_link" pos="0 0 0.3922" quat="1 0 1 0">
                 <inertial mass="1.219" pos="0 0.127 0" diaginertia="0.0025599 0.0025599 0.0021942"/>
                 <joint name="wrist_1_joint"/>
                 <geom class="link" size="0.04 0.03" pos="0 0.05 0" quat="1 1 0 0" material="urblue"/>
-                <geom class="arm_visual" mesh="wrist_1_link_visual0_0" pos="0 -0.0007 0"
-                      material="ur_black"/>
-                <geom class="arm_visual" mesh="wrist_1_link_visual0_1" pos="0 -0.0007 0"
-                      material="ur_grey"/>
-                <geom class="arm_visual" mesh="wrist_1_link_visual0_2" pos="0 -0.0007 0"
-                      material="urblue"/>
                 <body name="wrist_2_link" pos="0 0.1263 0">
                   <inertial mass="1.219" pos="0 0 0.1" diaginertia="0.0025599 0.0025599 0.0021942"/>
                   <joint name="wrist_2_joint" axis="0 0 1"/>
                   <geom class="link" size="0.04 0.03" pos="0 0 0.04" material="urblue"/>
-                  <geom class="arm_visual" mesh="wrist_2_link_visual0_0" material="ur_black"/>
-                  <geom class="arm_visual" mesh="wrist_2_link_visual0_1" material="ur_grey"/>
-                  <geom class="arm_visual" mesh="wrist_2_link_visual0_2" material="urblue"/>
                   <body name="wrist_3_link" pos="0 0 0.0997">
                     <inertial mass="0.1889" pos="0 0.0771683 0" quat="1 0 0 1"
                               diaginertia="0.000132134 9.90863e-05 9.90863e-05"/>
                     <joint name="wrist_3_joint"/>
                     <geom class="link" size="0.04 0.01" pos="0 0.08 0" quat="1 1 0 0"/>
-                    <geom class="arm_visual" mesh="wrist_3_link_visual0_0" pos="0 0.0007 0"
-                          material="ur_silver"/>
                     <!-- the wiping tool behind the flange F/T sensor; z out of the flange -->
                     <body name="tool" pos="0 0.0996 0" quat="-1 1 0 0">
                       <inertial mass="0.1" pos="0 0 0.03" diaginertia="3.6e-5 3.6e-5 3.6e-5"/>

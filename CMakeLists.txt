@@ -130,6 +130,7 @@ target_link_libraries(mmbench_report PUBLIC mmbench_core)
 add_library(mmbench_render
   src/render/offscreen_context.cc
   src/render/frame_renderer.cc
+  src/render/picture_model.cc
   src/render/png_writer.cc
   src/render/overlay.cc
   src/render/frame_capture.cc

@@ -134,7 +134,7 @@ RenderSettings ResolveRenderOptions(const RenderOptions& o, const Scene& scene, 
 std::unique_ptr<RenderSession> MakeRenderSession(const RenderOptions& o, const Scene& scene,
                                                  const Scenario& s, const OutputDir& out) {
   if (!o.enabled) return nullptr;
-  return std::make_unique<RenderSession>(scene.model(), scene.index(),
+  return std::make_unique<RenderSession>(scene.model(), scene.index(), s.robot.scene,
                                          ResolveRenderOptions(o, scene, s), out);
 }
 

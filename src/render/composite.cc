@@ -20,9 +20,10 @@ std::string Seconds(double t) {
 
 }  // namespace
 
-CompositeCapture::CompositeCapture(const mjModel* m, const SceneIndex& index,
+CompositeCapture::CompositeCapture(const mjModel* m, const SceneIndex& index, PictureModel& picture,
                                    std::vector<double> times)
     : model_(m),
+      picture_(&picture),
       robot_(m->body_rootid[index.body_tool]),
       times_(std::move(times)),
       tolerance_(1e-6 * m->opt.timestep) {
@@ -97,16 +98,18 @@ CameraView CompositeCapture::FramingView(int width, int height) const {
 void CompositeCapture::Draw(int width, int height, Image& out) const {
   if (states_.empty()) throw std::logic_error("composite: no instant was reached");
 
-  // the last instant solid, with every element of the scene
+  // the last instant solid, with every element of the scene (each state drawn in the picture
+  // model; the view frames the physics model's geoms)
   const int n = instants_taken();
-  FrameRenderer renderer(model_, width, height, 1000 + n * (model_->ngeom + 1));
+  const mjModel* drawn = picture_->model();
+  FrameRenderer renderer(drawn, width, height, 1000 + n * (drawn->ngeom + 1));
   renderer.SetView(FramingView(width, height));
-  renderer.SetState(states_.back().get());
+  renderer.SetState(picture_->Sync(states_.back().get()));
 
   // the earlier ones as ghosts of the robot, from faint to half solid
   for (int i = 0; i < n - 1; ++i) {
     const float alpha = 0.2f + 0.4f * static_cast<float>(i) / std::max(1, n - 2);
-    renderer.AddGhost(states_[i].get(), robot_, alpha);
+    renderer.AddGhost(picture_->Sync(states_[i].get()), robot_, alpha);
   }
 
   // each instant's time above the robot

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "render/frame_renderer.h"
+#include "render/picture_model.h"
 #include "scene/scene.h"
 #include "sim/episode.h"
 
@@ -18,9 +19,11 @@ namespace mmbench {
 // An episode observer that keeps the plant at chosen instants, then draws them in one picture.
 class CompositeCapture : public EpisodeObserver {
  public:
-  // Instants `times` (s; sorted here) of model `m` (its named elements in `index`; both must
-  // outlive this). Each is taken at the first physics step with d->time >= it.
-  CompositeCapture(const mjModel* m, const SceneIndex& index, std::vector<double> times);
+  // Instants `times` (s; sorted here) of model `m` (its named elements in `index`), drawn with
+  // `picture` (of `m`); all three must outlive this. Each is taken at the first physics step
+  // with d->time >= it.
+  CompositeCapture(const mjModel* m, const SceneIndex& index, PictureModel& picture,
+                   std::vector<double> times);
 
   void OnStep(const mjData* d, const TaskReference& reference) override;
 
@@ -50,7 +53,8 @@ class CompositeCapture : public EpisodeObserver {
   CameraView FramingView(int width, int height) const;
 
   const mjModel* model_;
-  int robot_;  // the robot's root body
+  PictureModel* picture_;
+  int robot_;  // the robot's root body, the same in the picture model
   std::vector<double> times_;
   std::vector<std::unique_ptr<mjData, DataDeleter>> states_;  // a copy per instant taken
   double tolerance_;                                          // rounding of the clock (s)

@@ -18,11 +18,13 @@ int FrameSchedule::Count() const {
   return frames > 0.0 ? static_cast<int>(std::ceil(frames - 1e-9)) : 0;
 }
 
-FrameCapture::FrameCapture(const mjModel* m, const SceneIndex& index, FrameCaptureSettings settings)
+FrameCapture::FrameCapture(const mjModel* m, const SceneIndex& index, PictureModel& picture,
+                           FrameCaptureSettings settings)
     : model_(m),
       index_(index),
+      picture_(picture),
       settings_(std::move(settings)),
-      renderer_(m, settings_.width, settings_.height),
+      renderer_(picture.model(), settings_.width, settings_.height),
       count_(settings_.schedule.Count()),
       tolerance_(1e-6 * m->opt.timestep) {
   renderer_.SetView(settings_.view);
@@ -37,7 +39,7 @@ void FrameCapture::OnStep(const mjData* d, const TaskReference& reference) {
 
   // draw the state with its overlay
   const OverlayText text = FrameOverlay(model_, index_, d, reference, settings_.controller);
-  renderer_.SetState(d);
+  renderer_.SetState(picture_.Sync(d));
   renderer_.Draw(text.labels, text.values, image_);
 
   // one file for every frame whose time this step reached

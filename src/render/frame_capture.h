@@ -7,6 +7,7 @@
 #include <string>
 
 #include "render/frame_renderer.h"
+#include "render/picture_model.h"
 #include "scene/scene.h"
 #include "sim/episode.h"
 
@@ -38,12 +39,14 @@ struct FrameCaptureSettings {
 };
 
 // Takes frame k at the first physics step with d->time >= its time. Only reads the plant: each
-// state is copied into its own renderer.
+// state is copied into the picture model, which is drawn.
 class FrameCapture : public EpisodeObserver {
  public:
-  // Frames of model `m` (its named elements in `index`; both must outlive this). Throws as
-  // FrameRenderer does, and std::filesystem::filesystem_error when the directory cannot be made.
-  FrameCapture(const mjModel* m, const SceneIndex& index, FrameCaptureSettings settings);
+  // Frames of model `m` (its named elements in `index`), drawn with `picture` (of `m`); all
+  // three must outlive this. Throws as FrameRenderer does, and
+  // std::filesystem::filesystem_error when the directory cannot be made.
+  FrameCapture(const mjModel* m, const SceneIndex& index, PictureModel& picture,
+               FrameCaptureSettings settings);
 
   void OnStep(const mjData* d, const TaskReference& reference) override;
 
@@ -56,6 +59,7 @@ class FrameCapture : public EpisodeObserver {
  private:
   const mjModel* model_;
   const SceneIndex& index_;
+  PictureModel& picture_;
   FrameCaptureSettings settings_;
   FrameRenderer renderer_;
   Image image_;

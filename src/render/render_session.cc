@@ -17,10 +17,16 @@ FrameCaptureSettings InDirectory(FrameCaptureSettings frames, const std::string&
 
 }  // namespace
 
-RenderSession::RenderSession(const mjModel* m, const SceneIndex& index, RenderSettings settings,
+RenderSession::RenderSession(const mjModel* m, const SceneIndex& index,
+                             const std::string& scene_path, RenderSettings settings,
                              const OutputDir& out)
-    : model_(m), out_(out), frames_(m, index, InDirectory(settings.frames, out.File("frames"))) {
-  if (!settings.composite.empty()) composite_.emplace(m, index, std::move(settings.composite));
+    : model_(m),
+      out_(out),
+      picture_(m, scene_path),
+      frames_(m, index, picture_, InDirectory(settings.frames, out.File("frames"))) {
+  if (!settings.composite.empty()) {
+    composite_.emplace(m, index, picture_, std::move(settings.composite));
+  }
 }
 
 void RenderSession::OnStep(const mjData* d, const TaskReference& reference) {
@@ -45,6 +51,7 @@ std::string RenderSession::Finish() {
   }
   if (written > 0) report << ", " << written / frames_.draw_seconds() << " frames/s drawn";
   report << '\n';
+  if (picture_.has_twin()) report << "drawn with the picture twin " << picture_.twin_path() << '\n';
 
   // the video, when ffmpeg is there
   if (written == 0) {

@@ -11,6 +11,7 @@
 #include "record/output_dir.h"
 #include "render/composite.h"
 #include "render/frame_capture.h"
+#include "render/picture_model.h"
 #include "scene/scene.h"
 #include "sim/episode.h"
 
@@ -27,10 +28,14 @@ struct RenderSettings {
 // PATH) and OUT/composite.png at Finish().
 class RenderSession : public EpisodeObserver {
  public:
-  // Renders model `m` (its named elements in `index`) into `out`; all three must outlive this.
-  // Throws as FrameCapture does.
-  RenderSession(const mjModel* m, const SceneIndex& index, RenderSettings settings,
-                const OutputDir& out);
+  // Renders model `m` (its named elements in `index`), loaded from `scene_path`, into `out`; `m`,
+  // `index` and `out` must outlive this. Draws the scene's picture twin when it has one
+  // (PictureModel). Throws as PictureModel and FrameCapture do.
+  RenderSession(const mjModel* m, const SceneIndex& index, const std::string& scene_path,
+                RenderSettings settings, const OutputDir& out);
+
+  // What the pictures are drawn with.
+  const PictureModel& picture() const { return picture_; }
 
   void OnStep(const mjData* d, const TaskReference& reference) override;
 
@@ -42,6 +47,7 @@ class RenderSession : public EpisodeObserver {
  private:
   const mjModel* model_;
   const OutputDir& out_;
+  PictureModel picture_;
   FrameCapture frames_;
   std::optional<CompositeCapture> composite_;
 };

@@ -31,8 +31,13 @@ void SetHeaderComment(tinyxml2::XMLDocument& doc, const std::string& comment) {
 }
 
 void AddHeaderComment(tinyxml2::XMLDocument& doc, const std::string& comment) {
+  // XML forbids "--" in a comment (as in an option's name): each such pair split by a space
+  std::string text = comment;
+  for (size_t i = text.find("--"); i != std::string::npos; i = text.find("--", i)) {
+    text.insert(i + 1, " ");
+  }
   tinyxml2::XMLNode* first = doc.FirstChild();
-  tinyxml2::XMLComment* c = doc.NewComment(comment.c_str());
+  tinyxml2::XMLComment* c = doc.NewComment(text.c_str());
   if (first && first->ToDeclaration()) {
     doc.InsertAfterChild(first, c);
   } else {

@@ -118,4 +118,35 @@ TEST(RenderCliTest, BadTimesAndRatesAreBadInput) {
   ExpectBadInput("--composite 0.2,3", "--composite: 3 s is outside the run");
 }
 
+// a scene whose picture twin has another joint layout: bad input naming the twin, exit 2
+TEST(RenderCliTest, ATwinWithOtherJointsIsRefused) {
+  const TempDir temp("twin");
+  const fs::path& dir = temp.path();
+  const std::string scene =
+      mmbench::testing::ReadFile(fs::path(MMBENCH_SOURCE_DIR) / "models/scene.xml");
+  std::ofstream(dir / "scene.xml") << scene;
+  std::string twin = scene;
+  const std::string tool = "<body name=\"tool\"";
+  ASSERT_NE(twin.find(tool), std::string::npos);
+  twin.insert(twin.find('>', twin.find(tool)) + 1, "<joint name=\"extra\" type=\"slide\"/>");
+  std::ofstream(dir / "scene.visuals.xml") << twin;
+
+  const fs::path out = dir / "out";
+  const Outcome r =
+      Mmbench("render " + kHold + " --set duration=0.2 --size 64x48 --set robot.scene=" +
+              (dir / "scene.xml").string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 2) << r.output;
+  EXPECT_NE(r.output.find((dir / "scene.visuals.xml").string()), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("has other joints"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+
+  // the same twin with the same joints is drawn
+  std::ofstream(dir / "scene.visuals.xml") << scene;
+  const Outcome ok =
+      Mmbench("render " + kHold + " --set duration=0.2 --size 64x48 --set robot.scene=" +
+              (dir / "scene.xml").string() + " --out " + out.string());
+  ASSERT_EQ(ok.code, 0) << ok.output;
+  EXPECT_NE(ok.output.find("drawn with the picture twin"), std::string::npos) << ok.output;
+}
+
 }  // namespace

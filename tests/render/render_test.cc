@@ -16,6 +16,7 @@
 #include "render/composite.h"
 #include "render/frame_capture.h"
 #include "render/frame_renderer.h"
+#include "render/picture_model.h"
 #include "render/render_session.h"
 #include "scene/scene.h"
 #include "sim/run_scenario.h"
@@ -187,7 +188,8 @@ TEST(RenderTest, FramesComeAtTheRateAsPngsOfTheRequestedSize) {
   settings.view.camera = mj_name2id(scene.model(), mjOBJ_CAMERA, "tool_closeup");
   settings.controller = s.control.controller;
   settings.directory = dir.string();
-  FrameCapture frames(scene.model(), scene.index(), settings);
+  PictureModel picture(scene.model(), s.robot.scene);
+  FrameCapture frames(scene.model(), scene.index(), picture, settings);
   RunScenario(scene, s, nullptr, &frames);
 
   // (0.6 - 0.1) s x 20 frames/s, each a 64x48 PNG that is not one flat colour
@@ -217,7 +219,8 @@ TEST(RenderTest, TheScheduleCountsEveryFrameBeforeTheEnd) {
 TEST(RenderTest, TheCompositeHoldsEveryInstantReached) {
   const Scenario s = Driving(1.2);
   const Scene scene(s);
-  CompositeCapture composite(scene.model(), scene.index(), {1.0, 0.1, 0.5, 5.0});
+  PictureModel picture(scene.model(), s.robot.scene);
+  CompositeCapture composite(scene.model(), scene.index(), picture, {1.0, 0.1, 0.5, 5.0});
   RunScenario(scene, s, nullptr, &composite);
   EXPECT_EQ(composite.times(), (std::vector<double>{0.1, 0.5, 1.0, 5.0}));
   EXPECT_EQ(composite.instants_taken(), 3);  // the run ends before 5 s
@@ -243,7 +246,8 @@ TEST(RenderTest, RenderingNeverChangesTheSimulation) {
     settings.frames.height = 48;
     settings.frames.view.camera = mj_name2id(scene.model(), mjOBJ_CAMERA, "follow");
     settings.composite = {0.1, 0.4};
-    RenderSession render(scene.model(), scene.index(), settings, out);
+    RenderSession render(scene.model(), scene.index(), s.robot.scene, settings, out);
+    EXPECT_TRUE(render.picture().has_twin());  // models/scene.visuals.xml
     RunScenario(scene, s, &watched, &render);
     render.Finish();
   }
@@ -256,6 +260,53 @@ TEST(RenderTest, RenderingNeverChangesTheSimulation) {
       ASSERT_EQ(plain.at(r, c), watched.at(r, c)) << plain.columns()[c] << " row " << r;
     }
   }
+}
+
+// models/scene.xml has a picture twin, models/scene.visuals.xml: pictures draw its meshes at the
+// physics state, every body where the physics model puts it, and they differ from the capsules'
+TEST(RenderTest, PicturesDrawTheScenesTwinAtThePhysicsState) {
+  const Scenario s = Driving(0.3);
+  const Scene scene(s);
+  Snapshots run(scene.model(), {0.25});
+  RunScenario(scene, s, nullptr, &run);
+  ASSERT_EQ(run.states().size(), 1u);
+  const mjData* state = run.states()[0];
+
+  PictureModel picture(scene.model(), s.robot.scene);
+  ASSERT_TRUE(picture.has_twin());
+  EXPECT_EQ(fs::path(picture.twin_path()).filename(), "scene.visuals.xml");
+  const mjModel* twin = picture.model();
+  EXPECT_GT(twin->ngeom, scene.model()->ngeom + 20);  // the UR5e's 20 meshes, the base's look
+  EXPECT_EQ(scene.model()->nmesh, 0);                 // the physics never loads them
+
+  // the bodies of the twin where the physics model's kinematics put them, bit for bit
+  const mjData* drawn = picture.Sync(state);
+  testing::DataPtr physics(mj_makeData(scene.model()));
+  mj_copyData(physics.get(), scene.model(), state);
+  mj_kinematics(scene.model(), physics.get());
+  EXPECT_EQ(drawn->time, state->time);
+  for (int i = 0; i < 3 * twin->nbody; ++i) ASSERT_EQ(drawn->xpos[i], physics->xpos[i]) << i;
+  for (int i = 0; i < 9 * twin->nbody; ++i) ASSERT_EQ(drawn->xmat[i], physics->xmat[i]) << i;
+
+  // the close-up of the meshes is not the close-up of the capsules
+  CameraView closeup;
+  closeup.camera = mj_name2id(scene.model(), mjOBJ_CAMERA, "tool_closeup");
+  FrameRenderer meshes(twin, 160, 120), capsules(scene.model(), 160, 120);
+  meshes.SetView(closeup);
+  capsules.SetView(closeup);
+  const Image a = Picture(meshes, picture.Sync(state)), b = Picture(capsules, state);
+  EXPECT_GT(Compare(a, b).pixels, a.width * a.height / 20);
+}
+
+// no twin beside the scene: the physics model is drawn
+TEST(RenderTest, WithoutATwinThePhysicsModelIsDrawn) {
+  const Scenario s = Driving(0.1);
+  const Scene scene(s);
+  EXPECT_EQ(PictureModel::TwinPath("/a/b/scene.xml"), "/a/b/scene.visuals.xml");
+  EXPECT_EQ(PictureModel::TwinPath("scene"), "");
+  const PictureModel picture(scene.model(), "/nonexistent/scene.xml");
+  EXPECT_FALSE(picture.has_twin());
+  EXPECT_EQ(picture.model(), scene.model());
 }
 
 }  // namespace

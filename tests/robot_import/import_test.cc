@@ -1,25 +1,22 @@
 // mmbench import-urdf on a small test-written description (a COLLADA and an STL mesh) and on the
 // UR5e's nominal URDF: the scene loads, the meshes keep their vertices, units, scale and place,
 // the imported kinematics and dynamics equal KDL's of the URDF, and C1 runs on the imported arm.
-// With --visuals-onto models/scene.xml: the visuals sit where the URDF puts them in place of the
-// scene's own (UR's meshes), and a run on the dressed scene is bit-identical to one on
-// models/scene.xml, as is a run on models/scene.xml without any of its visual geoms.
+// With --visuals-onto models/scene.visuals.xml (scene.xml's picture twin): the visuals sit where
+// the URDF puts them in place of the twin's own (UR's meshes), and a run on the dressed scene is
+// bit-identical to one on models/scene.xml; the twin is scene.xml's world.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
 #include <filesystem>
-#include <functional>
 #include <kdl/chainfksolverpos_recursive.hpp>
-#include <nlohmann/json.hpp>
 #include <random>
 
 #include "model/kdl_eigen.h"
 #include "model/nominal_model.h"
 #include "model/urdf_chain.h"
 #include "robot_import/test_robot.h"
-#include "robot_import/xml_util.h"
 #include "scenario/load.h"
 #include "scene/scene.h"
 #include "sim/plant_io.h"
@@ -251,7 +248,7 @@ class Ur5eVisuals : public ::testing::Test {
         << r.output;
   }
   static void TearDownTestSuite() { delete dir_; }
-  static fs::path Scene() { return fs::path(MMBENCH_SOURCE_DIR) / "models/scene.xml"; }
+  static fs::path Scene() { return fs::path(MMBENCH_SOURCE_DIR) / "models/scene.visuals.xml"; }
   static fs::path Urdf() { return dir_->path() / "robot/arm.urdf"; }
   static fs::path Out() { return dir_->path() / "dressed"; }
   static testing::TempDir* dir_;
@@ -261,6 +258,12 @@ testing::TempDir* Ur5eVisuals::dir_ = nullptr;
 TEST_F(Ur5eVisuals, OnlyVisualGeomsWithoutMassOrContactAreAdded) {
   EXPECT_FALSE(fs::exists(Out() / "robot.urdf"));
   EXPECT_FALSE(fs::exists(Out() / "scenario.yaml"));
+  // its header comment is valid XML: no "--" in it (the option's name)
+  const std::string text = testing::ReadFile(Out() / "scene.xml");
+  const size_t end = text.find("-->");
+  ASSERT_NE(end, std::string::npos);
+  EXPECT_NE(text.find("import-urdf - -visuals-onto"), std::string::npos) << text.substr(0, end);
+  EXPECT_EQ(text.substr(4, end - 4).find("--"), std::string::npos) << text.substr(0, end);
   const ModelPtr plain = Load(Scene()), dressed = Load(Out() / "scene.xml");
   ASSERT_TRUE(plain && dressed);
   // the scene's own visuals (UR's 20 submeshes) replaced, with their meshes
@@ -374,38 +377,22 @@ TEST_F(Ur5eVisuals, RunOnTheDressedSceneGivesTheSameTimeSeries) {
   EXPECT_TRUE(a == testing::ReadFile(runs.path() / "dressed/timeseries.csv"));
 }
 
-// models/scene.xml without its visual geoms (classes arm_visual and base_visual) and meshes: the
-// same bodies and collision geoms, and a run through contact with the wall gives the same time
-// series and metrics (every digit of metrics.json), bit for bit
-TEST(SceneVisuals, ARunOnTheSceneWithoutItsVisualsIsTheSame) {
-  testing::TempDir dir("scene_without_visuals");
-  const fs::path scene = fs::path(MMBENCH_SOURCE_DIR) / "models/scene.xml";
-  tinyxml2::XMLDocument doc;
-  LoadXml(doc, scene);
-  const std::function<void(tinyxml2::XMLElement*)> strip = [&](tinyxml2::XMLElement* e) {
-    for (tinyxml2::XMLElement* c = e->FirstChildElement(); c;) {
-      tinyxml2::XMLElement* next = c->NextSiblingElement();
-      const std::string tag = c->Name();
-      if ((tag == "geom" &&
-           (c->Attribute("class", "arm_visual") || c->Attribute("class", "base_visual"))) ||
-          tag == "mesh") {
-        e->DeleteChild(c);
-      } else {
-        strip(c);
-      }
-      c = next;
-    }
-  };
-  strip(doc.RootElement());
-  const fs::path bare = dir.path() / "scene.xml";
-  SaveXml(doc, bare);
-  const ModelPtr dressed = Load(scene), plain = Load(bare);
-  ASSERT_TRUE(dressed && plain);
-  EXPECT_EQ(ArmVisuals(dressed.get()), 20);
-  EXPECT_GT(dressed->nmesh, 0);
+// models/scene.visuals.xml, the picture twin of models/scene.xml, is the same world: the same
+// joints, bodies, masses, inertias and colliding geoms in the same order; every geom it adds
+// touches nothing (the physics never loads it: src/render/picture_model.h)
+TEST(SceneVisuals, TheTwinIsTheSceneWithVisualGeomsOnly) {
+  const fs::path models = fs::path(MMBENCH_SOURCE_DIR) / "models";
+  const ModelPtr plain = Load(models / "scene.xml"), twin = Load(models / "scene.visuals.xml");
+  ASSERT_TRUE(plain && twin);
+  EXPECT_EQ(ArmVisuals(plain.get()), 0);
+  EXPECT_EQ(ArmVisuals(twin.get()), 20);
   EXPECT_EQ(plain->nmesh, 0);
-  ASSERT_EQ(plain->nbody, dressed->nbody);
-  for (int g = 0; g < plain->ngeom; ++g) EXPECT_NE(plain->geom_group[g], 2);
+  ASSERT_EQ(plain->nbody, twin->nbody);
+  ASSERT_EQ(plain->njnt, twin->njnt);
+  ASSERT_EQ(plain->nq, twin->nq);
+  for (int j = 0; j < plain->njnt; ++j) {
+    EXPECT_STREQ(mj_id2name(plain.get(), mjOBJ_JOINT, j), mj_id2name(twin.get(), mjOBJ_JOINT, j));
+  }
   // the geoms that collide, in the same order, the same
   const auto colliding = [](const mjModel* m) {
     std::vector<std::vector<double>> geoms;
@@ -420,38 +407,16 @@ TEST(SceneVisuals, ARunOnTheSceneWithoutItsVisualsIsTheSame) {
     }
     return geoms;
   };
-  EXPECT_EQ(colliding(plain.get()), colliding(dressed.get()));
+  EXPECT_EQ(colliding(plain.get()), colliding(twin.get()));
   for (int b = 0; b < plain->nbody; ++b) {
-    EXPECT_EQ(plain->body_mass[b], dressed->body_mass[b]);
-    for (int k = 0; k < 3; ++k)
-      EXPECT_EQ(plain->body_inertia[3 * b + k], dressed->body_inertia[3 * b + k]);
+    EXPECT_STREQ(mj_id2name(plain.get(), mjOBJ_BODY, b), mj_id2name(twin.get(), mjOBJ_BODY, b));
+    EXPECT_EQ(plain->body_mass[b], twin->body_mass[b]);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(plain->body_inertia[3 * b + k], twin->body_inertia[3 * b + k]);
+      EXPECT_EQ(plain->body_ipos[3 * b + k], twin->body_ipos[3 * b + k]);
+      EXPECT_EQ(plain->body_pos[3 * b + k], twin->body_pos[3 * b + k]);
+    }
   }
-
-  // C1 pressing the wall from 4 s to 7 s while the base drives on
-  const std::string wipe = "run " + std::string(MMBENCH_SOURCE_DIR) +
-                           "/scenarios/wipe.yaml --controller C1 --set duration=9"
-                           " --set base.motion.start_time=1 --set base.motion.forward_speed=0.2"
-                           " --set task.approach_start=2 --set task.contact_start=4"
-                           " --set task.release_start=7 --set task.release_end=8"
-                           " --set 'task.force_times=[4]' --set 'task.force_levels=[5]' --out ";
-  const testing::Outcome a = testing::RunMmbench(wipe + (dir.path() / "with").string());
-  ASSERT_EQ(a.code, 0) << a.output;
-  const testing::Outcome b = testing::RunMmbench(wipe + (dir.path() / "without").string() +
-                                                 " --set robot.scene=" + bare.string());
-  ASSERT_EQ(b.code, 0) << b.output;
-  const std::string series = testing::ReadFile(dir.path() / "with/timeseries.csv");
-  EXPECT_GT(series.size(), 1000u);
-  EXPECT_TRUE(series == testing::ReadFile(dir.path() / "without/timeseries.csv"));
-  // every metric; not the provenance (the scenario's hash covers the scene's path) or the timing
-  const auto metrics = [&](const char* run) {
-    nlohmann::json m = nlohmann::json::parse(testing::ReadFile(dir.path() / run / "metrics.json"));
-    m.erase("provenance");
-    m.erase("timing");
-    return m;
-  };
-  const nlohmann::json with = metrics("with");
-  EXPECT_TRUE(with.contains("force") && with.contains("health")) << with.dump();
-  EXPECT_EQ(with.dump(), metrics("without").dump());
 }
 
 }  // namespace

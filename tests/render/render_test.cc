@@ -265,12 +265,17 @@ TEST(RenderTest, RenderingNeverChangesTheSimulation) {
 // models/scene.xml has a picture twin, models/scene.visuals.xml: pictures draw its meshes at the
 // physics state, every body where the physics model puts it, and they differ from the capsules'
 TEST(RenderTest, PicturesDrawTheScenesTwinAtThePhysicsState) {
-  const Scenario s = Driving(0.3);
+  const Scenario s = Driving(0.1);
   const Scene scene(s);
-  Snapshots run(scene.model(), {0.25});
-  RunScenario(scene, s, nullptr, &run);
-  ASSERT_EQ(run.states().size(), 1u);
-  const mjData* state = run.states()[0];
+  // the start, the base turned and driven off, the arm's shoulder and elbow moved
+  const testing::DataPtr start = testing::StartState(scene.model(), scene, s);
+  const SceneIndex& x = scene.index();
+  start->qpos[x.base_qpos[0]] += 0.3;
+  start->qpos[x.base_qpos[2]] += 0.4;
+  start->qpos[x.arm_qpos[1]] += 0.5;
+  start->qpos[x.arm_qpos[2]] -= 0.3;
+  mj_forward(scene.model(), start.get());
+  const mjData* state = start.get();
 
   PictureModel picture(scene.model(), s.robot.scene);
   ASSERT_TRUE(picture.has_twin());

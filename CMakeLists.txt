@@ -133,6 +133,7 @@ add_library(mmbench_render
   src/render/offscreen_context.cc
   src/render/scene_setup.cc
   src/render/frame_renderer.cc
+  src/render/picture_model.cc
   src/render/png_writer.cc
   src/render/overlay.cc
   src/render/frame_capture.cc

@@ -1,15 +1,15 @@
 // mmbench import-urdf on a small test-written description (a COLLADA and an STL mesh) and on the
 // UR5e's nominal URDF: the scene loads, the meshes keep their vertices, units, scale and place,
 // the imported kinematics and dynamics equal KDL's of the URDF, and C1 runs on the imported arm.
-// With --visuals-onto models/scene.xml: the visuals sit where the URDF puts them, and a run on
-// the dressed scene is bit-identical to one on the plain scene.
+// With --visuals-onto models/scene.visuals.xml (scene.xml's picture twin): the visuals sit where
+// the URDF puts them in place of the twin's own (UR's meshes), and a run on the dressed scene is
+// bit-identical to one on models/scene.xml; the twin is scene.xml's world.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
 #include <filesystem>
-#include <fstream>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <random>
 
@@ -38,6 +38,22 @@ ModelPtr Load(const fs::path& scene) {
   ModelPtr m(mj_loadXML(scene.c_str(), nullptr, error, sizeof(error)));
   EXPECT_TRUE(m) << error;
   return m;
+}
+
+// whether geom `g` hangs on body `ancestor` or below it
+bool Below(const mjModel* m, int g, int ancestor) {
+  for (int b = m->geom_bodyid[g]; b > 0; b = m->body_parentid[b]) {
+    if (b == ancestor) return true;
+  }
+  return false;
+}
+
+// the visual geoms of the arm (group 2 below arm_base)
+int ArmVisuals(const mjModel* m) {
+  const int arm_base = mj_name2id(m, mjOBJ_BODY, "arm_base");
+  int n = 0;
+  for (int g = 0; g < m->ngeom; ++g) n += m->geom_group[g] == 2 && Below(m, g, arm_base);
+  return n;
 }
 
 // pose of `tip` in `root` from the URDF's KDL chain, joints set from `q` by name
@@ -234,7 +250,7 @@ class Ur5eVisuals : public ::testing::Test {
         << r.output;
   }
   static void TearDownTestSuite() { delete dir_; }
-  static fs::path Scene() { return fs::path(MMBENCH_SOURCE_DIR) / "models/scene.xml"; }
+  static fs::path Scene() { return fs::path(MMBENCH_SOURCE_DIR) / "models/scene.visuals.xml"; }
   static fs::path Urdf() { return dir_->path() / "robot/arm.urdf"; }
   static fs::path Out() { return dir_->path() / "dressed"; }
   static testing::TempDir* dir_;
@@ -244,9 +260,19 @@ testing::TempDir* Ur5eVisuals::dir_ = nullptr;
 TEST_F(Ur5eVisuals, OnlyVisualGeomsWithoutMassOrContactAreAdded) {
   EXPECT_FALSE(fs::exists(Out() / "robot.urdf"));
   EXPECT_FALSE(fs::exists(Out() / "scenario.yaml"));
+  // its header comment is valid XML: no "--" in it (the option's name)
+  const std::string text = testing::ReadFile(Out() / "scene.xml");
+  const size_t end = text.find("-->");
+  ASSERT_NE(end, std::string::npos);
+  EXPECT_NE(text.find("import-urdf - -visuals-onto"), std::string::npos) << text.substr(0, end);
+  EXPECT_EQ(text.substr(4, end - 4).find("--"), std::string::npos) << text.substr(0, end);
   const ModelPtr plain = Load(Scene()), dressed = Load(Out() / "scene.xml");
   ASSERT_TRUE(plain && dressed);
-  ASSERT_EQ(dressed->ngeom, plain->ngeom + 5);
+  // the scene's own visuals (UR's 20 submeshes) replaced, with their meshes
+  EXPECT_EQ(ArmVisuals(plain.get()), 20);
+  EXPECT_EQ(ArmVisuals(dressed.get()), 5);
+  ASSERT_EQ(dressed->ngeom, plain->ngeom - 20 + 5);
+  EXPECT_EQ(dressed->nmesh, 4);
   ASSERT_EQ(dressed->nbody, plain->nbody);
   for (int b = 0; b < plain->nbody; ++b) {
     EXPECT_EQ(dressed->body_mass[b], plain->body_mass[b]);
@@ -348,13 +374,51 @@ TEST_F(Ur5eVisuals, RunOnTheDressedSceneGivesTheSameTimeSeries) {
       testing::RunMmbench(wipe + (runs.path() / "dressed").string() +
                           " --set robot.scene=" + (Out() / "scene.xml").string());
   ASSERT_EQ(dressed.code, 0) << dressed.output;
-  const auto read = [](const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  };
-  const std::string a = read(runs.path() / "plain/timeseries.csv");
+  const std::string a = testing::ReadFile(runs.path() / "plain/timeseries.csv");
   EXPECT_GT(a.size(), 1000u);
-  EXPECT_TRUE(a == read(runs.path() / "dressed/timeseries.csv"));
+  EXPECT_TRUE(a == testing::ReadFile(runs.path() / "dressed/timeseries.csv"));
+}
+
+// models/scene.visuals.xml, the picture twin of models/scene.xml, is the same world: the same
+// joints, bodies, masses, inertias and colliding geoms in the same order; every geom it adds
+// touches nothing (the physics never loads it: src/render/picture_model.h)
+TEST(SceneVisuals, TheTwinIsTheSceneWithVisualGeomsOnly) {
+  const fs::path models = fs::path(MMBENCH_SOURCE_DIR) / "models";
+  const ModelPtr plain = Load(models / "scene.xml"), twin = Load(models / "scene.visuals.xml");
+  ASSERT_TRUE(plain && twin);
+  EXPECT_EQ(ArmVisuals(plain.get()), 0);
+  EXPECT_EQ(ArmVisuals(twin.get()), 20);
+  EXPECT_EQ(plain->nmesh, 0);
+  ASSERT_EQ(plain->nbody, twin->nbody);
+  ASSERT_EQ(plain->njnt, twin->njnt);
+  ASSERT_EQ(plain->nq, twin->nq);
+  for (int j = 0; j < plain->njnt; ++j) {
+    EXPECT_STREQ(mj_id2name(plain.get(), mjOBJ_JOINT, j), mj_id2name(twin.get(), mjOBJ_JOINT, j));
+  }
+  // the geoms that collide, in the same order, the same
+  const auto colliding = [](const mjModel* m) {
+    std::vector<std::vector<double>> geoms;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (!m->geom_contype[g] && !m->geom_conaffinity[g]) continue;
+      geoms.push_back({double(m->geom_bodyid[g]), double(m->geom_type[g]),
+                       double(m->geom_contype[g]), double(m->geom_conaffinity[g])});
+      for (int k = 0; k < 3; ++k) {
+        geoms.back().push_back(m->geom_size[3 * g + k]);
+        geoms.back().push_back(m->geom_pos[3 * g + k]);
+      }
+    }
+    return geoms;
+  };
+  EXPECT_EQ(colliding(plain.get()), colliding(twin.get()));
+  for (int b = 0; b < plain->nbody; ++b) {
+    EXPECT_STREQ(mj_id2name(plain.get(), mjOBJ_BODY, b), mj_id2name(twin.get(), mjOBJ_BODY, b));
+    EXPECT_EQ(plain->body_mass[b], twin->body_mass[b]);
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_EQ(plain->body_inertia[3 * b + k], twin->body_inertia[3 * b + k]);
+      EXPECT_EQ(plain->body_ipos[3 * b + k], twin->body_ipos[3 * b + k]);
+      EXPECT_EQ(plain->body_pos[3 * b + k], twin->body_pos[3 * b + k]);
+    }
+  }
 }
 
 }  // namespace

@@ -48,6 +48,7 @@ void View(const ViewOptions& o) {
   if (!problems.empty()) throw InputError(problems);
   settings.speed = o.speed;
   settings.controller = scenario.control.controller;
+  settings.scene_file = scenario.robot.scene;
   settings.screenshot = o.screenshot;
   settings.frames = o.frames;
 
@@ -58,7 +59,8 @@ void View(const ViewOptions& o) {
   } else {
     const std::string csv = o.replay + "/timeseries.csv";
     settings.title = "mmbench view: replay of " + o.replay;
-    playback = std::make_unique<ReplayPlayback>(scene, Timeseries::ReadCsv(csv, scene.index().arm_joints()), csv);
+    playback = std::make_unique<ReplayPlayback>(
+        scene, Timeseries::ReadCsv(csv, scene.index().arm_joints()), csv);
   }
   try {
     RunViewer(scene, *playback, settings);

@@ -134,7 +134,7 @@ std::string SpeedText(const PlayState& play) {
 void RunViewer(const Scene& scene, Playback& playback, const ViewerSettings& settings) {
   const mjModel* m = scene.model();
   Window window(settings.width, settings.height, settings.title);
-  WindowScene picture(scene, settings.height, settings.camera);
+  WindowScene picture(scene, settings.scene_file, settings.height, settings.camera);
   Input input(picture);
   window.SetInput(&input);
   ForcePlot plot;

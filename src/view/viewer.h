@@ -16,6 +16,7 @@ struct ViewerSettings {
   double speed = 1.0;      // simulated seconds per second
   std::string controller;  // its id, shown
   std::string title;       // of the window
+  std::string scene_file;  // the scene's MJCF: its picture twin is drawn when there is one
   // headless test: after `frames` frames, each kScreenshotStep x speed simulated seconds on from
   // the one before, the window's picture is written to `screenshot` (PNG) and the viewer ends
   std::string screenshot;

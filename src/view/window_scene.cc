@@ -2,10 +2,10 @@
 
 namespace mmbench {
 
-WindowScene::WindowScene(const Scene& scene, int height, int camera)
+WindowScene::WindowScene(const Scene& scene, const std::string& scene_path, int height, int camera)
     : scene_(scene),
-      visual_(VisualModel(scene.model())),
-      scratch_(mj_makeData(scene.model())),
+      picture_(scene.model(), scene_path),
+      visual_(VisualModel(picture_.model())),
       robot_(scene.model()->body_rootid[scene.index().body_arm_base]),
       camera_(camera) {
   mjr_defaultContext(&gl_);
@@ -27,10 +27,10 @@ WindowScene::~WindowScene() {
 
 void WindowScene::UseFree() {
   camera_ = -1;
-  if (!framed_) {
+  if (!framed_ && shown_) {
     // behind the robot and to its side, looking at it and the wall, 20 deg from above
     CameraView view;
-    const mjtNum* p = scratch_->xpos + 3 * robot_;
+    const mjtNum* p = shown_->xpos + 3 * robot_;
     view.lookat = {p[0], p[1], 0.8};
     view.distance = 3.2;
     view.azimuth = 60.0;
@@ -74,11 +74,11 @@ void WindowScene::MoveCamera(int action, double dx, double dy) {
 }
 
 void WindowScene::SetState(const mjData* d, double wall_force) {
-  const mjModel* m = scene_.model();
   const SceneIndex& x = scene_.index();
-  mj_copyData(scratch_.get(), m, d);
+  mjData* shown = picture_.Sync(d);
+  shown_ = shown;
   if (camera_ < 0 && !framed_) UseFree();
-  mjv_updateScene(visual_.get(), scratch_.get(), &option_, nullptr, &view_, mjCAT_ALL, &scene3d_);
+  mjv_updateScene(visual_.get(), shown, &option_, nullptr, &view_, mjCAT_ALL, &scene3d_);
 
   // the wall's force on the tool, from the contact point on the wall face towards the robot
   const mjtNum* c = d->geom_xpos + 3 * x.geom_tool;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "render/image.h"
+#include "render/picture_model.h"
 #include "render/scene_setup.h"
 #include "scene/scene.h"
 
@@ -15,10 +16,11 @@ namespace mmbench {
 
 class WindowScene {
  public:
-  // Draws `scene`'s model (which must outlive this) in the current GL context, for a window
-  // `height` pixels high (the font's size). Starts through camera `camera`: -1 the free camera,
-  // else one of the model's.
-  WindowScene(const Scene& scene, int height, int camera);
+  // Draws `scene` (which must outlive this), loaded from `scene_path`, in the current GL
+  // context: its picture twin when it has one (render/picture_model.h). For a window `height`
+  // pixels high (the font's size). Starts through camera `camera`: -1 the free camera, else one
+  // of the model's.
+  WindowScene(const Scene& scene, const std::string& scene_path, int height, int camera);
   ~WindowScene();
   WindowScene(const WindowScene&) = delete;
   WindowScene& operator=(const WindowScene&) = delete;
@@ -43,9 +45,6 @@ class WindowScene {
   void ReadPixels(const mjrRect& viewport, Image& out);
 
  private:
-  struct DataDeleter {
-    void operator()(mjData* d) const { mj_deleteData(d); }
-  };
   // arrow scales: length per newton of wall force, per m/s of base velocity (m)
   static constexpr double kForceScale = 0.02;
   static constexpr double kVelocityScale = 1.0;
@@ -53,12 +52,13 @@ class WindowScene {
   void UseFree();  // the free camera, framing the robot the first time
 
   const Scene& scene_;
+  PictureModel picture_;
   ModelPtr visual_;
-  std::unique_ptr<mjData, DataDeleter> scratch_;  // the copy of each state for the visualiser
-  int robot_;                                     // the robot's root body
-  int camera_;                                    // -1 free, else the model's
-  bool tracking_ = true;                          // the free camera follows the robot
-  bool framed_ = false;                           // the free camera was set up
+  const mjData* shown_ = nullptr;  // the picture's state (picture_'s), once set
+  int robot_;                      // the robot's root body
+  int camera_;                     // -1 free, else the model's
+  bool tracking_ = true;           // the free camera follows the robot
+  bool framed_ = false;            // the free camera was set up
   mjvScene scene3d_;
   mjvOption option_;
   mjvCamera view_;

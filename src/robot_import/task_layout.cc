@@ -245,17 +245,17 @@ TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario
                                               " wiping poses from the start pose";
     }
   }
+  const auto mm = [](double x) { return FormatDouble(std::round(x * 1e3) / 1e3); };
   throw InputError(
       {arm.source, 0, 0}, "",
       "the arm cannot do the wiping task within its joint limits: with the UR5e scenarios' "
       "layout (the tool " +
-          FormatDouble(task_scenario.wall.face_y - ur5e.X_IT.translation().y()) +
+          mm(task_scenario.wall.face_y - ur5e.X_IT.translation().y()) +
           " m from the wall, the wipe at z " +
-          FormatDouble(task_scenario.task.wipe_center - task_scenario.task.wipe_amplitude) +
-          " to " +
-          FormatDouble(task_scenario.task.wipe_center + task_scenario.task.wipe_amplitude) +
-          " m) " + reached_start + ", nor with the wall and the start moved up to " +
-          FormatDouble(task_scenario.wall.face_y - kMinFaceY) +
+          mm(task_scenario.task.wipe_center - task_scenario.task.wipe_amplitude) + " to " +
+          mm(task_scenario.task.wipe_center + task_scenario.task.wipe_amplitude) + " m) " +
+          reached_start + ", nor with the wall and the start moved up to " +
+          mm(task_scenario.wall.face_y - kMinFaceY) +
           " m towards it; try --base-mount (docs/robot_import.md#the-task)");
 }
 

@@ -1,6 +1,6 @@
 // The wiping task of an import: descriptions written by the project (a UR5e rooted at ROS's
 // "world" with a two-finger hand, mimic finger and scaled meshes; a 7-joint arm with the panda's
-// kinematics and that hand) import, their start configuration is solved by
+// kinematics, with that hand and without) import, their start configuration is solved by
 // inverse kinematics to the UR5e scenarios' tool pose, the hold holds it, and the printed run
 // command, run as printed, wipes the wall under C1 and C4 on the paper's high-dynamic timeline
 // with the tool on the wall through the force segments, status ok. An arm too short for the task
@@ -38,6 +38,7 @@ std::string Ur5eWorldRootHand() {
 std::string SevenJointsWorldRootHand() {
   return testing::SevenJointArmUrdf(std::string(testing::kWorldRoot) + testing::kTwoFingerHand);
 }
+std::string SevenJoints() { return testing::SevenJointArmUrdf(); }
 
 class ImportTaskTest : public ::testing::TestWithParam<Case> {
  protected:
@@ -120,7 +121,8 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, ImportTaskTest,
                          ::testing::Values(Case{"Ur5eWorldRootHand", Ur5eWorldRootHand,
                                                 " --tool-link hand", 6},
                                            Case{"SevenJointsWorldRootHand",
-                                                SevenJointsWorldRootHand, " --tool-link tool0", 7}),
+                                                SevenJointsWorldRootHand, " --tool-link tool0", 7},
+                                           Case{"SevenJoints", SevenJoints, "", 7}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 TEST(ImportTaskRefusal, AnArmThatCannotReachTheWallIsRefusedWithTheReason) {

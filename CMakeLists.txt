@@ -18,6 +18,11 @@ option(MMBENCH_FUZZ "build the fuzz targets with libFuzzer (clang)" OFF)
 if(MMBENCH_SANITIZE OR MMBENCH_FUZZ)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  # Eigen under AddressSanitizer pads its heap blocks for alignment and frees them its own way,
+  # while Debian's KDL (built without it) takes plain malloc: their shared Eigen functions would
+  # then free each other's blocks wrongly (a bad free inside KDL's ChainIkSolverPos_LMA). The
+  # sanitizer's malloc aligns to 16 bytes, as glibc's does, so Eigen may take it as it is.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 if(MMBENCH_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

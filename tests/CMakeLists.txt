@@ -86,7 +86,12 @@ if(Python3_FOUND)
   add_test(NAME view_xvfb
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/view_test.sh
                    $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
-  set_tests_properties(view_xvfb PROPERTIES SKIP_RETURN_CODE 77)
+  # Under the sanitizers, Mesa's GLX driver (loaded and unloaded by libGL) leaks blocks that
+  # LeakSanitizer can name no module for, so no suppression matches them: leak checking is off
+  # for this test (AddressSanitizer's other checks stay on; the off-screen renderer's leaks are
+  # checked by the render tests)
+  set_tests_properties(view_xvfb PROPERTIES SKIP_RETURN_CODE 77 ENVIRONMENT
+                       "LSAN_OPTIONS=detect_leaks=0")
 endif()
 
 # docs/cluster.md's Slurm job array and merge on a single-node Slurm that the test starts;

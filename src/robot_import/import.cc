@@ -269,7 +269,7 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
   mj_deleteModel(m);
   std::optional<double> damping, friction;
   summary.dynamics = JointDynamics(arm, damping, friction);
-  summary.scenario = n >= SceneIndex::kMinArmDof;
+  summary.scenario = n >= SceneIndex::kMinArmDof && !o.task.empty();
   if (summary.scenario) {
     const Scenario task = LoadScenario(o.task);
     Scenario mine = task;

@@ -39,7 +39,8 @@ struct ImportOptions {
   std::vector<double> initial_q;                    // the scenario's; empty: zeros
   double armature = kDefaultArmature;               // on every moving joint (kg m^2; kg)
   std::string world = std::string(MMBENCH_SOURCE_DIR) + "/models/scene.xml";
-  // the task of the wiping scenario, laid out for the arm (robot_import/task_layout.h)
+  // the task of the wiping scenario, laid out for the arm (robot_import/task_layout.h); "":
+  // no scenarios written (the scene, meshes and nominal model only)
   std::string task = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/high_dynamic.yaml";
 };
 

@@ -18,6 +18,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   o.urdf = testing::WriteTestRobot(in, fuzz::Text(data, size)).string();
   o.out = out.string();
   o.packages = {{"test_description", (in / "robot").string()}};
+  // no task layout: KDL's solver on a chain the import has already checked, and a minute an
+  // input under the sanitizers (tests/robot_import/import_task_test.cc tests it)
+  o.task.clear();
   const bool accepted = fuzz::Accepts([&] { ImportUrdf(o); });
   if (accepted && !fs::exists(out / "scene.xml"))
     fuzz::Fail("an accepted import without scene.xml");

@@ -49,16 +49,13 @@ Bounds JointBounds(const ArmTree& arm) {
   return b;
 }
 
-// The start configuration of `s` and the pose its tool takes there, in {I}, with its mount's.
+// The pose the tool of `scene` takes at configuration `q`, in {I}, with its mount's.
 struct Placed {
   Eigen::Isometry3d X_IT, X_IA;
 };
-Placed Place(const Scenario& s) {
-  const Scene scene(s);
+Placed Place(const Scene& scene, const std::vector<double>& q) {
   mjData* d = mj_makeData(scene.model());
-  for (int i = 0; i < scene.index().arm_joints(); ++i) {
-    d->qpos[scene.index().arm_qpos[i]] = s.robot.initial_q[i];
-  }
+  for (int i = 0; i < scene.index().arm_joints(); ++i) d->qpos[scene.index().arm_qpos[i]] = q[i];
   mj_forward(scene.model(), d);
   const Placed p{SitePose(d, scene.index().site_tool), TrueBaseState(scene, d).X_IB * scene.X_BA()};
   mj_deleteData(d);
@@ -173,12 +170,12 @@ std::vector<PathPose> PathPoses(const Scenario& s, const Eigen::Isometry3d& X_IT
 }  // namespace
 
 TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario mine) {
-  const Placed ur5e = Place(task_scenario);
+  const Placed ur5e = Place(Scene(task_scenario), task_scenario.robot.initial_q);
   const int n = static_cast<int>(arm.moving_joints.size());
   mine.robot.initial_q.assign(n, 0.0);
-  const Placed start = Place(mine);
-  const NominalModel model = MakeNominalModel(mine);
   const Scene scene(mine);
+  const Placed start = Place(scene, mine.robot.initial_q);
+  const NominalModel model = MakeNominalModel(mine);
   const double radius = scene.ToolRadius();
   Solver solver(model, JointBounds(arm));
   Clearance clearance(scene);

@@ -67,6 +67,7 @@ configure_file(src/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h @ONLY)
 # the core library: every stage of the pipeline, linked by the executable and the tests
 add_library(mmbench_core
   src/config/fields.cc
+  src/config/param_sections.cc
   src/config/problems.cc
   src/config/yaml_reader.cc
   src/config/yaml_writer.cc
@@ -113,6 +114,7 @@ add_library(mmbench_core
   controllers/joint_pd_hold.cc
   controllers/registry.cc
   controllers/task_impedance.cc
+  controllers/task_control_params.cc
   controllers/filters.cc
 )
 target_include_directories(mmbench_core PUBLIC src ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)

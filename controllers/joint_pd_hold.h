@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "controllers/controller.h"
-#include "scenario/scenario.h"
+#include "controllers/joint_pd_params.h"
 
 namespace mmbench {
 

@@ -1,63 +1,196 @@
 #include "controllers/registry.h"
 
-#include <functional>
+#include <dlfcn.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <mutex>
 #include <stdexcept>
 #include <utility>
 
+#include "config/safe_name.h"
 #include "controllers/joint_pd_hold.h"
+#include "controllers/joint_pd_params.h"
+#include "controllers/plugin.h"
+#include "controllers/task_control_params.h"
 #include "controllers/task_impedance.h"
 
 namespace mmbench {
 namespace {
 
-using Factory = std::function<std::unique_ptr<Controller>(const Scenario&)>;
+struct ControllerType {
+  std::string id, help;
+  ControllerFactory make;
+};
 
-std::unique_ptr<Controller> Task(const Scenario& s, TaskControllerVariant variant) {
-  return std::make_unique<TaskImpedanceController>(s.task_control, variant, s.joint_pd);
+// What a registrar collects: every section and controller of one source, registered together.
+class Collected final : public ControllerRegistrar {
+ public:
+  void AddController(const std::string& id, const std::string& help,
+                     ControllerFactory make) override {
+    controllers.push_back({id, help, std::move(make)});
+  }
+  std::vector<ControllerType> controllers;
+  ParamSections sections;
+
+ protected:
+  void AddSectionDefaults(const std::string& name, const std::string& help,
+                          std::unique_ptr<ParamSection> defaults) override {
+    sections.Add(name, help, std::move(defaults));
+  }
+};
+
+std::unique_ptr<Controller> Task(const ParamSections& p, TaskControllerVariant variant) {
+  return std::make_unique<TaskImpedanceController>(p.Get<TaskControlConfig>(kTaskControlSection),
+                                                   variant, p.Get<JointPdConfig>(kJointPdSection));
 }
 
-const std::vector<std::pair<std::string, Factory>>& Table() {
-  static const std::vector<std::pair<std::string, Factory>> table = {
-      // the paper's ablation: C4 impedance, C3 + UDE, C2 + coupling model, C1 + extended UDE
-      {"C1",
-       [](const Scenario& s) {
-         return Task(s, {true, true, true});
-       }},
-      {"C2",
-       [](const Scenario& s) {
-         return Task(s, {true, true, false});
-       }},
-      {"C3",
-       [](const Scenario& s) {
-         return Task(s, {true, false, false});
-       }},
-      {"C4",
-       [](const Scenario& s) {
-         return Task(s, {false, false, false});
-       }},
-      // beyond the paper: C1 feeding the net coupling forward (docs/controllers.md)
-      {"C1_full",
-       [](const Scenario& s) {
-         return Task(s, {true, true, true, true});
-       }},
-      {"joint_pd", [](const Scenario& s) { return std::make_unique<JointPdHold>(s.joint_pd); }},
-  };
-  return table;
+void RegisterBuiltIns(ControllerRegistrar& r) {
+  r.AddSection<JointPdConfig>(kJointPdSection, "joint PD hold (controller joint_pd)");
+  r.AddSection<TaskControlConfig>(kTaskControlSection, "the task-space controllers C1-C4");
+  // the paper's ablation: C4 impedance, C3 + UDE, C2 + coupling model, C1 + extended UDE
+  r.AddController("C1", "extended UDE (the paper's)", [](const ParamSections& p) {
+    return Task(p, {true, true, true});
+  });
+  r.AddController("C2", "UDE and the coupling model", [](const ParamSections& p) {
+    return Task(p, {true, true, false});
+  });
+  r.AddController("C3", "UDE", [](const ParamSections& p) {
+    return Task(p, {true, false, false});
+  });
+  r.AddController("C4", "impedance control", [](const ParamSections& p) {
+    return Task(p, {false, false, false});
+  });
+  // beyond the paper: C1 feeding the net coupling forward (docs/controllers.md)
+  r.AddController("C1_full", "C1 with the net coupling fed forward", [](const ParamSections& p) {
+    return Task(p, {true, true, true, true});
+  });
+  r.AddController("joint_pd", "joint PD hold of the start configuration",
+                  [](const ParamSections& p) {
+                    return std::make_unique<JointPdHold>(p.Get<JointPdConfig>(kJointPdSection));
+                  });
+}
+
+struct Registry {
+  std::mutex mutex;
+  std::vector<ControllerType> controllers;
+  ParamSections sections;
+  std::vector<std::string> plugins;
+
+  Registry() {
+    Collected builtin;
+    RegisterBuiltIns(builtin);
+    controllers = std::move(builtin.controllers);
+    sections = std::move(builtin.sections);
+  }
+  const ControllerType* Find(const std::string& id) const {
+    for (const ControllerType& c : controllers) {
+      if (c.id == id) return &c;
+    }
+    return nullptr;
+  }
+};
+
+Registry& TheRegistry() {
+  static Registry registry;
+  return registry;
+}
+
+// why the collected registrations of `path` cannot join `r`, or ""
+std::string Refusal(const Collected& c, const Registry& r,
+                    const std::vector<std::string>& reserved) {
+  std::vector<std::string> names;
+  for (const ControllerType& t : c.controllers) {
+    if (!IsSafeName(t.id))
+      return "its controller id '" + t.id + "' is no safe name (A-Z a-z 0-9 _ . -)";
+    if (r.Find(t.id) || std::count(names.begin(), names.end(), t.id)) {
+      return "its controller id '" + t.id + "' is registered already";
+    }
+    names.push_back(t.id);
+  }
+  for (const ParamSections::Entry& e : c.sections.entries()) {
+    if (!IsSafeName(e.name)) return "its section '" + e.name + "' is no safe name";
+    if (r.sections.Has(e.name)) return "its section '" + e.name + "' is registered already";
+    if (std::count(reserved.begin(), reserved.end(), e.name)) {
+      return "its section '" + e.name + "' is a key of the scenario itself";
+    }
+  }
+  if (c.controllers.empty()) return "it registers no controller";
+  return "";
 }
 
 }  // namespace
 
 std::vector<std::string> ControllerIds() {
+  Registry& r = TheRegistry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
   std::vector<std::string> ids;
-  for (const auto& entry : Table()) ids.push_back(entry.first);
+  for (const ControllerType& c : r.controllers) ids.push_back(c.id);
   return ids;
 }
 
-std::unique_ptr<Controller> MakeController(const std::string& id, const Scenario& scenario) {
-  for (const auto& entry : Table()) {
-    if (entry.first == id) return entry.second(scenario);
+std::unique_ptr<Controller> MakeController(const std::string& id, const ParamSections& params) {
+  Registry& r = TheRegistry();
+  ControllerFactory make;
+  {
+    const std::lock_guard<std::mutex> lock(r.mutex);
+    const ControllerType* c = r.Find(id);
+    if (!c) throw std::runtime_error("unknown controller '" + id + "'");
+    make = c->make;
   }
-  throw std::runtime_error("unknown controller '" + id + "'");
+  return make(params);
+}
+
+ParamSections DefaultControllerSections() {
+  Registry& r = TheRegistry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  return r.sections;
+}
+
+void LoadControllerPlugin(const std::string& path, const std::vector<std::string>& reserved) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path file = fs::canonical(path, error);
+  if (error || !fs::is_regular_file(file)) {
+    throw std::runtime_error("plug-in " + path + ": no such file");
+  }
+  Registry& r = TheRegistry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  if (std::count(r.plugins.begin(), r.plugins.end(), file.string())) return;
+  // never closed: the controllers it makes run its code
+  void* library = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!library) throw std::runtime_error("plug-in " + path + ": " + dlerror());
+  auto abi = reinterpret_cast<int (*)()>(dlsym(library, "mmbench_plugin_abi"));
+  auto add =
+      reinterpret_cast<void (*)(ControllerRegistrar&)>(dlsym(library, "mmbench_plugin_register"));
+  if (!abi || !add) {
+    throw std::runtime_error("plug-in " + path +
+                             ": no mmbench plug-in (it defines no MMBENCH_PLUGIN)");
+  }
+  if (abi() != kPluginAbi) {
+    throw std::runtime_error("plug-in " + path + ": built for plug-in interface " +
+                             std::to_string(abi()) + ", this mmbench has " +
+                             std::to_string(kPluginAbi) + "; rebuild it against this mmbench");
+  }
+  Collected c;
+  try {
+    add(c);
+  } catch (const std::exception& e) {
+    throw std::runtime_error("plug-in " + path + ": its registration failed: " + e.what());
+  }
+  const std::string refusal = Refusal(c, r, reserved);
+  if (!refusal.empty()) throw std::runtime_error("plug-in " + path + ": " + refusal);
+  for (ControllerType& t : c.controllers) r.controllers.push_back(std::move(t));
+  for (ParamSections::Entry& e : c.sections.entries()) {
+    r.sections.Add(e.name, e.help, std::move(e.section));
+  }
+  r.plugins.push_back(file.string());
+}
+
+std::vector<std::string> LoadedPlugins() {
+  Registry& r = TheRegistry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  return r.plugins;
 }
 
 }  // namespace mmbench

@@ -29,8 +29,9 @@
 
 #include "controllers/controller.h"
 #include "controllers/filters.h"
+#include "controllers/joint_pd_params.h"
+#include "controllers/task_control_params.h"
 #include "model/base_reaction.h"
-#include "scenario/scenario.h"
 
 namespace mmbench {
 

@@ -170,7 +170,7 @@ std::string Markdown(const CouplingStudy& study, const CouplingErrors& settled,
        "Prediction: nominal model (parameter set B) at the measured q, the arm moving rigidly "
        "with the base, base accelerations from the odometry's twist through s G_f1, G_f1 = "
        "36/(s^2 + 8.485 s + 36), discretized at the control period ("
-    << scenario.task_control.discretization
+    << TaskControlOf(scenario.controller_sections).discretization
     << "); the exact column uses MuJoCo's base qacc instead.\n\n"
     << "## What C1 and C1_full feed forward\n\n"
     << "The coupling that the base's motion exerts in the task-space equation at the tool, "
@@ -185,7 +185,8 @@ std::string Markdown(const CouplingStudy& study, const CouplingErrors& settled,
                     [](double a) { return a == 0.0; })
             ? "none"
             : "nominal.armature")
-    << "; C1_full's base acceleration: " << scenario.task_control.base_acceleration << ".\n\n";
+    << "; C1_full's base acceleration: "
+    << TaskControlOf(scenario.controller_sections).base_acceleration << ".\n\n";
   TaskSpaceTable(study.errors, s);
   TaskSpaceTable(settled, s);
   s << SoftwareLine() << "; scenario hash " << ScenarioHash(scenario) << "\n";

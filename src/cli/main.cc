@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "config/problems.h"
+#include "scenario/load.h"
 #include "version.h"
 
 namespace {
@@ -21,6 +22,16 @@ int main(int argc, char** argv) {
 
   CLI::App app{"mmbench: motion/force control of a mobile manipulator wiping a wall, in MuJoCo"};
   app.require_subcommand(1);
+  // plug-ins load as the option is read, before any scenario: they add controllers and sections
+  app.add_option_function<std::vector<std::string>>(
+         "--plugin",
+         [](const std::vector<std::string>& paths) {
+           for (const std::string& path : paths) mmbench::LoadPlugin(path);
+         },
+         "load a controller plug-in, a shared library (docs/plugins.md; repeatable)")
+      ->type_name("FILE")
+      ->trigger_on_parse();
+  app.fallthrough();  // --plugin also after the subcommand
   app.set_version_flag("--version", std::string("mmbench ") + MMBENCH_VERSION + " (git " +
                                         MMBENCH_GIT_COMMIT + ", MuJoCo " + mj_versionString() +
                                         ")");

@@ -46,7 +46,7 @@ YAML::Node YamlReader::Child(const char* key) {
   return node;
 }
 
-void YamlReader::Finish() {
+void YamlReader::Finish(const std::string& hint) {
   for (const auto& item : map_) {
     const std::string key = item.first.Scalar();
     bool found = false;
@@ -55,6 +55,7 @@ void YamlReader::Finish() {
     std::string msg = "unknown key";
     const std::string guess = ClosestMatch(key, known_);
     if (!guess.empty()) msg += "; did you mean '" + prefix_ + guess + "'?";
+    if (guess.empty()) msg += hint;
     ctx_->problems.Add(ctx_->Where(prefix_ + key, item.first), prefix_ + key, msg);
   }
 }
@@ -113,6 +114,17 @@ std::string YamlReader::Decode(const YAML::Node& node, std::vector<double>& valu
     }
     value.push_back(x);
   }
+  return "";
+}
+
+std::string YamlReader::Decode(const YAML::Node& node, DoubleSpan value) {
+  std::vector<double> v;
+  std::string error = Decode(node, v);
+  if (!error.empty()) return error;
+  if (v.size() != value.size()) {
+    return "must have " + std::to_string(value.size()) + " values, got " + std::to_string(v.size());
+  }
+  std::copy(v.begin(), v.end(), value.begin());
   return "";
 }
 

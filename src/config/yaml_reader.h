@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "config/fields.h"
+#include "config/param_visitor.h"
 #include "config/problems.h"
 
 namespace mmbench {
@@ -60,16 +61,20 @@ class YamlReader {
   // A fixed-size list of sections, e.g. one transfer function per task axis.
   template <class S, size_t N>
   void SectionArray(const char* key, std::array<S, N>& sections, const char* help) {
+    SectionSpan(key, sections.data(), N, help);
+  }
+  template <class S>
+  void SectionSpan(const char* key, S* sections, size_t n, const char* help) {
     (void)help;
     const YAML::Node node = Child(key);
     if (!node) return;
     const std::string path = Path(key);
-    if (!node.IsSequence() || node.size() != N) {
+    if (!node.IsSequence() || node.size() != n) {
       ctx_->problems.Add(ctx_->Where(path, node), path,
-                         "must be a list of " + std::to_string(N) + " maps");
+                         "must be a list of " + std::to_string(n) + " maps");
       return;
     }
-    for (size_t i = 0; i < N; ++i) Item(node, path, i, sections[i]);
+    for (size_t i = 0; i < n; ++i) Item(node, path, i, sections[i]);
   }
 
   // A list of any length of sections, e.g. the axes of a sweep.
@@ -87,8 +92,9 @@ class YamlReader {
     for (size_t i = 0; i < node.size(); ++i) Item(node, path, i, sections[i]);
   }
 
-  // Reports the keys of the map that no Field or Section asked for.
-  void Finish();
+  // Reports the keys of the map that no Field or Section asked for; `hint` follows the message
+  // of one that resembles no known key.
+  void Finish(const std::string& hint = "");
 
  private:
   YAML::Node Child(const char* key);
@@ -115,16 +121,10 @@ class YamlReader {
   static std::string Decode(const YAML::Node& node, std::string& value);
   static std::string Decode(const YAML::Node& node, std::vector<double>& value);
   static std::string Decode(const YAML::Node& node, std::vector<std::string>& value);
+  static std::string Decode(const YAML::Node& node, DoubleSpan value);
   template <size_t N>
   static std::string Decode(const YAML::Node& node, std::array<double, N>& value) {
-    std::vector<double> v;
-    std::string error = Decode(node, v);
-    if (!error.empty()) return error;
-    if (v.size() != N) {
-      return "must have " + std::to_string(N) + " values, got " + std::to_string(v.size());
-    }
-    std::copy(v.begin(), v.end(), value.begin());
-    return "";
+    return Decode(node, DoubleSpan{value.data(), N});
   }
 
   static std::string Validate(double x, const Check& c) { return c.Violation(x); }

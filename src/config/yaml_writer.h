@@ -36,11 +36,15 @@ class YamlWriter {
 
   template <class S, size_t N>
   void SectionArray(const char* key, std::array<S, N>& sections, const char* help) {
+    SectionSpan(key, sections.data(), N, help);
+  }
+  template <class S>
+  void SectionSpan(const char* key, S* sections, size_t n, const char* help) {
     *out_ << YAML::Key << key << YAML::Comment(help) << YAML::Value << YAML::BeginSeq;
     in_flow_ = true;  // one line per section, without comments
-    for (S& s : sections) {
+    for (size_t i = 0; i < n; ++i) {
       *out_ << YAML::Flow << YAML::BeginMap;
-      s.Visit(*this);
+      sections[i].Visit(*this);
       *out_ << YAML::EndMap;
     }
     in_flow_ = false;

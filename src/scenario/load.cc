@@ -4,12 +4,10 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
-#include <tuple>
 
 #include "config/overrides.h"
 #include "config/yaml_reader.h"
 #include "config/yaml_writer.h"
-#include "controllers/filters.h"
 #include "controllers/registry.h"
 #include "scenario/provenance.h"
 
@@ -29,6 +27,18 @@ Location LocationOf(const ReadContext& ctx, const std::string& key) {
   const auto it = ctx.located.find(key);
   return it != ctx.located.end() ? it->second : Location{ctx.file, 0, 0};
 }
+
+// where `key` was read, else where the nearest key above it was
+Location LocationOfParent(const ReadContext& ctx, std::string key) {
+  while (!ctx.located.count(key)) {
+    const size_t cut = key.find_last_of(".[");
+    if (cut == std::string::npos) return {ctx.file, 0, 0};
+    key.resize(cut);
+  }
+  return ctx.located.at(key);
+}
+
+constexpr const char* kPluginHint = " (a plug-in's controller is known once loaded: --plugin FILE)";
 
 // rules that involve more than one field
 void CheckCrossFields(const Scenario& s, ReadContext& ctx) {
@@ -78,29 +88,19 @@ void CheckCrossFields(const Scenario& s, ReadContext& ctx) {
       break;
     }
   }
-  // every filter must discretize at the control period (proper, stable, well formed)
-  const TaskControlConfig& c = s.task_control;
-  const Discretization method = ParseDiscretization(c.discretization);
-  for (const auto& [name, tfs, scale] : {std::tuple{"G_f2", &c.G_f2, c.G_f2_bandwidth_scale},
-                                         std::tuple{"G_f1", &c.G_f1, c.G_f1_bandwidth_scale}}) {
-    for (size_t i = 0; i < tfs->size(); ++i) {
-      const std::string key = "task_control." + std::string(name) + "[" + std::to_string(i) + "]";
-      try {
-        const ContinuousTf tf = FrequencyScaled({(*tfs)[i].num, (*tfs)[i].den}, scale);
-        DiscreteFilter::FromContinuous(tf, s.control.period, method);
-        DiscreteFilter::FromContinuous(TimesS(tf), s.control.period, method);
-      } catch (const std::invalid_argument& e) {
-        const Location where = ctx.located.count(key + ".den")
-                                   ? LocationOf(ctx, key + ".den")
-                                   : LocationOf(ctx, "task_control." + std::string(name));
-        ctx.problems.Add(where, key, e.what());
-      }
+  // each controller section's own checks, at the most specific key read
+  const SectionFacts facts{s.control.period, static_cast<int>(s.robot.initial_q.size())};
+  for (const ParamSections::Entry& e : s.controller_sections.entries()) {
+    for (const ParamProblem& problem : e.section->CrossCheck(facts)) {
+      const std::string key = e.name + "." + problem.key;
+      ctx.problems.Add(LocationOfParent(ctx, key), key, problem.message);
     }
   }
   const std::string controller_error =
       Check::OneOf(ControllerIds()).Violation(s.control.controller);
   if (!controller_error.empty()) {
-    ctx.problems.Add(LocationOf(ctx, "control.controller"), "control.controller", controller_error);
+    ctx.problems.Add(LocationOf(ctx, "control.controller"), "control.controller",
+                     controller_error + kPluginHint);
   }
   for (const auto& [key, path] : {std::pair{"robot.scene", s.robot.scene},
                                   std::pair{"robot.nominal_urdf", s.robot.nominal_urdf}}) {
@@ -124,7 +124,8 @@ void FitJointLists(Scenario& s, ReadContext& ctx) {
        {std::pair{"robot.joint_torque_disturbance", &s.robot.joint_torque_disturbance},
         std::pair{"robot.torque_limits", &s.robot.torque_limits},
         std::pair{"nominal.armature", &s.nominal.armature},
-        std::pair{"joint_pd.kp", &s.joint_pd.kp}, std::pair{"joint_pd.kd", &s.joint_pd.kd},
+        std::pair{"joint_pd.kp", &JointPdOf(s.controller_sections).kp},
+        std::pair{"joint_pd.kd", &JointPdOf(s.controller_sections).kd},
         std::pair{"metrics.joint_speed_limits", &s.metrics.joint_speed_limits}}) {
     if (values->size() == n) continue;
     const bool given = ctx.located.count(key) > 0;
@@ -154,7 +155,7 @@ Scenario LoadScenarioText(const std::string& text, const std::string& file, cons
   Scenario s;
   YamlReader reader(root, &ctx, "");
   s.Visit(reader);
-  reader.Finish();
+  reader.Finish(" (a plug-in's section is known once loaded: --plugin FILE)");
   if (!ctx.problems.empty()) throw InputError(ctx.problems);
 
   const std::string models = std::string(MMBENCH_SOURCE_DIR) + "/models/";
@@ -164,6 +165,20 @@ Scenario LoadScenarioText(const std::string& text, const std::string& file, cons
   CheckCrossFields(s, ctx);
   if (!ctx.problems.empty()) throw InputError(ctx.problems);
   return s;
+}
+
+void LoadPlugin(const std::string& path) {
+  std::vector<std::string> keys;  // the scenario's own, which no plug-in section may take
+  const ParamSections builtin = DefaultControllerSections();
+  for (const auto& key : YAML::Load(ToYaml(Scenario{}, ""))) {
+    const std::string name = key.first.Scalar();
+    if (!builtin.Has(name)) keys.push_back(name);
+  }
+  try {
+    LoadControllerPlugin(path, keys);
+  } catch (const std::runtime_error& e) {
+    throw InputError({path, 0, 0}, "--plugin", e.what());
+  }
 }
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {

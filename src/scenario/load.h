@@ -20,6 +20,11 @@ Scenario LoadScenarioText(const std::string& text, const std::string& file, cons
 // The scenario as YAML, every value written out with its unit.
 std::string ResolvedYaml(const Scenario& scenario);
 
+// Loads the controller plug-in `path` (controllers/plugin.h): its controllers and parameter
+// sections are known to every scenario loaded after. An InputError when it is refused, or when a
+// section of it takes the name of one of the scenario's own keys.
+void LoadPlugin(const std::string& path);
+
 // Number of physics steps per control period.
 int StepsPerControl(const Scenario& s);
 

@@ -9,6 +9,11 @@
 #include <vector>
 
 #include "config/fields.h"
+#include "config/param_adapter.h"
+#include "config/param_sections.h"
+#include "controllers/joint_pd_params.h"
+#include "controllers/registry.h"
+#include "controllers/task_control_params.h"
 
 namespace mmbench {
 
@@ -212,21 +217,6 @@ struct SensorConfig {
   }
 };
 
-// The largest gains of the joint PD hold (N m/rad; N m s/rad).
-constexpr double kMaxJointPdKp = 1e5, kMaxJointPdKd = 1e4;
-
-// Joint-space PD about the initial configuration, with nominal gravity compensation.
-struct JointPdConfig {
-  JointValues kp{2000.0, 2000.0, 1000.0, 200.0, 200.0, 100.0};  // N m/rad
-  JointValues kd{80.0, 80.0, 40.0, 8.0, 8.0, 4.0};              // N m s/rad
-
-  template <class V>
-  void Visit(V& v) {
-    v.Field("kp", kp, "joint stiffness (N m/rad)", Check::Range(0.0, kMaxJointPdKp));
-    v.Field("kd", kd, "joint damping (N m s/rad)", Check::Range(0.0, kMaxJointPdKd));
-  }
-};
-
 // The task-space reference of the wall-wiping timeline (docs/paper_facts.md#timeline), in {I}:
 // the tool starts at its start pose; from base.motion.start_time its x follows the base's
 // commanded forward motion; from approach_start it moves to the wall (quintic in y), arriving at
@@ -276,76 +266,6 @@ struct TaskConfig {
             Check::Range(0.0, 0.5));
     v.Field("wipe_period", wipe_period, "period of the wiping sinusoid (s)",
             Check::Range(0.1, 1000.0));
-  }
-};
-
-// A continuous transfer function num(s)/den(s), coefficients in descending powers of s.
-struct TransferFunctionConfig {
-  std::vector<double> num;
-  std::vector<double> den;
-
-  template <class V>
-  void Visit(V& v) {
-    v.Field("num", num, "numerator coefficients, highest power of s first");
-    v.Field("den", den, "denominator coefficients, highest power of s first");
-  }
-};
-
-// Parameters of the task-space controllers C1-C4 (paper section 4.1 defaults).
-struct TaskControlConfig {
-  Vec6 K_d{200.0, 200.0, 200.0, 20.0, 20.0, 20.0};  // stiffness (N/m; N m/rad)
-  Vec6 D_d{2.0, 2.0, 2.0, 1.0, 1.0, 1.0};           // damping (N s/m; N m s/rad)
-  // the feedback UDE's low-pass per task axis: w/(s + w), w = 6, 6, 6, 3, 3, 3 rad/s
-  std::array<TransferFunctionConfig, 6> G_f2{{{{6.0}, {1.0, 6.0}},
-                                              {{6.0}, {1.0, 6.0}},
-                                              {{6.0}, {1.0, 6.0}},
-                                              {{3.0}, {1.0, 3.0}},
-                                              {{3.0}, {1.0, 3.0}},
-                                              {{3.0}, {1.0, 3.0}}}};
-  // the extended UDE's unit-DC-gain low-pass per axis: w_n = 6 rad/s, zeta = 0.707
-  std::array<TransferFunctionConfig, 6> G_f1{{{{36.0}, {1.0, 8.485, 36.0}},
-                                              {{36.0}, {1.0, 8.485, 36.0}},
-                                              {{36.0}, {1.0, 8.485, 36.0}},
-                                              {{36.0}, {1.0, 8.485, 36.0}},
-                                              {{36.0}, {1.0, 8.485, 36.0}},
-                                              {{36.0}, {1.0, 8.485, 36.0}}}};
-  // gain on the s G_f1 branch: 1 is the theory's filter, 3 the paper's printed 108 s/(...)
-  double G_f1_factor = 1.0;
-  // bandwidth multipliers: G(s) becomes G(s / scale), every pole and zero times scale
-  double G_f2_bandwidth_scale = 1.0;
-  double G_f1_bandwidth_scale = 1.0;
-  std::string discretization = "tustin";  // tustin | zoh
-  // C1_full's base acceleration: odometry through s G_f1, or the base IMU's accelerometer (its
-  // yaw acceleration from the gyro through s G_f1)
-  std::string base_acceleration = "odometry";  // odometry | imu
-  double dls_threshold = 0.01;  // smallest singular value of J_hat where damping starts (-)
-  double dls_damping = 0.05;    // damping at a singular J_hat (-)
-
-  template <class V>
-  void Visit(V& v) {
-    v.Field("K_d", K_d, "task stiffness (N/m x3, N m/rad x3)", Check::Range(0.0, 1e6));
-    v.Field("D_d", D_d, "task damping (N s/m x3, N m s/rad x3)", Check::Range(0.0, 1e5));
-    v.SectionArray("G_f2", G_f2, "feedback UDE low-pass per task axis (C1-C3)");
-    v.SectionArray("G_f1", G_f1, "extended UDE unit-DC low-pass per task axis (C1)");
-    v.Field("G_f1_factor", G_f1_factor,
-            "gain on the s G_f1 branch: 1 = theory, 3 = the paper's printed filter (-)",
-            Check::Range(0.0, 10.0));
-    v.Field("G_f2_bandwidth_scale", G_f2_bandwidth_scale,
-            "multiplies the bandwidth of every G_f2: G_f2(s) becomes G_f2(s / scale) (-)",
-            Check::Range(0.01, 100.0));
-    v.Field("G_f1_bandwidth_scale", G_f1_bandwidth_scale,
-            "multiplies the bandwidth of every G_f1: G_f1(s) becomes G_f1(s / scale) (-)",
-            Check::Range(0.01, 100.0));
-    v.Field("discretization", discretization, "continuous-to-discrete method of every filter",
-            Check::OneOf({"tustin", "zoh"}));
-    v.Field("base_acceleration", base_acceleration,
-            "C1_full's base acceleration: odometry (through s G_f1) or imu (the accelerometer)",
-            Check::OneOf({"odometry", "imu"}));
-    v.Field("dls_threshold", dls_threshold,
-            "singular value of J_hat below which damped least squares starts (-)",
-            Check::Range(0.0, 1.0));
-    v.Field("dls_damping", dls_damping, "damping of the least squares at a singularity (-)",
-            Check::Range(0.0, 1.0));
   }
 };
 
@@ -432,11 +352,12 @@ struct Scenario {
   BaseConfig base;
   WallConfig wall;
   SensorConfig sensors;
-  JointPdConfig joint_pd;
   TaskConfig task;
-  TaskControlConfig task_control;
   MetricsConfig metrics;
   OutputConfig output;
+  // the controllers' parameter sections: joint_pd, task_control, and those of the plug-ins loaded
+  // (controllers/plugin.h)
+  ParamSections controller_sections = DefaultControllerSections();
 
   template <class V>
   void Visit(V& v) {
@@ -452,12 +373,18 @@ struct Scenario {
     v.Section("base", base, "the mobile base");
     v.Section("wall", wall, "the compliant wall");
     v.Section("sensors", sensors, "measurement noise");
-    v.Section("joint_pd", joint_pd, "joint PD hold (controller joint_pd)");
+    VisitParamSection(v, controller_sections, kJointPdSection);
     v.Section("task", task, "the task-space reference: the wall-wiping timeline");
-    v.Section("task_control", task_control, "the task-space controllers C1-C4");
+    VisitParamSection(v, controller_sections, kTaskControlSection);
     v.Section("metrics", metrics, "how a run is scored");
     v.Section("output", output, "what a run records");
+    VisitParamSectionsBut(v, controller_sections, {kJointPdSection, kTaskControlSection});
   }
 };
+
+// A new controller `id` made from the scenario's controller sections.
+inline std::unique_ptr<Controller> MakeController(const std::string& id, const Scenario& s) {
+  return MakeController(id, s.controller_sections);
+}
 
 }  // namespace mmbench

@@ -49,7 +49,7 @@ CouplingObserver::CouplingObserver(const Scene& scene, const NominalModel& nomin
       tau_(Eigen::VectorXd::Zero(nominal.dof())),
       plant_(scene) {
   // s G_f1 per differentiated axis, at the control period, as the controllers discretize it
-  const TaskControlConfig& tc = scenario.task_control;
+  const TaskControlConfig& tc = TaskControlOf(scenario.controller_sections);
   const Discretization method = ParseDiscretization(tc.discretization);
   const std::array<int, 3> axes{0, 1, 5};  // v_x, v_y, w_z of the task axes [v; w]
   for (int i = 0; i < 3; ++i) {

@@ -90,7 +90,7 @@ Outcome RunClosedLoop(TaskControllerVariant variant, const std::vector<std::stri
   const Scenario s = testing::DefaultScenario(overrides);
   const Scene scene(s);
   const NominalModel nominal = MakeNominalModel(s);
-  TaskImpedanceController controller(s.task_control, variant);
+  TaskImpedanceController controller(TaskControlOf(s.controller_sections), variant);
   ErrorLog log(scene, measure_from);
   struct Both final : EpisodeObserver {
     EpisodeObserver* a;
@@ -163,7 +163,7 @@ TEST(TaskImpedanceTest, UdeRemovesAnUnknownTorqueAndC4SettlesAtItsImpedance) {
       EXPECT_NEAR(delta(2), -push, 0.05 * push) << id;
       EXPECT_LT(delta.head<2>().norm(), 0.05 * push) << id;
     } else {
-      const double K_z = s.task_control.K_d[2];
+      const double K_z = TaskControlOf(s.controller_sections).K_d[2];
       const double sag = with.mean_error.z() - without.mean_error.z();
       EXPECT_NEAR(sag, -push / K_z, 0.1 * push / K_z) << id;
     }
@@ -213,7 +213,7 @@ TEST(TaskImpedanceTest, EveryControllerPressesTheWallToItsImpedanceEquilibrium) 
                                 X0.translation().z());
   ASSERT_GT(on_wall.y() - X0.translation().y(), 0.02) << "the tool starts off the wall";
   const Press press(X0, on_wall, 3.0, f_d, K_f);
-  const double K_d = s.task_control.K_d[1];
+  const double K_d = TaskControlOf(s.controller_sections).K_d[1];
   const double expected = f_d * K_f * k / (K_d + K_f * k);
   ASSERT_LT(expected, 0.8 * f_d);  // the equilibrium is not the desired force
 
@@ -231,7 +231,7 @@ TEST(TaskImpedanceTest, EveryControllerPressesTheWallToItsImpedanceEquilibrium) 
     }
   };
   for (const auto& [id, variant] : kVariants) {
-    TaskImpedanceController controller(s.task_control, variant);
+    TaskImpedanceController controller(TaskControlOf(s.controller_sections), variant);
     WallForce wall;
     wall.body = scene.index().body_tool;
     const EpisodeResult result = RunEpisode(scene, twin, s, controller, nullptr, &wall, &press);
@@ -255,7 +255,7 @@ TEST(TaskImpedanceTest, TheFixedBaseControllersTrackAReferenceMovingWithTheBaseW
   const NominalModel twin(testing::TwinModel(scene));
   for (const auto& [id, variant] : kVariants) {
     ErrorLog log(scene, 12.0);
-    TaskImpedanceController controller(s.task_control, variant);
+    TaskImpedanceController controller(TaskControlOf(s.controller_sections), variant);
     ASSERT_TRUE(RunEpisode(scene, twin, s, controller, nullptr, &log).status.ok()) << id;
     EXPECT_LT(std::abs(log.Mean().x()), 0.002) << id << ": " << log.Mean().transpose();
   }
@@ -295,7 +295,7 @@ TEST(TaskImpedanceTest, ExtendedUdePredictsTheBaseCoupling) {
   const Scene scene(s);
   const Diagonal hold(StartPose(scene, s), 0.0, 10.0);
   const NominalModel nominal = MakeNominalModel(s);
-  TaskImpedanceController c1(s.task_control, kVariants[0].second);
+  TaskImpedanceController c1(TaskControlOf(s.controller_sections), kVariants[0].second);
 
   // at each control tick: C1's prediction, and mu_c = M0 eta_ddot + C0 eta_dot from the true
   // base motion (no yaw: d = 0)

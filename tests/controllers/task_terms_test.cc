@@ -204,7 +204,7 @@ TaskTerms Expected(const Scene& scene, const Scenario& s, TaskControllerVariant 
   t.f_e.tail<3>() = -(R_FT * measured.F_S.tail<3>() + r_TS.cross(f_S));
 
   const Matrix6 K_f = B * ref.K_f.asDiagonal() * B.transpose();
-  const TaskControlConfig& c = s.task_control;
+  const TaskControlConfig& c = TaskControlOf(s.controller_sections);
   const Vector6 K_d = Eigen::Map<const Vector6>(c.K_d.data());
   const Vector6 D_d = Eigen::Map<const Vector6>(c.D_d.data());
   t.u =
@@ -314,7 +314,7 @@ class TaskTermsTest : public ::testing::Test {
   void Check(const char* id, TaskControllerVariant v, const TaskReference& ref,
              bool expect_clipped) {
     SCOPED_TRACE(id);
-    TaskImpedanceController controller(s_.task_control, v);
+    TaskImpedanceController controller(TaskControlOf(s_.controller_sections), v);
     controller.Configure(MakeControllerContext(scene_, twin_, s_));
     controller.Reset(measured_);
     Eigen::VectorXd tau(kN);
@@ -322,7 +322,8 @@ class TaskTermsTest : public ::testing::Test {
     Vector6 tau_expected, s_hat_expected;
     const TaskTerms e = Expected(scene_, s_, v, x_, measured_, ref, &tau_expected, &s_hat_expected);
     const TaskTerms& a = controller.terms();
-    ASSERT_GT(Eigen::JacobiSVD<Matrix6>(a.J).singularValues()(5), s_.task_control.dls_threshold)
+    ASSERT_GT(Eigen::JacobiSVD<Matrix6>(a.J).singularValues()(5),
+              TaskControlOf(s_.controller_sections).dls_threshold)
         << "the state must be away from the damped least squares";
     const double tight = 1e-9, diff = 1e-6;  // exact terms; terms with differences
     ExpectClose(a.J, e.J, tight, "J");

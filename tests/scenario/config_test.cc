@@ -137,22 +137,26 @@ TEST(ScenarioTest, OverridesSetListElements) {
   const Scenario a = LoadScenarioText("duration: 2\n", "a.yaml", ".",
                                       {"task_control.K_d[2]=300", "task_control.G_f2[0].num=[12]",
                                        "task_control.G_f2[5].den=[1, 9, 12]"});
-  Vec6 K_d = defaults.task_control.K_d;
+  Vec6 K_d = TaskControlOf(defaults.controller_sections).K_d;
   K_d[2] = 300;
-  EXPECT_EQ(a.task_control.K_d, K_d);
-  EXPECT_EQ(a.task_control.G_f2[0].num, std::vector<double>{12});
-  EXPECT_EQ(a.task_control.G_f2[0].den, defaults.task_control.G_f2[0].den);
-  EXPECT_EQ(a.task_control.G_f2[5].num, defaults.task_control.G_f2[5].num);
-  EXPECT_EQ(a.task_control.G_f2[5].den, (std::vector<double>{1, 9, 12}));
+  EXPECT_EQ(TaskControlOf(a.controller_sections).K_d, K_d);
+  EXPECT_EQ(TaskControlOf(a.controller_sections).G_f2[0].num, std::vector<double>{12});
+  EXPECT_EQ(TaskControlOf(a.controller_sections).G_f2[0].den,
+            TaskControlOf(defaults.controller_sections).G_f2[0].den);
+  EXPECT_EQ(TaskControlOf(a.controller_sections).G_f2[5].num,
+            TaskControlOf(defaults.controller_sections).G_f2[5].num);
+  EXPECT_EQ(TaskControlOf(a.controller_sections).G_f2[5].den, (std::vector<double>{1, 9, 12}));
   for (int i = 1; i < 5; ++i) {
-    EXPECT_EQ(a.task_control.G_f2[i].num, defaults.task_control.G_f2[i].num);
-    EXPECT_EQ(a.task_control.G_f2[i].den, defaults.task_control.G_f2[i].den);
+    EXPECT_EQ(TaskControlOf(a.controller_sections).G_f2[i].num,
+              TaskControlOf(defaults.controller_sections).G_f2[i].num);
+    EXPECT_EQ(TaskControlOf(a.controller_sections).G_f2[i].den,
+              TaskControlOf(defaults.controller_sections).G_f2[i].den);
   }
   EXPECT_EQ(a.duration, 2.0);
   // lists of the file: its list, one element changed
   const Scenario b = LoadScenarioText("task_control:\n  K_d: [1, 2, 3, 4, 5, 6]\n", "b.yaml", ".",
                                       {"task_control.K_d[5]=60"});
-  EXPECT_EQ(b.task_control.K_d, (Vec6{1, 2, 3, 4, 5, 60}));
+  EXPECT_EQ(TaskControlOf(b.controller_sections).K_d, (Vec6{1, 2, 3, 4, 5, 60}));
 }
 
 TEST(SafeNameTest, SafeNamesAreSinglePathComponents) {
@@ -190,7 +194,7 @@ TEST(ScenarioTest, ResolvedCopyReadsBackIdentically) {
   const Scenario b = LoadScenarioText(text, "resolved.yaml", ".");
   EXPECT_EQ(ResolvedYaml(b), text);
   EXPECT_EQ(b.wall.stiffness, 12345.678);
-  EXPECT_EQ(b.joint_pd.kd[5], 0.1);
+  EXPECT_EQ(JointPdOf(b.controller_sections).kd[5], 0.1);
   EXPECT_EQ(b.robot.scene, a.robot.scene);
 }
 

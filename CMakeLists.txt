@@ -64,8 +64,15 @@ if(MMBENCH_GIT_DIR)
 endif()
 configure_file(src/version.h.in ${CMAKE_BINARY_DIR}/generated/version.h @ONLY)
 
-# the core library: every stage of the pipeline, linked by the executable and the tests
-add_library(mmbench_core
+include(GNUInstallDirs)
+# where an installed mmbench keeps models/ and scenarios/, relative to its library
+set(MMBENCH_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/mmbench)
+file(RELATIVE_PATH MMBENCH_DATA_FROM_LIB /${CMAKE_INSTALL_LIBDIR} /${MMBENCH_INSTALL_DATADIR})
+
+# the core library: every stage of the pipeline, linked by the executable, the tests and the
+# controller plug-ins (shared: a plug-in uses the very library the executable loaded)
+add_library(mmbench_core SHARED
+  src/config/data_dir.cc
   src/config/fields.cc
   src/config/param_sections.cc
   src/config/problems.cc
@@ -117,12 +124,24 @@ add_library(mmbench_core
   controllers/task_control_params.cc
   controllers/filters.cc
 )
-target_include_directories(mmbench_core PUBLIC src ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(mmbench_core PUBLIC
-  mujoco::mujoco Eigen3::Eigen PkgConfig::KDL PkgConfig::URDFDOM PkgConfig::YAMLCPP
-  nlohmann_json::nlohmann_json PkgConfig::ASSIMP PkgConfig::TINYXML2)
-target_compile_definitions(mmbench_core PUBLIC
-  MMBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+target_include_directories(mmbench_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}/src> $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mmbench>)
+# an installed mmbench::core passes on what the installed headers include: Eigen and KDL
+target_link_libraries(mmbench_core
+  PUBLIC Eigen3::Eigen PkgConfig::KDL
+         $<BUILD_INTERFACE:mujoco::mujoco> $<BUILD_INTERFACE:PkgConfig::URDFDOM>
+         $<BUILD_INTERFACE:PkgConfig::YAMLCPP> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
+         $<BUILD_INTERFACE:PkgConfig::ASSIMP> $<BUILD_INTERFACE:PkgConfig::TINYXML2>
+  PRIVATE ${CMAKE_DL_LIBS})
+target_compile_definitions(mmbench_core
+  PUBLIC $<BUILD_INTERFACE:MMBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}">
+  PRIVATE MMBENCH_DATA_FROM_LIB="${MMBENCH_DATA_FROM_LIB}")
+# calls within the library bind within it, as they would in a static one
+target_compile_options(mmbench_core PRIVATE -fno-semantic-interposition)
+set_target_properties(mmbench_core PROPERTIES OUTPUT_NAME mmbench EXPORT_NAME core
+                                              VERSION ${PROJECT_VERSION} SOVERSION 0)
 
 # reports: one self-contained HTML page of an output folder; the top layer, which only the command
 # line includes
@@ -185,6 +204,30 @@ add_executable(mmbench
 target_link_libraries(mmbench PRIVATE mmbench_core mmbench_render mmbench_view mmbench_report
                                       CLI11::CLI11)
 target_include_directories(mmbench PRIVATE src)
+set_target_properties(mmbench PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+
+# cmake --install: the executable, the library, the headers a controller plug-in includes,
+# models/ and scenarios/, and find_package(mmbench) (cmake/mmbenchConfig.cmake.in)
+install(TARGETS mmbench mmbench_core EXPORT mmbenchTargets
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+foreach(header config/fields.h config/param_visitor.h config/param_sections.h
+               model/nominal_model.h model/coupling.h)
+  get_filename_component(folder ${header} DIRECTORY)
+  install(FILES src/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mmbench/${folder})
+endforeach()
+install(FILES controllers/controller.h controllers/plugin.h
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mmbench/controllers)
+install(DIRECTORY models scenarios DESTINATION ${MMBENCH_INSTALL_DATADIR})
+include(CMakePackageConfigHelpers)
+set(MMBENCH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mmbench)
+install(EXPORT mmbenchTargets NAMESPACE mmbench:: DESTINATION ${MMBENCH_CMAKE_DIR})
+configure_package_config_file(cmake/mmbenchConfig.cmake.in
+  ${CMAKE_BINARY_DIR}/mmbenchConfig.cmake INSTALL_DESTINATION ${MMBENCH_CMAKE_DIR}
+  PATH_VARS MMBENCH_INSTALL_DATADIR)
+write_basic_package_version_file(${CMAKE_BINARY_DIR}/mmbenchConfigVersion.cmake
+                                 COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_BINARY_DIR}/mmbenchConfig.cmake ${CMAKE_BINARY_DIR}/mmbenchConfigVersion.cmake
+        DESTINATION ${MMBENCH_CMAKE_DIR})
 
 include(CTest)
 if(BUILD_TESTING)

@@ -119,6 +119,23 @@ std::string Refusal(const Collected& c, const Registry& r,
   return "";
 }
 
+// what `add` registers joins `r`, all of it or (throwing why) nothing
+void Register(Registry& r, const std::function<void(ControllerRegistrar&)>& add,
+              const std::vector<std::string>& reserved) {
+  Collected c;
+  try {
+    add(c);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(std::string("its registration failed: ") + e.what());
+  }
+  const std::string refusal = Refusal(c, r, reserved);
+  if (!refusal.empty()) throw std::runtime_error(refusal);
+  for (ControllerType& t : c.controllers) r.controllers.push_back(std::move(t));
+  for (ParamSections::Entry& e : c.sections.entries()) {
+    r.sections.Add(e.name, e.help, std::move(e.section));
+  }
+}
+
 }  // namespace
 
 std::vector<std::string> ControllerIds() {
@@ -152,39 +169,34 @@ void LoadControllerPlugin(const std::string& path, const std::vector<std::string
   std::error_code error;
   const fs::path file = fs::canonical(path, error);
   if (error || !fs::is_regular_file(file)) {
-    throw std::runtime_error("plug-in " + path + ": no such file");
+    throw std::runtime_error("no such file");
   }
   Registry& r = TheRegistry();
   const std::lock_guard<std::mutex> lock(r.mutex);
   if (std::count(r.plugins.begin(), r.plugins.end(), file.string())) return;
   // never closed: the controllers it makes run its code
   void* library = dlopen(file.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!library) throw std::runtime_error("plug-in " + path + ": " + dlerror());
+  if (!library) throw std::runtime_error(dlerror());
   auto abi = reinterpret_cast<int (*)()>(dlsym(library, "mmbench_plugin_abi"));
-  auto add =
+  auto entry =
       reinterpret_cast<void (*)(ControllerRegistrar&)>(dlsym(library, "mmbench_plugin_register"));
-  if (!abi || !add) {
-    throw std::runtime_error("plug-in " + path +
-                             ": no mmbench plug-in (it defines no MMBENCH_PLUGIN)");
+  if (!abi || !entry) {
+    throw std::runtime_error("no mmbench plug-in (it defines no MMBENCH_PLUGIN)");
   }
   if (abi() != kPluginAbi) {
-    throw std::runtime_error("plug-in " + path + ": built for plug-in interface " +
-                             std::to_string(abi()) + ", this mmbench has " +
-                             std::to_string(kPluginAbi) + "; rebuild it against this mmbench");
+    throw std::runtime_error("built for plug-in interface " + std::to_string(abi()) +
+                             ", this mmbench has " + std::to_string(kPluginAbi) +
+                             "; rebuild it against this mmbench");
   }
-  Collected c;
-  try {
-    add(c);
-  } catch (const std::exception& e) {
-    throw std::runtime_error("plug-in " + path + ": its registration failed: " + e.what());
-  }
-  const std::string refusal = Refusal(c, r, reserved);
-  if (!refusal.empty()) throw std::runtime_error("plug-in " + path + ": " + refusal);
-  for (ControllerType& t : c.controllers) r.controllers.push_back(std::move(t));
-  for (ParamSections::Entry& e : c.sections.entries()) {
-    r.sections.Add(e.name, e.help, std::move(e.section));
-  }
+  Register(r, entry, reserved);
   r.plugins.push_back(file.string());
+}
+
+void RegisterControllers(const std::function<void(ControllerRegistrar&)>& add,
+                         const std::vector<std::string>& reserved) {
+  Registry& r = TheRegistry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  Register(r, add, reserved);
 }
 
 std::vector<std::string> LoadedPlugins() {

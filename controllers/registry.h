@@ -2,12 +2,14 @@
 // loaded (controllers/plugin.h), each with the parameter sections it reads.
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "config/param_sections.h"
 #include "controllers/controller.h"
+#include "controllers/plugin.h"
 
 namespace mmbench {
 
@@ -26,6 +28,11 @@ ParamSections DefaultControllerSections();
 // built for another interface, registers an id or a section twice, or names one that is not a
 // safe name or is one of `reserved`), registering nothing of it.
 void LoadControllerPlugin(const std::string& path, const std::vector<std::string>& reserved);
+
+// Registers what `add` registers, as a plug-in's registration would be (the Python module's
+// controllers come this way), under the same refusals.
+void RegisterControllers(const std::function<void(ControllerRegistrar&)>& add,
+                         const std::vector<std::string>& reserved);
 
 // The plug-ins loaded, by absolute path, in the order loaded.
 std::vector<std::string> LoadedPlugins();

@@ -48,6 +48,32 @@ mmbench_test(controllers_test controllers/filters_test.cc controllers/task_imped
              controllers/redundant_test.cc
              support/allocation_counter.cc)
 
+# controller plug-ins: the example of examples/cpp_controller built in the tree, and ones that
+# must be refused
+add_library(task_pd_plugin MODULE ${CMAKE_SOURCE_DIR}/examples/cpp_controller/task_pd.cc)
+target_link_libraries(task_pd_plugin PRIVATE mmbench_core)
+set(MMBENCH_REFUSED_PLUGINS other_abi scenario_key built_in_id unsafe_id no_controller throws)
+foreach(kind ${MMBENCH_REFUSED_PLUGINS})
+  add_library(refused_${kind} MODULE controllers/plugins/refused_plugin.cc)
+  string(TOUPPER ${kind} upper)
+  target_compile_definitions(refused_${kind} PRIVATE REFUSED_${upper})
+  target_link_libraries(refused_${kind} PRIVATE mmbench_core)
+  list(APPEND MMBENCH_PLUGIN_TARGETS refused_${kind})
+endforeach()
+mmbench_test(plugin_test controllers/plugin_test.cc)
+target_compile_definitions(plugin_test PRIVATE
+  TASK_PD_PLUGIN="$<TARGET_FILE:task_pd_plugin>"
+  REFUSED_PLUGIN_DIR="$<TARGET_FILE_DIR:refused_other_abi>")
+add_dependencies(plugin_test task_pd_plugin ${MMBENCH_PLUGIN_TARGETS})
+
+# the README's route for a plug-in, literally: install, build examples/cpp_controller against
+# the installed package, rank it in an ablation (30 runs; label long: the sanitized suite, whose
+# plugin_test covers the same code, leaves it out)
+add_test(NAME plugin_route
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plugin_route_test.sh
+                 ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+set_tests_properties(plugin_route PROPERTIES TIMEOUT 600 LABELS long)
+
 # smoke tests of the binary itself
 add_test(NAME mmbench_help COMMAND mmbench --help)
 add_test(NAME mmbench_version COMMAND mmbench --version)

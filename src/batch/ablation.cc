@@ -9,6 +9,7 @@
 #include "batch/batch.h"
 #include "batch/paired.h"
 #include "batch/table.h"
+#include "config/data_dir.h"
 #include "config/hash.h"
 #include "config/problems.h"
 #include "controllers/registry.h"
@@ -63,7 +64,7 @@ std::string ProvenanceLine(const std::string& software, const std::vector<std::s
 }  // namespace
 
 std::vector<std::string> PaperScenarios() {
-  const std::string dir = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/";
+  const std::string dir = DataDir() + "/scenarios/paper/";
   return {dir + "low_dynamic.yaml", dir + "high_dynamic.yaml"};
 }
 

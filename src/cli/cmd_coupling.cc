@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "cli/option_checks.h"
+#include "config/data_dir.h"
 #include "record/output_dir.h"
 #include "record/write_file.h"
 #include "scenario/load.h"
@@ -23,8 +24,7 @@ namespace mmbench {
 namespace {
 
 struct CouplingOptions {
-  std::string scenario =
-      std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/coupling_validation.yaml";
+  std::string scenario = DataDir() + "/scenarios/paper/coupling_validation.yaml";
   std::string out = "out/coupling";
   std::optional<std::uint64_t> seed;
   std::vector<std::string> sets;

@@ -55,7 +55,7 @@ void YamlReader::Finish(const std::string& hint) {
     std::string msg = "unknown key";
     const std::string guess = ClosestMatch(key, known_);
     if (!guess.empty()) msg += "; did you mean '" + prefix_ + guess + "'?";
-    if (guess.empty()) msg += hint;
+    msg += hint;
     ctx_->problems.Add(ctx_->Where(prefix_ + key, item.first), prefix_ + key, msg);
   }
 }

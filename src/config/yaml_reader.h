@@ -92,8 +92,8 @@ class YamlReader {
     for (size_t i = 0; i < node.size(); ++i) Item(node, path, i, sections[i]);
   }
 
-  // Reports the keys of the map that no Field or Section asked for; `hint` follows the message
-  // of one that resembles no known key.
+  // Reports the keys of the map that no Field or Section asked for, each message followed by
+  // `hint`.
   void Finish(const std::string& hint = "");
 
  private:

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "config/data_dir.h"
 #include "robot_import/mesh_convert.h"
 #include "robot_import/task_layout.h"
 
@@ -38,10 +39,10 @@ struct ImportOptions {
   std::optional<std::array<double, 3>> base_mount;  // in the base frame; default: the world's
   std::vector<double> initial_q;                    // the scenario's; empty: zeros
   double armature = kDefaultArmature;               // on every moving joint (kg m^2; kg)
-  std::string world = std::string(MMBENCH_SOURCE_DIR) + "/models/scene.xml";
+  std::string world = DataDir() + "/models/scene.xml";
   // the task of the wiping scenario, laid out for the arm (robot_import/task_layout.h); "":
   // no scenarios written (the scene, meshes and nominal model only)
-  std::string task = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/high_dynamic.yaml";
+  std::string task = DataDir() + "/scenarios/paper/high_dynamic.yaml";
 };
 
 struct ImportSummary {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 
+#include "config/data_dir.h"
 #include "config/overrides.h"
 #include "config/yaml_reader.h"
 #include "config/yaml_writer.h"
@@ -158,7 +159,7 @@ Scenario LoadScenarioText(const std::string& text, const std::string& file, cons
   reader.Finish(" (a plug-in's section is known once loaded: --plugin FILE)");
   if (!ctx.problems.empty()) throw InputError(ctx.problems);
 
-  const std::string models = std::string(MMBENCH_SOURCE_DIR) + "/models/";
+  const std::string models = DataDir() + "/models/";
   s.robot.scene = ResolvePath(s.robot.scene, dir, models + "scene.xml");
   s.robot.nominal_urdf = ResolvePath(s.robot.nominal_urdf, dir, models + "ur5e_nominal.urdf");
   FitJointLists(s, ctx);
@@ -167,17 +168,27 @@ Scenario LoadScenarioText(const std::string& text, const std::string& file, cons
   return s;
 }
 
-void LoadPlugin(const std::string& path) {
-  std::vector<std::string> keys;  // the scenario's own, which no plug-in section may take
-  const ParamSections builtin = DefaultControllerSections();
+// the scenario's own keys, which no controller section may take
+std::vector<std::string> ScenarioOwnKeys() {
+  std::vector<std::string> keys;
+  const ParamSections sections = DefaultControllerSections();
   for (const auto& key : YAML::Load(ToYaml(Scenario{}, ""))) {
     const std::string name = key.first.Scalar();
-    if (!builtin.Has(name)) keys.push_back(name);
+    if (!sections.Has(name)) keys.push_back(name);
   }
+  return keys;
+}
+
+void AddControllers(const std::function<void(ControllerRegistrar&)>& add) {
+  RegisterControllers(add, ScenarioOwnKeys());
+}
+
+void LoadPlugin(const std::string& path) {
   try {
-    LoadControllerPlugin(path, keys);
+    LoadControllerPlugin(path, ScenarioOwnKeys());
   } catch (const std::runtime_error& e) {
-    throw InputError({path, 0, 0}, "--plugin", e.what());
+    throw InputError({"command line (--plugin " + path + ")", 0, 0}, "--plugin",
+                     std::string("plug-in refused: ") + e.what());
   }
 }
 

@@ -1,6 +1,7 @@
 // Scenario files in, validated Scenario out (or every problem at once, as an InputError).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ std::string ResolvedYaml(const Scenario& scenario);
 // sections are known to every scenario loaded after. An InputError when it is refused, or when a
 // section of it takes the name of one of the scenario's own keys.
 void LoadPlugin(const std::string& path);
+
+// Registers the controllers and sections of `add` as a plug-in's (the Python module's come this
+// way); std::runtime_error saying why when they are refused.
+void AddControllers(const std::function<void(ControllerRegistrar&)>& add);
 
 // Number of physics steps per control period.
 int StepsPerControl(const Scenario& s);

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <mutex>
@@ -12,6 +13,7 @@
 
 #include "config/hash.h"
 #include "config/yaml_writer.h"
+#include "controllers/registry.h"
 #include "version.h"
 
 namespace mmbench {
@@ -107,8 +109,13 @@ std::string ScenarioHash(const Scenario& scenario) {
 }
 
 nlohmann::json SoftwareJson() {
-  return {
+  nlohmann::json j = {
       {"mmbench", MMBENCH_VERSION}, {"git", MMBENCH_GIT_COMMIT}, {"mujoco", mj_versionString()}};
+  for (const std::string& plugin : LoadedPlugins()) {
+    j["plugins"].push_back({{"file", std::filesystem::path(plugin).filename().string()},
+                            {"hash", ContentName(plugin)}});
+  }
+  return j;
 }
 
 nlohmann::json ProvenanceJson(const Scenario& scenario) {

@@ -37,7 +37,8 @@ class ScenarioHashes {
   std::unique_ptr<Values> values_;
 };
 
-// {"mmbench": version, "git": commit, "mujoco": version}
+// {"mmbench": version, "git": commit, "mujoco": version}, and "plugins": [{"file": its name,
+// "hash": "content <hash>"}] when controller plug-ins are loaded
 nlohmann::json SoftwareJson();
 
 // SoftwareJson() with "scenario_hash".

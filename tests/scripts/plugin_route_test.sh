@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# The README's route for a controller of one's own (README "Writing a controller"), as a newcomer
+# follows it: the lines between its plugin-route markers, run as they are from a clone (here its
+# build/ and examples/) with a scratch home. Then the installed mmbench, from elsewhere: it uses
+# its own library, validates its own scenarios, and reads its models under its prefix.
+# Usage: plugin_route_test.sh BUILD_DIR SOURCE_DIR
+set -euo pipefail
+build=$(cd "$1" && pwd)
+source=$(cd "$2" && pwd)
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+mkdir -p "$scratch/clone" "$scratch/home"
+ln -s "$build" "$scratch/clone/build"
+ln -s "$source/examples" "$scratch/clone/examples"
+
+block=$(sed -n '/^<!-- plugin-route/,/^<!-- end plugin-route/p' "$source/README.md" |
+  sed '/^<!--/d; /^```/d')
+if [ -z "$block" ]; then
+  echo "README.md has no plugin-route block"
+  exit 1
+fi
+(cd "$scratch/clone" && HOME="$scratch/home" bash -euo pipefail -c "$block")
+
+home=$scratch/home
+fail() {
+  echo "plugin route: $*"
+  exit 1
+}
+grep -q '^| task_pd |' "$home/task_pd_ablation/table.md" || fail "no task_pd row in table.md"
+grep -q '^| C1 |' "$home/task_pd_ablation/table.md" || fail "no C1 row in table.md"
+grep -q '"file": "libtask_pd.so"' "$home/task_pd_ablation/summary.json" ||
+  fail "summary.json does not name the plug-in"
+
+prefix=$home/mmbench
+cd "$scratch"
+loaded=$(ldd "$prefix/bin/mmbench" | awk '/libmmbench/ { print $3 }')
+[ "$(realpath "$loaded")" = "$(realpath "$prefix/lib/libmmbench.so")" ] ||
+  fail "the installed mmbench loads $loaded, not the installed library"
+mapfile -t scenarios < <(find "$prefix/share/mmbench/scenarios" -name '*.yaml' | sort)
+[ "${#scenarios[@]}" -gt 10 ] || fail "only ${#scenarios[@]} scenarios installed"
+"$prefix/bin/mmbench" validate "${scenarios[@]}" >/dev/null
+"$prefix/bin/mmbench" run "$prefix/share/mmbench/scenarios/hold.yaml" --set duration=0.01 \
+  --out hold 2>/dev/null
+grep -q "scene: \"$prefix/share/mmbench/models/scene.xml\"" hold/scenario.resolved.yaml ||
+  fail "the installed mmbench does not read its installed models"
+echo "plugin route: ok"

@@ -34,8 +34,10 @@ std::vector<std::string> TableOrder(const std::vector<std::string>& ids) {
 
 // What an interrupted ablation must have been to be resumed: the mmbench build, every run's
 // resolved scenario and folder, and the time series kept, as 16 hex digits of their hash.
-std::string Identity(const std::vector<RunSpec>& specs, const std::string& timeseries) {
+std::string Identity(const std::vector<RunSpec>& specs, const std::string& timeseries,
+                     const AblationWatch* watch) {
   std::string text = SoftwareLine() + "\ntimeseries=" + timeseries + "\n";
+  if (watch) text += "watch=" + watch->Identity() + "\n";
   for (const RunSpec& spec : specs) text += spec.dir + "\n" + ResolvedYaml(spec.scenario);
   return "ablation " + Hex(Fnv1a64(text));
 }
@@ -87,6 +89,9 @@ Ablation RunAblation(const AblationOptions& o) {
     a.scenario_hashes.push_back(ScenarioHash(s));
   }
   a.provenance = ProvenanceLine(SoftwareLine(), a.scenarios, a.scenario_hashes);
+  if (o.watch) {
+    for (const Scenario& s : scenarios) o.watch->Check(s);
+  }
   for (const std::string& id : o.controllers) {
     const std::string unknown = Check::OneOf(ControllerIds()).Violation(id);
     if (!unknown.empty()) throw InputError({"command line (--controllers)", 0, 0}, "", unknown);
@@ -119,11 +124,19 @@ Ablation RunAblation(const AblationOptions& o) {
   }
 
   a.jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
-  OutputDir out(o.out, {"ablation", o.force, Identity(specs, o.timeseries)});
-  // the runs that an interrupted ablation of the same identity finished are kept, not run again
+  OutputDir out(o.out, {"ablation", o.force, Identity(specs, o.timeseries, o.watch.get())});
+  // the runs that an interrupted ablation of the same identity finished are kept, not run again;
+  // the watched ones (the longest) first
+  const auto watched = [&](size_t i) {
+    const AblationRun& r = a.runs[i];
+    return o.watch && o.watch->Watches(r.scenario, r.controller, r.seed);
+  };
+  std::vector<size_t> order(specs.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_partition(order.begin(), order.end(), watched);
   std::vector<size_t> todo;
   std::vector<RunSpec> todo_specs;
-  for (size_t i = 0; i < specs.size(); ++i) {
+  for (const size_t i : order) {
     const std::filesystem::path dir = std::filesystem::path(out.staging()) / specs[i].dir;
     if (const std::optional<RunMetrics> done = FinishedRun(dir / "metrics.json")) {
       a.runs[i].metrics = *done;
@@ -137,13 +150,23 @@ Ablation RunAblation(const AblationOptions& o) {
   const std::string label =
       "ablation" + (resumed ? " (" + std::to_string(resumed) + " already done)" : "");
   const auto start = std::chrono::steady_clock::now();
+  WatchRun watch;
+  if (o.watch) {
+    watch = [&](size_t k, const RunSpec& spec, const Scene& scene) -> std::unique_ptr<RunWatcher> {
+      if (!watched(todo[k])) return nullptr;
+      const std::string dir = out.File(spec.dir);
+      std::filesystem::create_directories(dir);
+      return o.watch->Watch(spec, scene, dir);
+    };
+  }
   const std::vector<RunOutcome> outcomes =
-      RunBatch(scenarios, todo_specs, a.jobs, out, StderrProgress(label, resumed));
+      RunBatch(scenarios, todo_specs, a.jobs, out, StderrProgress(label, resumed), watch);
   a.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   for (size_t k = 0; k < outcomes.size(); ++k) {
     a.runs[todo[k]].metrics = outcomes[k].metrics;
     a.runs[todo[k]].wall_seconds = outcomes[k].wall_seconds;
   }
+  if (o.watch) o.watch->Finish(a, out.staging(), a.jobs);
   for (size_t i = 0; i < scenarios.size(); ++i) {
     WriteFileAtomic(out.File("scenarios/" + a.scenarios[i] + ".resolved.yaml"),
                     ResolvedYaml(scenarios[i]));

@@ -3,13 +3,41 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
+#include "batch/batch.h"
 #include "metrics/metrics.h"
 
 namespace mmbench {
+
+struct Ablation;
+
+// What watches chosen runs of an ablation as they run, and adds to its folder after them (the
+// command line renders with it: src/cli/ablation_render.h). Its calls may come from several
+// threads at once, except Check and Finish.
+class AblationWatch {
+ public:
+  virtual ~AblationWatch() = default;
+  // What it writes, made part of the ablation's identity: a resumed ablation kept the outputs of
+  // one that wrote the same.
+  virtual std::string Identity() const = 0;
+  // Checks it against every scenario (controller and seed not yet set) before anything runs;
+  // throws InputError.
+  virtual void Check(const Scenario& scenario) = 0;
+  // Whether it watches the run of `controller` on `seed` of the scenario named `scenario`.
+  virtual bool Watches(const std::string& scenario, const std::string& controller,
+                       std::uint64_t seed) const = 0;
+  // The watcher of a run it watches, as the run starts, on its worker thread: `spec` the run's,
+  // `dir` its folder in the staging folder (created).
+  virtual std::unique_ptr<RunWatcher> Watch(const RunSpec& spec, const Scene& scene,
+                                            const std::string& dir) = 0;
+  // After every run, before the tables: adds what it makes of the runs under `staging` (the
+  // ablation's folder before it appears), on `jobs` threads.
+  virtual void Finish(const Ablation& ablation, const std::string& staging, int jobs) = 0;
+};
 
 struct AblationOptions {
   std::vector<std::string> scenario_files;  // empty: the paper's two (scenarios/paper/)
@@ -21,6 +49,8 @@ struct AblationOptions {
   std::string timeseries = "first";    // per-run time series kept: none | first (seed 1) | all
   std::vector<std::string> overrides;  // --set key=value, applied to every scenario
   std::vector<std::string> baselines;  // of the paired differences; empty: C2 and C4
+  // optional: watches chosen runs (the command line renders them), never their numbers
+  std::shared_ptr<AblationWatch> watch;
 };
 
 struct AblationRun {
@@ -49,7 +79,8 @@ std::vector<std::string> PaperScenarios();
 // summary.json, table.md, table.csv, table.tex, and the paired differences against the
 // baselines, paired.md and paired.csv (batch/paired.h). The directory appears when complete
 // (record/output_dir.h). Resumable: after a crash or a kill the same ablation (the same build,
-// resolved scenarios, controllers, seeds and --timeseries) keeps the runs it finished.
+// resolved scenarios, controllers, seeds, --timeseries and watch) keeps the runs it finished. The
+// watched runs start first.
 Ablation RunAblation(const AblationOptions& options);
 
 nlohmann::json SummaryJson(const Ablation& ablation);

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <thread>
 
 #include "batch/shared_cache.h"
@@ -26,6 +27,44 @@ struct SharedScene {
   const Scenario scenario;
   const Scene scene;
   const NominalModel nominal;
+};
+
+// A run's watcher as the episode sees it: its first throw stops it and is kept for the batch,
+// so that the run goes on as if unwatched.
+class GuardedWatcher final : public EpisodeObserver {
+ public:
+  GuardedWatcher(const WatchRun& watch, size_t run, const RunSpec& spec, const Scene& scene) {
+    if (!watch) return;
+    try {
+      watcher_ = watch(run, spec, scene);
+    } catch (...) {
+      failure_ = std::current_exception();
+    }
+  }
+  void OnStep(const mjData* d, const TaskReference& reference) override {
+    Guard([&] { watcher_->OnStep(d, reference); });
+  }
+  // Finishes and releases the watcher (on the thread that made it); the first throw of its life.
+  std::exception_ptr Finish() {
+    Guard([&] { watcher_->Finish(); });
+    watcher_.reset();
+    return failure_;
+  }
+  // what the episode reports to: nothing when there is no watcher
+  EpisodeObserver* observer() { return watcher_ ? this : nullptr; }
+
+ private:
+  template <typename F>
+  void Guard(const F& f) {
+    if (failure_ || !watcher_) return;
+    try {
+      f();
+    } catch (...) {
+      failure_ = std::current_exception();
+    }
+  }
+  std::unique_ptr<RunWatcher> watcher_;
+  std::exception_ptr failure_;
 };
 
 }  // namespace
@@ -49,6 +88,7 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
       RunSpec spec;
       RunOutcome outcome;
       Timeseries record;
+      std::optional<GuardedWatcher> watcher;
       try {
         const int scene = plan.scene_of(i);
         const std::shared_ptr<const SharedScene> shared = scenes.Acquire(
@@ -57,9 +97,10 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
         record = Timeseries(shared->scene.index().arm_joints());
         const Scenario& s = spec.scenario;
         const std::unique_ptr<Controller> controller = MakeController(s.control.controller, s);
+        watcher.emplace(plan.watch, i, spec, shared->scene);
         const auto t0 = std::chrono::steady_clock::now();
-        const EpisodeResult result =
-            RunEpisode(shared->scene, shared->nominal, s, *controller, &record);
+        const EpisodeResult result = RunEpisode(shared->scene, shared->nominal, s, *controller,
+                                                &record, watcher->observer());
         outcome.metrics = ComputeMetrics(record, s, result);
         outcome.wall_seconds =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -68,8 +109,11 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
         outcome.failure = std::current_exception();
         ++failed;
       }
-      // its outputs: a throw here (a write failed) stops the batch
+      // its watcher's end, then its outputs: a throw in either (a write failed) stops the batch
       try {
+        if (watcher) {
+          if (const std::exception_ptr failure = watcher->Finish()) std::rethrow_exception(failure);
+        }
         if (done) done(i, spec, outcome, record);
       } catch (...) {
         const std::lock_guard<std::mutex> lock(report);
@@ -92,13 +136,14 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
 
 std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
                                  const std::vector<RunSpec>& specs, int jobs, OutputDir& out,
-                                 const Progress& progress) {
+                                 const Progress& progress, const WatchRun& watch) {
   BatchPlan plan;
   plan.runs = specs.size();
   plan.scenes = scenarios.size();
   plan.scene_of = [&](size_t i) { return specs[i].scene; };
   plan.scene = [&](int scene) { return scenarios[scene]; };
   plan.spec = [&](size_t i, const Scenario&) { return specs[i]; };
+  plan.watch = watch;
   std::vector<RunOutcome> outcomes(specs.size());
   const RunDone write = [&](size_t i, const RunSpec& spec, const RunOutcome& outcome,
                             const Timeseries& record) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <exception>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,8 @@
 #include "record/output_dir.h"
 #include "record/timeseries.h"
 #include "scenario/scenario.h"
+#include "scene/scene.h"
+#include "sim/episode.h"
 
 namespace mmbench {
 
@@ -28,6 +31,20 @@ struct RunOutcome {
   std::exception_ptr failure;  // set when the run threw instead of finishing
 };
 
+// Watches one run as it runs (the command line renders runs with it): an episode observer, which
+// must only read the plant, then Finish() once the episode has ended, before the run's outputs are
+// written. A throw from either stops the watcher and the batch (as a failed write does), never
+// the run: the numbers are those of an unwatched run.
+class RunWatcher : public EpisodeObserver {
+ public:
+  virtual void Finish() = 0;
+};
+
+// Called on the worker thread as run `run` starts, with its spec and its shared scene: the run's
+// watcher, or nullptr for none.
+using WatchRun =
+    std::function<std::unique_ptr<RunWatcher>(size_t run, const RunSpec& spec, const Scene& scene)>;
+
 // What a batch runs, built as it goes: a scene when the first of its runs starts (released when
 // the last one ends), a run's spec when the run starts, so that memory does not grow with the
 // number of runs. The runs of a scene are best consecutive: those of other scenes in between keep
@@ -39,6 +56,7 @@ struct BatchPlan {
   std::function<Scenario(int scene)> scene;  // the scenario that builds the scene
   // the run's spec, given its scene's scenario
   std::function<RunSpec(size_t run, const Scenario& scene)> spec;
+  WatchRun watch;  // optional
 };
 
 // Called after each run with (runs done, runs in all, runs failed or diverged, seconds elapsed).
@@ -55,10 +73,10 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
 
 // The runs of `specs` (scene i built from `scenarios[i]`), writing each run's metrics.json (and
 // timeseries.csv when kept) under `out`; the outcomes in the order of the specs; the first failed
-// run's exception is rethrown once the batch is over.
+// run's exception is rethrown once the batch is over. `watch`, when given, is the plan's.
 std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
                                  const std::vector<RunSpec>& specs, int jobs, OutputDir& out,
-                                 const Progress& progress);
+                                 const Progress& progress, const WatchRun& watch = nullptr);
 
 // Progress on stderr with an ETA: on a terminal one line rewritten in place, otherwise a line
 // at every 10 % of the runs or 30 s, and at the end. `already_done` runs (resumed) are added to

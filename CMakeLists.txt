@@ -140,6 +140,8 @@ add_library(mmbench_render
   src/render/frame_renderer.cc
   src/render/picture_model.cc
   src/render/png_writer.cc
+  src/render/png_reader.cc
+  src/render/frame_grid.cc
   src/render/overlay.cc
   src/render/frame_capture.cc
   src/render/composite.cc

@@ -1,8 +1,16 @@
 #include "render/frame_renderer.h"
 
+#include <mutex>
 #include <stdexcept>
 
 namespace mmbench {
+namespace {
+
+// MuJoCo loads its GL functions process-wide as a context is made: renderers on several threads
+// (an ablation's runs) make and free theirs one at a time
+std::mutex gl_setup;
+
+}  // namespace
 
 FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, int max_geoms)
     : model_(m), width_(width), height_(height) {
@@ -16,6 +24,7 @@ FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, int max_ge
 
   // the renderer's visual settings, in its own copy of the shared model
   visual_ = VisualModel(m);
+  const std::lock_guard<std::mutex> lock(gl_setup);
   mjr_defaultContext(&gl_);
   mjr_makeContext(visual_.get(), &gl_, FontScale(height));
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_);
@@ -32,6 +41,7 @@ FrameRenderer::FrameRenderer(const mjModel* m, int width, int height, int max_ge
 FrameRenderer::~FrameRenderer() {
   // the GL objects belong to this context; if it cannot be made current, OSMesa frees them
   try {
+    const std::lock_guard<std::mutex> lock(gl_setup);
     context_.MakeCurrent();
     mjr_freeContext(&gl_);
   } catch (const std::runtime_error&) {

@@ -174,6 +174,7 @@ add_executable(mmbench
   src/cli/render_options.cc
   src/cli/cmd_validate.cc
   src/cli/cmd_ablation.cc
+  src/cli/ablation_render.cc
   src/cli/cmd_check_claims.cc
   src/cli/cmd_coupling.cc
   src/cli/cmd_sweep.cc

@@ -36,7 +36,7 @@ target_compile_definitions(output_dir_test PRIVATE FULL_DISK_SHIM="$<TARGET_FILE
 add_dependencies(output_dir_test full_disk)
 mmbench_test(coupling_test studies/coupling_validation_test.cc)
 mmbench_test(render_test render/render_test.cc render/render_cli_test.cc
-             render/frame_grid_test.cc)
+             render/frame_grid_test.cc render/ablation_render_test.cc)
 target_link_libraries(render_test PRIVATE mmbench_render PkgConfig::LIBPNG)
 mmbench_test(robot_import_test robot_import/import_test.cc robot_import/import_errors_test.cc
              robot_import/import_names_test.cc robot_import/import_hold_test.cc

@@ -1,4 +1,5 @@
 // mmbench ablation [SCENARIO...] [--controllers C1,C2,C3,C4] [--seeds N] [--jobs J] [--out DIR]
+//   [--render [--fps 30] [--size 640x360] [--camera NAME] [--from T0] [--to T1] [--composite ...]]
 #include <climits>
 #include <fstream>
 #include <iostream>
@@ -6,6 +7,7 @@
 #include <sstream>
 
 #include "batch/ablation.h"
+#include "cli/ablation_render.h"
 #include "cli/commands.h"
 #include "cli/option_checks.h"
 
@@ -37,10 +39,22 @@ void SetupAblationCommand(CLI::App& app) {
                   "controllers every other is paired against by seed, comma separated (default: "
                   "C2 and C4 where run, else the first)")
       ->delimiter(',');
-  cmd->callback([o] {
+  auto render = std::make_shared<RenderOptions>();
+  render->size = "640x360";  // the grid of C1-C4 then 1280x720
+  render->default_composite = 4;
+  CLI::Option* enable = cmd->add_flag(
+      "--render", render->enabled,
+      "also render seed 1 of every scenario and controller (frames, video, composite) and the "
+      "controllers side by side per scenario (side_by_side/)");
+  AddRenderOptions(cmd, *render, enable);
+  cmd->callback([o, render] {
+    std::shared_ptr<AblationRender> watch;
+    if (render->enabled) watch = std::make_shared<AblationRender>(*render, o->controllers);
+    o->watch = watch;
     const Ablation a = RunAblation(*o);
     std::ifstream table(o->out + "/table.md");
     std::cout << table.rdbuf() << '\n';
+    if (watch) std::cerr << watch->Report();
     double run_seconds = 0.0, simulated = 0.0;
     for (const AblationRun& r : a.runs) run_seconds += r.wall_seconds;
     for (const AblationRun& r : a.runs) simulated += r.metrics.realtime_factor * r.wall_seconds;

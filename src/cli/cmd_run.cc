@@ -31,7 +31,8 @@ void Run(const RunOptions& o) {
   const Scenario scenario = LoadRunScenario(o);
   const Scene scene(scenario);
   OutputDir out(o.out, {o.render.enabled ? "render" : "run", o.force});
-  const std::unique_ptr<RenderSession> render = MakeRenderSession(o.render, scene, scenario, out);
+  const std::unique_ptr<RenderSession> render =
+      MakeRenderSession(o.render, scene, scenario, out.staging());
 
   Timeseries record(scene.index().arm_joints());
   const EpisodeResult result = RunScenario(scene, scenario, &record, render.get());

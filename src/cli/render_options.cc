@@ -1,5 +1,6 @@
 #include "cli/render_options.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <regex>
@@ -19,6 +20,19 @@ std::string Number(double t) {
 }
 
 }  // namespace
+
+std::string RenderIdentity(const RenderOptions& o) {
+  const auto exact = [](double x) {  // every digit
+    char text[32];
+    std::snprintf(text, sizeof(text), "%.17g", x);
+    return std::string(text);
+  };
+  std::string composite = o.composite.empty() ? std::to_string(o.default_composite) : "";
+  for (const double t : o.composite) composite += (composite.empty() ? "" : ",") + exact(t);
+  return "fps=" + exact(o.fps) + " size=" + o.size + " camera=" + o.camera +
+         " from=" + (o.from ? exact(*o.from) : "0") + " to=" + (o.to ? exact(*o.to) : "end") +
+         " composite=" + composite;
+}
 
 int ResolveCamera(const std::string& name, const mjModel* m, Problems& problems) {
   const int id = mj_name2id(m, mjOBJ_CAMERA, name.c_str());
@@ -124,16 +138,24 @@ RenderSettings ResolveRenderOptions(const RenderOptions& o, const Scene& scene, 
     }
   }
   settings.composite = o.composite;
+  if (o.composite.empty() && o.default_composite > 0 && problems.empty()) {
+    // from the first frame to the last state that the frames reach
+    const double end = std::min(schedule.to, last);
+    for (int i = 0; i < o.default_composite; ++i) {
+      const double share = o.default_composite > 1 ? i / (o.default_composite - 1.0) : 1.0;
+      settings.composite.push_back(schedule.from + share * (end - schedule.from));
+    }
+  }
 
   if (!problems.empty()) throw InputError(problems);
   return settings;
 }
 
 std::unique_ptr<RenderSession> MakeRenderSession(const RenderOptions& o, const Scene& scene,
-                                                 const Scenario& s, const OutputDir& out) {
+                                                 const Scenario& s, const std::string& dir) {
   if (!o.enabled) return nullptr;
   return std::make_unique<RenderSession>(scene.model(), scene.index(), s.robot.scene,
-                                         ResolveRenderOptions(o, scene, s), out);
+                                         ResolveRenderOptions(o, scene, s), dir);
 }
 
 }  // namespace mmbench

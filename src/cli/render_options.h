@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "config/problems.h"
-#include "record/output_dir.h"
 #include "render/render_session.h"
 #include "scenario/scenario.h"
 #include "scene/scene.h"
@@ -25,7 +24,13 @@ struct RenderOptions {
   std::optional<double> from;     // time of the first frame (s); default 0
   std::optional<double> to;       // end of the frames (s); default the scenario's duration
   std::vector<double> composite;  // instants of composite.png (s)
+  // without --composite, this many instants spread evenly over the frames (0: no composite)
+  int default_composite = 0;
 };
+
+// The options as one line, e.g. "fps=30 size=1280x720 camera=side from=0 to=end composite=4":
+// what the pictures of a resumed ablation must have been made with.
+std::string RenderIdentity(const RenderOptions& o);
 
 // Registers the options on `cmd`, storing into `o`; with `enable`, each needs that flag.
 void AddRenderOptions(CLI::App* cmd, RenderOptions& o, CLI::Option* enable = nullptr);
@@ -44,9 +49,9 @@ void ResolveSize(const std::string& size, const mjModel* m, int& width, int& hei
 RenderSettings ResolveRenderOptions(const RenderOptions& o, const Scene& scene,
                                     const Scenario& scenario);
 
-// The rendering of a run into `out` when `o` enables it, else nullptr. Throws InputError for bad
-// options.
+// The rendering of a run into the folder `dir` when `o` enables it, else nullptr. Throws
+// InputError for bad options.
 std::unique_ptr<RenderSession> MakeRenderSession(const RenderOptions& o, const Scene& scene,
-                                                 const Scenario& scenario, const OutputDir& out);
+                                                 const Scenario& scenario, const std::string& dir);
 
 }  // namespace mmbench

@@ -19,11 +19,11 @@ FrameCaptureSettings InDirectory(FrameCaptureSettings frames, const std::string&
 
 RenderSession::RenderSession(const mjModel* m, const SceneIndex& index,
                              const std::string& scene_path, RenderSettings settings,
-                             const OutputDir& out)
+                             std::string dir)
     : model_(m),
-      out_(out),
+      dir_(std::move(dir)),
       picture_(m, scene_path),
-      frames_(m, index, picture_, InDirectory(settings.frames, out.File("frames"))) {
+      frames_(m, index, picture_, InDirectory(settings.frames, dir_ + "/frames")) {
   if (!settings.composite.empty()) {
     composite_.emplace(m, index, picture_, std::move(settings.composite));
   }
@@ -59,7 +59,7 @@ std::string RenderSession::Finish() {
   } else if (!OnPath("ffmpeg")) {
     report << "video: ffmpeg is not on the PATH, so no video.mp4 (the frames are in frames/)\n";
   } else {
-    EncodeVideo(s.directory + "/" + kFramePattern, s.schedule.fps, out_.File("video.mp4"));
+    EncodeVideo(s.directory + "/" + kFramePattern, s.schedule.fps, dir_ + "/video.mp4");
     report << "video: video.mp4 at " << s.schedule.fps << " frames/s\n";
   }
 
@@ -70,7 +70,7 @@ std::string RenderSession::Finish() {
     } else {
       Image image;
       composite_->Draw(s.width, s.height, image);
-      WritePng(out_.File("composite.png"), image);
+      WritePng(dir_ + "/composite.png", image);
       report << "composite: composite.png, " << composite_->instants_taken() << " of "
              << composite_->times().size() << " instants\n";
     }

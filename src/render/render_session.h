@@ -8,7 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "record/output_dir.h"
 #include "render/composite.h"
 #include "render/frame_capture.h"
 #include "render/picture_model.h"
@@ -24,15 +23,15 @@ struct RenderSettings {
   std::vector<double> composite;  // instants of composite.png (s); empty: no composite
 };
 
-// Writes OUT/frames/frame_00000.png ... during the run, and OUT/video.mp4 (when ffmpeg is on the
-// PATH) and OUT/composite.png at Finish().
+// Writes DIR/frames/frame_00000.png ... during the run, and DIR/video.mp4 (when ffmpeg is on the
+// PATH) and DIR/composite.png at Finish().
 class RenderSession : public EpisodeObserver {
  public:
-  // Renders model `m` (its named elements in `index`), loaded from `scene_path`, into `out`; `m`,
-  // `index` and `out` must outlive this. Draws the scene's picture twin when it has one
+  // Renders model `m` (its named elements in `index`), loaded from `scene_path`, into the folder
+  // `dir`; `m` and `index` must outlive this. Draws the scene's picture twin when it has one
   // (PictureModel). Throws as PictureModel and FrameCapture do.
   RenderSession(const mjModel* m, const SceneIndex& index, const std::string& scene_path,
-                RenderSettings settings, const OutputDir& out);
+                RenderSettings settings, std::string dir);
 
   // What the pictures are drawn with.
   const PictureModel& picture() const { return picture_; }
@@ -46,7 +45,7 @@ class RenderSession : public EpisodeObserver {
 
  private:
   const mjModel* model_;
-  const OutputDir& out_;
+  std::string dir_;
   PictureModel picture_;
   FrameCapture frames_;
   std::optional<CompositeCapture> composite_;

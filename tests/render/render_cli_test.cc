@@ -49,12 +49,7 @@ TEST(RenderCliTest, RenderMakesTheVideoWithFfmpeg) {
   // a stand-in ffmpeg that records its arguments and writes the file named last
   const TempDir temp("video");
   const fs::path& dir = temp.path();
-  {
-    std::ofstream script(dir / "ffmpeg");
-    script << "#!/bin/sh\necho \"$@\" > \"$(dirname \"$0\")/args\"\n"
-           << "for last; do :; done\n: > \"$last\"\n";
-  }
-  fs::permissions(dir / "ffmpeg", fs::perms::owner_all);
+  mmbench::testing::WriteFakeFfmpeg(dir);
   const fs::path out = dir / "out";
   const Outcome r =
       Mmbench("render " + kHold + " --set duration=0.2 --fps 10 --size 32x24 --out " + out.string(),

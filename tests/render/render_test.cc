@@ -246,7 +246,7 @@ TEST(RenderTest, RenderingNeverChangesTheSimulation) {
     settings.frames.height = 48;
     settings.frames.view.camera = mj_name2id(scene.model(), mjOBJ_CAMERA, "follow");
     settings.composite = {0.1, 0.4};
-    RenderSession render(scene.model(), scene.index(), s.robot.scene, settings, out);
+    RenderSession render(scene.model(), scene.index(), s.robot.scene, settings, out.staging());
     EXPECT_TRUE(render.picture().has_twin());  // models/scene.visuals.xml
     RunScenario(scene, s, &watched, &render);
     render.Finish();

@@ -45,6 +45,13 @@ void WriteFile(const fs::path& path, const std::string& text) {
   std::ofstream(path) << text;
 }
 
+void WriteFakeFfmpeg(const fs::path& dir) {
+  WriteFile(dir / "ffmpeg",
+            "#!/bin/sh\necho \"$@\" >> \"$(dirname \"$0\")/args\"\nfor last; do :; done\n"
+            ": > \"$last\"\n");
+  fs::permissions(dir / "ffmpeg", fs::perms::owner_all);
+}
+
 std::string ReadFile(const fs::path& path) {
   std::ifstream in(path);
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};

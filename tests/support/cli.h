@@ -26,6 +26,10 @@ pid_t SpawnMmbench(const std::vector<std::string>& args);
 // Writes `text` to `path`, creating its folders.
 void WriteFile(const std::filesystem::path& path, const std::string& text);
 
+// A stand-in ffmpeg, `dir`/ffmpeg, that adds its arguments as a line to `dir`/args and creates
+// the file named last (the video), for a PATH with `dir` first.
+void WriteFakeFfmpeg(const std::filesystem::path& dir);
+
 // The whole text of `path` ("" when it cannot be read).
 std::string ReadFile(const std::filesystem::path& path);
 

@@ -161,6 +161,8 @@ add_library(mmbench_render
   src/render/frame_renderer.cc
   src/render/picture_model.cc
   src/render/png_writer.cc
+  src/render/png_reader.cc
+  src/render/frame_grid.cc
   src/render/overlay.cc
   src/render/frame_capture.cc
   src/render/composite.cc
@@ -193,6 +195,7 @@ add_executable(mmbench
   src/cli/render_options.cc
   src/cli/cmd_validate.cc
   src/cli/cmd_ablation.cc
+  src/cli/ablation_render.cc
   src/cli/cmd_check_claims.cc
   src/cli/cmd_coupling.cc
   src/cli/cmd_sweep.cc

@@ -11,6 +11,8 @@ packages=(
   libosmesa6-dev libpng-dev libassimp-dev libtinyxml2-dev
   libglfw3-dev xvfb xauth           # mmbench view; its test runs under Xvfb
   python3-matplotlib python3-numpy  # scripts/plot_*.py
+  python3-dev python3-pybind11 python3-pytest python3-pandas  # the Python module and its tests
+  jupyter-nbconvert python3-ipykernel  # examples/python's notebook, executed headless by a test
   parallel                          # GNU parallel: the sweep test's shards at once
   slurm-wlm munge                   # a single-node Slurm 22.05: tests/scripts/slurm_test.sh
   clang libclang-rt-14-dev          # libFuzzer and clang's sanitizers: scripts/test.sh's fuzzing

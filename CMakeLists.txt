@@ -82,6 +82,7 @@ add_library(mmbench_core SHARED
   src/config/safe_name.cc
   src/config/hash.cc
   src/scenario/load.cc
+  src/scenario/run_overrides.cc
   src/scenario/provenance.cc
   src/model/urdf_parse.cc
   src/model/urdf_chain.cc

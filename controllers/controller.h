@@ -58,6 +58,11 @@ class Controller {
   virtual void Reset(const MeasuredState& state) = 0;
   virtual void Update(const MeasuredState& state, const TaskReference& reference,
                       Eigen::VectorXd& tau) noexcept = 0;
+  // Why the controller cannot go on, or nullptr (the default): the episode asks after every
+  // Update and, given a reason, ends the run at once with status "failed" and this reason. The
+  // error channel of a controller whose Update can fail (the Python module's report their
+  // exceptions so); the text must live until the next call on the controller.
+  virtual const char* Failure() const noexcept { return nullptr; }
 };
 
 }  // namespace mmbench

@@ -21,6 +21,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "config/param_sections.h"
 #include "controllers/controller.h"
@@ -29,7 +30,7 @@ namespace mmbench {
 
 // Raised when the interface of controllers/ changes incompatibly; a plug-in built for another
 // is refused.
-constexpr int kPluginAbi = 1;
+constexpr int kPluginAbi = 2;
 
 using ControllerFactory = std::function<std::unique_ptr<Controller>(const ParamSections&)>;
 
@@ -41,6 +42,11 @@ class ControllerRegistrar {
   template <class S>
   void AddSection(const std::string& name, const std::string& help) {
     AddSectionDefaults(name, help, std::make_unique<ParamsOf<S>>());
+  }
+  // The same for a section whose fields are known only at run time (the Python module's).
+  void AddSection(const std::string& name, const std::string& help,
+                  std::unique_ptr<ParamSection> defaults) {
+    AddSectionDefaults(name, help, std::move(defaults));
   }
   // The controller `id` (the scenario's control.controller), made from the scenario's sections.
   virtual void AddController(const std::string& id, const std::string& help,

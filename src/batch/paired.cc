@@ -39,7 +39,7 @@ PairedDifference Pair(const std::map<std::uint64_t, const AblationRun*>& a,
     const auto found = b.find(seed);
     if (found == b.end()) continue;
     const AblationRun& run_b = *found->second;
-    const bool div_a = run_a->metrics.status.diverged(), div_b = run_b.metrics.status.diverged();
+    const bool div_a = run_a->metrics.status.stopped(), div_b = run_b.metrics.status.stopped();
     p.diverged_a += div_a;
     p.diverged_b += div_b;
     const Metric va = ForceMetric(run_a->metrics, metric), vb = ForceMetric(run_b.metrics, metric);

@@ -464,7 +464,7 @@ SweepReport RunSweep(const SweepOptions& o) {
       record["timing"] = {{"wall_seconds", outcome.wall_seconds},
                           {"realtime_factor", outcome.metrics.realtime_factor}};
     }
-    failed += outcome.failure || outcome.metrics.status.diverged();
+    failed += outcome.failure || outcome.metrics.status.stopped();
     WriteFileAtomic(dir + "/runs/" + r.id + "/metrics.json", record.dump(1) + "\n");
   };
   const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());

@@ -46,7 +46,7 @@ std::string MeanOf(const Ablation& a, const std::string& scenario, const std::st
                    double scale, Metric (*metric)(const RunMetrics&)) {
   std::vector<double> values;
   for (const AblationRun& r : a.runs) {
-    if (r.scenario != scenario || r.controller != id || r.metrics.status.diverged()) continue;
+    if (r.scenario != scenario || r.controller != id || r.metrics.status.stopped()) continue;
     if (const Metric v = metric(r.metrics)) values.push_back(scale * *v);
   }
   return values.empty() ? "n/a" : Fixed(Stats(values).mean, 1);
@@ -75,7 +75,7 @@ CellStats Cell(const Ablation& a, const std::string& scenario, const std::string
   for (const AblationRun& r : a.runs) {
     if (r.scenario != scenario || r.controller != controller) continue;
     const Metric v = ForceMetric(r.metrics, metric);
-    if (r.metrics.status.diverged()) {
+    if (r.metrics.status.stopped()) {
       ++diverged;
     } else if (!v) {
       ++missing;
@@ -195,19 +195,22 @@ std::string TableMarkdown(const Ablation& a) {
     md << '\n';
   }
 
-  // runs that did not end ok are listed: diverged ones are never averaged, degraded ones marked
-  for (const char* state : {"diverged", "degraded"}) {
+  // runs that did not end ok are listed: diverged and failed ones are never averaged (counted as
+  // diverged in their cells), degraded ones marked
+  for (const char* state : {"diverged", "failed", "degraded"}) {
     bool any = false;
     for (const AblationRun& r : a.runs) {
       if (r.metrics.status.state != state) continue;
       if (!any) {
-        md << (std::string(state) == "diverged"
-                   ? "\nDiverged runs (left out of the means):\n\n"
-                   : "\nDegraded runs (in the means, their cells marked):\n\n");
+        const std::string s = state;
+        md << (s == "diverged" ? "\nDiverged runs (left out of the means):\n\n"
+               : s == "failed" ? "\nFailed runs (the controller stopped them; left out of the "
+                                 "means, counted as diverged):\n\n"
+                               : "\nDegraded runs (in the means, their cells marked):\n\n");
       }
       any = true;
       md << "- " << r.scenario << ' ' << r.controller << " seed " << r.seed << ": ";
-      if (r.metrics.status.diverged()) md << "at t = " << Fixed(r.metrics.status.time, 3) << " s, ";
+      if (r.metrics.status.stopped()) md << "at t = " << Fixed(r.metrics.status.time, 3) << " s, ";
       md << r.metrics.status.reason << '\n';
     }
   }

@@ -13,14 +13,12 @@
 #include "record/timeseries.h"
 #include "record/write_file.h"
 #include "scenario/load.h"
+#include "scenario/run_overrides.h"
 #include "sim/run_scenario.h"
 
 namespace mmbench {
 Scenario LoadRunScenario(const RunOptions& o, bool warn) {
-  std::vector<std::string> overrides = o.sets;
-  if (o.seed) overrides.push_back("seed=" + std::to_string(*o.seed));
-  if (!o.controller.empty()) overrides.push_back("control.controller=" + o.controller);
-  const Scenario scenario = LoadScenario(o.scenario, overrides);
+  const Scenario scenario = LoadScenario(o.scenario, RunOverrides(o.sets, o.seed, o.controller));
   if (warn) {
     for (const std::string& w : WindowWarnings(scenario)) std::cerr << "warning: " << w << '\n';
   }
@@ -46,12 +44,12 @@ void Run(const RunOptions& o) {
 
   std::cerr << "mmbench run: " << scenario.name << " (" << scenario.control.controller << ", seed "
             << scenario.seed << "): " << metrics.status.state;
-  if (metrics.status.diverged()) std::cerr << " at t = " << metrics.status.time << " s";
+  if (metrics.status.stopped()) std::cerr << " at t = " << metrics.status.time << " s";
   if (!metrics.status.ok()) std::cerr << ": " << metrics.status.reason;
   std::cerr << "; " << result.physics_steps << " steps in " << result.wall_seconds << " s ("
             << result.realtime_factor << "x real time); wrote " << o.out << '\n'
             << rendered;
-  if (metrics.status.diverged()) throw CLI::RuntimeError(kExitDiverged);
+  if (metrics.status.stopped()) throw CLI::RuntimeError(kExitDiverged);
   if (!metrics.status.ok()) throw CLI::RuntimeError(kExitDegraded);
 }
 

@@ -5,9 +5,9 @@
 
 namespace mmbench {
 
-// Exit codes shared by every subcommand. kExitDiverged and kExitDegraded: the outputs are
-// written; kExitNotEvaluable: check-claims found no claim failing but some it cannot evaluate;
-// kExitNoDisplay: view found no display to open its window on.
+// Exit codes shared by every subcommand. kExitDiverged (a run diverged or its controller failed)
+// and kExitDegraded: the outputs are written; kExitNotEvaluable: check-claims found no claim
+// failing but some it cannot evaluate; kExitNoDisplay: view found no display to open its window on.
 enum ExitCode {
   kExitOk = 0,
   kExitFailure = 1,

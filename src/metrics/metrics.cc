@@ -457,7 +457,7 @@ Window ReadWindow(const nlohmann::json& j) {
 
 nlohmann::json ToJson(const RunMetrics& m) {
   nlohmann::json status = {{"state", m.status.state}};
-  if (m.status.state == "diverged") {
+  if (m.status.stopped()) {
     status["time"] = m.status.time;
     status["reason"] = m.status.reason;
   }
@@ -521,7 +521,7 @@ RunMetrics MetricsFromJson(const nlohmann::json& j) {
   RunMetrics m;
   const auto& status = j.at("status");
   m.status.state = status.at("state").get<std::string>();
-  if (m.status.state == "diverged") {
+  if (m.status.stopped()) {
     m.status.time = status.at("time").get<double>();
     m.status.reason = status.at("reason").get<std::string>();
   }

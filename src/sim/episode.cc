@@ -121,9 +121,7 @@ Episode::Episode(const Scene& scene, const NominalModel& nominal, const Scenario
 
 Episode::~Episode() = default;
 
-bool Episode::done() const {
-  return state_->k >= state_->steps || state_->result.status.diverged();
-}
+bool Episode::done() const { return state_->k >= state_->steps || state_->result.status.stopped(); }
 const mjData* Episode::data() const { return state_->data.get(); }
 const WallContactState& Episode::wall() const { return state_->wall.state(); }
 const TaskReference& Episode::reference() const { return state_->reference; }
@@ -144,6 +142,10 @@ bool Episode::Step() {
     e.task->At(d->time, e.reference);
     e.io.Measure(d, e.measured);
     e.controller.Update(e.measured, e.reference, e.tau);
+    if (const char* why = e.controller.Failure()) {
+      e.result.status = {"failed", d->time, why};
+      return true;
+    }
     e.io.ApplyTorques(e.tau, d);
     ++e.result.control_ticks;
   }

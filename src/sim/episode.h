@@ -15,14 +15,17 @@
 
 namespace mmbench {
 
-// How a run ended: "ok", "diverged" at `time` for `reason`, or (set by the metrics' health
-// checks) "degraded" for `reason`.
+// How a run ended: "ok", "diverged" at `time` for `reason`, "failed" at `time` when the controller
+// reported a failure (Controller::Failure, its text the reason), or (set by the metrics' health
+// checks) "degraded" for `reason`. A diverged or failed run stopped early and is never scored.
 struct RunStatus {
   std::string state = "ok";
   double time = 0.0;
   std::string reason;
   bool ok() const { return state == "ok"; }
   bool diverged() const { return state == "diverged"; }
+  bool failed() const { return state == "failed"; }
+  bool stopped() const { return diverged() || failed(); }
 };
 
 struct EpisodeResult {
@@ -60,7 +63,7 @@ class Episode {
   Episode& operator=(const Episode&) = delete;
 
   // One physics step (with its control tick, base command and record row when due); false,
-  // doing nothing, once the episode is over (its duration reached or diverged).
+  // doing nothing, once the episode is over (its duration reached, diverged or failed).
   bool Step();
   bool done() const;
 

@@ -210,6 +210,24 @@ target_link_libraries(mmbench PRIVATE mmbench_core mmbench_render mmbench_view m
 target_include_directories(mmbench PRIVATE src)
 set_target_properties(mmbench PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
+# the Python package mmbench (src/python/, docs/python.md): build/python/mmbench/, importable
+# with PYTHONPATH=build/python; the module links the very libmmbench.so the plug-ins use
+set(PYBIND11_FINDPYTHON ON)
+set(Python_EXECUTABLE /usr/bin/python3)
+find_package(pybind11 CONFIG QUIET)
+if(pybind11_FOUND)
+  pybind11_add_module(mmbench_python MODULE NO_EXTRAS
+    src/python/module.cc src/python/py_controller.cc src/python/dynamic_section.cc)
+  target_link_libraries(mmbench_python PRIVATE mmbench_core)
+  set(MMBENCH_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/mmbench)
+  set_target_properties(mmbench_python PROPERTIES OUTPUT_NAME _mmbench
+                        LIBRARY_OUTPUT_DIRECTORY ${MMBENCH_PYTHON_DIR}
+                        INSTALL_RPATH "$ORIGIN/../../../../${CMAKE_INSTALL_LIBDIR}")
+  configure_file(src/python/__init__.py ${MMBENCH_PYTHON_DIR}/__init__.py COPYONLY)
+else()
+  message(STATUS "pybind11 not found (Debian: python3-pybind11): the Python module is not built")
+endif()
+
 # cmake --install: the executable, the library, the headers a controller plug-in includes,
 # models/ and scenarios/, and find_package(mmbench) (cmake/mmbenchConfig.cmake.in)
 install(TARGETS mmbench mmbench_core EXPORT mmbenchTargets
@@ -222,6 +240,12 @@ endforeach()
 install(FILES controllers/controller.h controllers/plugin.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mmbench/controllers)
 install(DIRECTORY models scenarios DESTINATION ${MMBENCH_INSTALL_DATADIR})
+# the Python package: PREFIX/lib/python3/dist-packages/mmbench (Debian's path for /usr/bin/python3)
+if(pybind11_FOUND)
+  set(MMBENCH_PYTHON_INSTALL_DIR lib/python3/dist-packages/mmbench)
+  install(TARGETS mmbench_python LIBRARY DESTINATION ${MMBENCH_PYTHON_INSTALL_DIR})
+  install(FILES src/python/__init__.py DESTINATION ${MMBENCH_PYTHON_INSTALL_DIR})
+endif()
 include(CMakePackageConfigHelpers)
 set(MMBENCH_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/mmbench)
 install(EXPORT mmbenchTargets NAMESPACE mmbench:: DESTINATION ${MMBENCH_CMAKE_DIR})

@@ -137,3 +137,21 @@ add_test(NAME paper_tables
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/paper_tables_test.sh
                  $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR})
 set_tests_properties(paper_tables PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE LABELS "paper;long")
+
+# the Python package (tests/python/, pytest): registered when the module is built and pytest is
+# there (Debian: python3-pytest, python3-numpy, python3-pandas)
+if(TARGET mmbench_python)
+  execute_process(COMMAND /usr/bin/python3 -c "import pytest, numpy, pandas"
+                  RESULT_VARIABLE MMBENCH_PYTEST_MISSING OUTPUT_QUIET ERROR_QUIET)
+  if(MMBENCH_PYTEST_MISSING)
+    message(STATUS "pytest, numpy or pandas missing for /usr/bin/python3: no Python tests")
+  else()
+    foreach(name run ablation controller)
+      add_test(NAME python_${name}
+               COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
+                       ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)
+      set_tests_properties(python_${name} PROPERTIES ENVIRONMENT
+        "PYTHONPATH=${CMAKE_BINARY_DIR}/python;MMBENCH_BINARY=$<TARGET_FILE:mmbench>;MMBENCH_SOURCE_DIR=${CMAKE_SOURCE_DIR}")
+    endforeach()
+  endif()
+endif()

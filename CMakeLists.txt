@@ -215,7 +215,10 @@ set_target_properties(mmbench PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTA
 set(PYBIND11_FINDPYTHON ON)
 set(Python_EXECUTABLE /usr/bin/python3)
 find_package(pybind11 CONFIG QUIET)
-if(pybind11_FOUND)
+if(MMBENCH_SANITIZE OR MMBENCH_FUZZ)
+  # Debian's interpreter is not built with the sanitizers, whose runtime must load first
+  message(STATUS "sanitized build: the Python module is not built")
+elseif(pybind11_FOUND)
   pybind11_add_module(mmbench_python MODULE NO_EXTRAS
     src/python/module.cc src/python/py_controller.cc src/python/dynamic_section.cc)
   target_link_libraries(mmbench_python PRIVATE mmbench_core)
@@ -241,7 +244,7 @@ install(FILES controllers/controller.h controllers/plugin.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mmbench/controllers)
 install(DIRECTORY models scenarios DESTINATION ${MMBENCH_INSTALL_DATADIR})
 # the Python package: PREFIX/lib/python3/dist-packages/mmbench (Debian's path for /usr/bin/python3)
-if(pybind11_FOUND)
+if(TARGET mmbench_python)
   set(MMBENCH_PYTHON_INSTALL_DIR lib/python3/dist-packages/mmbench)
   install(TARGETS mmbench_python LIBRARY DESTINATION ${MMBENCH_PYTHON_INSTALL_DIR})
   install(FILES src/python/__init__.py DESTINATION ${MMBENCH_PYTHON_INSTALL_DIR})

@@ -1,6 +1,8 @@
 // Controller plug-ins through the command line: the example plug-in (a task-space PD with its
 // own parameter section) runs beside the built-in controllers, its section is checked at file,
 // line and key like a built-in one and written back, and plug-ins that would clash are refused.
+#include "controllers/plugin.h"
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -100,13 +102,13 @@ TEST(PluginTest, WithoutItTheSectionAndTheControllerAreUnknownWithAHint) {
 
 TEST(PluginTest, OneThatWouldClashIsRefusedBeforeAnythingRuns) {
   TempDir dir("plugin_refused");
-  for (const auto& [kind, reason] : {
-           std::pair{"other_abi", "built for plug-in interface 2"},
-           std::pair{"scenario_key", "its section 'task' is a key of the scenario itself"},
-           std::pair{"built_in_id", "its controller id 'C1' is registered already"},
-           std::pair{"unsafe_id", "its controller id '../escape' is no safe name"},
-           std::pair{"no_controller", "it registers no controller"},
-           std::pair{"throws", "its registration failed: parameter section 'thrower' added twice"},
+  for (const auto& [kind, reason] : std::vector<std::pair<std::string, std::string>>{
+           {"other_abi", "built for plug-in interface " + std::to_string(kPluginAbi + 1)},
+           {"scenario_key", "its section 'task' is a key of the scenario itself"},
+           {"built_in_id", "its controller id 'C1' is registered already"},
+           {"unsafe_id", "its controller id '../escape' is no safe name"},
+           {"no_controller", "it registers no controller"},
+           {"throws", "its registration failed: parameter section 'thrower' added twice"},
        }) {
     const std::string lib = std::string(REFUSED_PLUGIN_DIR) + "/librefused_" + kind + ".so";
     const testing::Outcome out = RunMmbench("run " + kScenario + " --plugin " + lib + " --out " +

@@ -146,6 +146,12 @@ if(TARGET mmbench_python)
   if(MMBENCH_PYTEST_MISSING)
     message(STATUS "pytest, numpy or pandas missing for /usr/bin/python3: no Python tests")
   else()
+    # the README's Python route, literally, and the example notebook executed headless (50
+    # runs; label long)
+    add_test(NAME python_route
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/python_route_test.sh
+                     ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+    set_tests_properties(python_route PROPERTIES TIMEOUT 900 LABELS long SKIP_RETURN_CODE 77)
     foreach(name run ablation controller)
       add_test(NAME python_${name}
                COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider

@@ -43,4 +43,14 @@ mapfile -t scenarios < <(find "$prefix/share/mmbench/scenarios" -name '*.yaml' |
   --out hold 2>/dev/null
 grep -q "scene: \"$prefix/share/mmbench/models/scene.xml\"" hold/scenario.resolved.yaml ||
   fail "the installed mmbench does not read its installed models"
+# the installed Python package, when this build has one, on the installed library
+if [ -d "$prefix/lib/python3/dist-packages/mmbench" ]; then
+  read -r state lib < <(PYTHONPATH="$prefix/lib/python3/dist-packages" /usr/bin/python3 -c "
+import mmbench
+r = mmbench.run('$prefix/share/mmbench/scenarios/hold.yaml', overrides={'duration': 0.01})
+print(r.status['state'], [l.split()[-1] for l in open('/proc/self/maps') if 'libmmbench.so' in l][0])")
+  [ "$state" = ok ] || fail "the installed Python package ran to $state"
+  [ "$(realpath "$lib")" = "$(realpath "$prefix/lib/libmmbench.so")" ] ||
+    fail "the installed Python package loads $lib, not the installed library"
+fi
 echo "plugin route: ok"

@@ -88,10 +88,12 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
       RunSpec spec;
       RunOutcome outcome;
       Timeseries record;
+      // held until the watcher has finished: it draws the scene's model to the end
+      std::shared_ptr<const SharedScene> shared;
       std::optional<GuardedWatcher> watcher;
       try {
         const int scene = plan.scene_of(i);
-        const std::shared_ptr<const SharedScene> shared = scenes.Acquire(
+        shared = scenes.Acquire(
             scene, [&] { return std::make_shared<const SharedScene>(plan.scene(scene)); });
         spec = plan.spec(i, shared->scenario);
         record = Timeseries(shared->scene.index().arm_joints());

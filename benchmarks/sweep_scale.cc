@@ -1,7 +1,7 @@
 // A sweep of many very short runs through 2 shards (one process each, --jobs 1) and a merge, at
 // each grid size asked: the peak memory of each process (getrusage of the children), CPU time
-// per run and what of it is outside the runs' episodes, and the merge's time. A benchmark, not
-// a test:
+// per run and what of it is outside the runs' simulated steps (loading, scenes, hashes, metrics,
+// records, summaries), and the merge's time. A benchmark, not a test:
 //   build/benchmarks/sweep_scale [runs ...]     (default 1000 10000; MMBENCH=path: another build)
 // Each grid point has 10 seeds of one controller, so the grid points grow with the runs.
 #include <fcntl.h>
@@ -55,14 +55,17 @@ Child Wait(pid_t pid, std::chrono::steady_clock::time_point start) {
           seconds(usage.ru_utime) + seconds(usage.ru_stime), usage.ru_maxrss / 1024.0};
 }
 
-// the mean of the runs' own wall_seconds (episode and metrics) over up to 1000 of them
+constexpr double kDuration = 0.01;  // s, simulated by each run
+
+// the mean time of the runs' simulated steps (physics, controller, recording: the loop's time,
+// the run's duration over its realtime_factor) over up to 1000 of them
 double EpisodeSeconds(const fs::path& shard) {
   double sum = 0.0;
   int n = 0;
   for (const fs::directory_entry& e : fs::directory_iterator(shard / "runs")) {
     if (n == 1000) break;
     std::ifstream in(e.path() / "metrics.json");
-    sum += nlohmann::json::parse(in).at("timing").at("wall_seconds").get<double>();
+    sum += kDuration / nlohmann::json::parse(in).at("timing").at("realtime_factor").get<double>();
     ++n;
   }
   return n ? sum / n : 0.0;
@@ -89,7 +92,7 @@ int main(int argc, char** argv) {
     const std::string file = (dir / "scale.yaml").string();
     std::ofstream(file) << "name: scale\nscenario: " << MMBENCH_SOURCE_DIR
                         << "/scenarios/paper/low_dynamic.yaml\ncontrollers: [C1]\nseeds: " << seeds
-                        << "\nseed: 1\nset: [duration=0.01]\naxes:\n"
+                        << "\nseed: 1\nset: [duration=" << kDuration << "]\naxes:\n"
                         << "  - {key: wall.stiffness, range: {from: 1000, to: 5000, steps: "
                         << points << "}}\n";
 

@@ -57,6 +57,13 @@ std::string Coordinates(const std::vector<SweepAxis>& axes, const std::vector<st
   return text;
 }
 
+// the values of each axis of the grid
+std::vector<std::vector<std::string>> AxisValues(const Sweep& s) {
+  std::vector<std::vector<std::string>> axes;
+  for (const SweepAxis& a : s.axes) axes.push_back(a.values);
+  return axes;
+}
+
 // the scenario overrides of a grid point (without controller and seed)
 std::vector<std::string> PointOverrides(const Sweep& s, const std::vector<std::string>& values) {
   std::vector<std::string> overrides = s.set;
@@ -117,15 +124,15 @@ void Flatten(const nlohmann::json& j, const std::string& prefix,
   }
 }
 
-// the runs that sweep.json's sweep describes, in run order
-std::vector<SweepRun> RunsOf(const nlohmann::json& canonical) {
+// the grid, controllers and seeds of sweep.json's sweep, from which its runs are made
+Sweep RunsOf(const nlohmann::json& canonical) {
   Sweep s;
   s.controllers = canonical.at("controllers").get<std::vector<std::string>>();
   s.seeds = canonical.at("seeds");
   s.seed = canonical.at("seed");
   for (const nlohmann::json& a : canonical.at("axes"))
     s.axes.push_back({a.at("key"), a.at("values")});
-  return SweepRuns(s);
+  return s;
 }
 
 // the record of a run present in `dir`, without its wall-clock figures (the summaries depend on
@@ -141,10 +148,13 @@ nlohmann::json RunRecord(const std::string& path) {
 void WriteSummaries(const std::string& dir) {
   const nlohmann::json sweep_json = ReadSweepJson(dir);
   const nlohmann::json& sweep = sweep_json.at("sweep");
-  std::vector<std::string> present;
-  for (const SweepRun& r : RunsOf(sweep)) {
-    const std::string path = dir + "/runs/" + r.id + "/metrics.json";
-    if (fs::exists(path)) present.push_back(path);
+  const Sweep runs = RunsOf(sweep);
+  const auto record_of = [&](size_t i) {
+    return dir + "/runs/" + SweepRunAt(runs, i).id + "/metrics.json";
+  };
+  std::vector<size_t> present;  // the runs whose record is there, by index
+  for (size_t i = 0; i < SweepRunCount(runs); ++i) {
+    if (fs::exists(record_of(i))) present.push_back(i);
   }
 
   // summary.csv's columns: the union of the numeric metrics, in order of first appearance
@@ -152,8 +162,8 @@ void WriteSummaries(const std::string& dir) {
   std::vector<std::string> columns;
   std::set<std::string> known;
   SweepTables tables(sweep);
-  for (const std::string& path : present) {
-    const nlohmann::json r = RunRecord(path);
+  for (const size_t i : present) {
+    const nlohmann::json r = RunRecord(record_of(i));
     failed += r.at("status") == "failed" || r.at("status") == "diverged";
     degraded += r.at("status") == "degraded";
     std::vector<std::pair<std::string, double>> flat;
@@ -186,7 +196,7 @@ void WriteSummaries(const std::string& dir) {
   csv.Write(header.str() + '\n');
 
   for (size_t i = 0; i < present.size(); ++i) {
-    const nlohmann::json r = RunRecord(present[i]);
+    const nlohmann::json r = RunRecord(record_of(present[i]));
     // the record as summary.json's "runs" holds it: two spaces deeper
     std::string text = r.dump(1);
     for (size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at + 3)) {
@@ -217,9 +227,7 @@ void WriteSummaries(const std::string& dir) {
   csv.Write("# " + provenance + '\n');
   json.Commit();
   csv.Commit();
-  for (const TableFile& t : tables.Files(provenance)) {
-    WriteFileAtomic(dir + "/tables/" + t.name, t.text);
-  }
+  tables.Write(dir + "/tables", provenance);
 }
 
 // what sweep.json holds
@@ -348,29 +356,23 @@ std::uint64_t DeriveSeed(std::uint64_t sweep_seed, const std::vector<SweepAxis>&
                  Coordinates(axes, values, seed_index));
 }
 
-std::vector<SweepRun> SweepRuns(const Sweep& s) {
-  std::vector<std::vector<std::string>> axes;
-  for (const SweepAxis& a : s.axes) axes.push_back(a.values);
-  const std::vector<std::vector<std::string>> points = GridPoints(axes);
-  std::vector<SweepRun> runs;
-  for (size_t point = 0; point < points.size(); ++point) {
-    const std::vector<std::string>& values = points[point];
-    for (const std::string& controller : s.controllers) {
-      for (int k = 1; k <= s.seeds; ++k) {
-        SweepRun r;
-        r.index = runs.size();
-        r.point = point;
-        r.values = values;
-        r.controller = controller;
-        r.seed_index = k;
-        r.seed = DeriveSeed(s.seed, s.axes, values, k);
-        r.id = SafeName(controller) + "_s" + std::to_string(k) + "_" +
-               Hex(Fnv1a64("controller=" + controller + "\n" + Coordinates(s.axes, values, k)));
-        runs.push_back(std::move(r));
-      }
-    }
-  }
-  return runs;
+size_t SweepRunCount(const Sweep& s) {
+  return GridSize(AxisValues(s)) * s.controllers.size() * s.seeds;
+}
+
+SweepRun SweepRunAt(const Sweep& s, size_t index) {
+  const size_t per_point = s.controllers.size() * s.seeds;
+  SweepRun r;
+  r.index = index;
+  r.point = index / per_point;
+  r.values = GridPoint(AxisValues(s), r.point);
+  r.controller = s.controllers[index % per_point / s.seeds];
+  r.seed_index = static_cast<int>(index % s.seeds) + 1;
+  r.seed = DeriveSeed(s.seed, s.axes, r.values, r.seed_index);
+  r.id = SafeName(r.controller) + "_s" + std::to_string(r.seed_index) + "_" +
+         Hex(Fnv1a64("controller=" + r.controller + "\n" +
+                     Coordinates(s.axes, r.values, r.seed_index)));
+  return r;
 }
 
 void ParseShard(const std::string& text, int* shard, int* shards) {
@@ -390,8 +392,8 @@ void ParseShard(const std::string& text, int* shard, int* shards) {
 
 SweepReport RunSweep(const SweepOptions& o) {
   const Sweep sweep = LoadSweep(o.file);
-  const std::vector<SweepRun> all = SweepRuns(sweep);
-  const nlohmann::json sweep_json = SweepJson(sweep, all.size());
+  const size_t total = SweepRunCount(sweep);
+  const nlohmann::json sweep_json = SweepJson(sweep, total);
   OutputDir out = ClaimDir(o.out, sweep_json, "sweep", o.force);
   const std::string dir = out.staging();
   if (!fs::exists(dir + "/sweep.json")) {
@@ -400,33 +402,33 @@ SweepReport RunSweep(const SweepOptions& o) {
 
   // this shard's runs that are not finished yet, one shared scenario per grid point
   SweepReport report;
-  std::vector<const SweepRun*> todo;
-  for (const SweepRun& r : all) {
-    if (static_cast<int>(r.index % o.shards) != o.shard - 1) continue;
+  std::vector<size_t> todo;  // by index
+  for (size_t i = o.shard - 1; i < total; i += o.shards) {
     ++report.total;
-    const std::string run_dir = dir + "/runs/" + r.id;
+    const std::string run_dir = dir + "/runs/" + SweepRunAt(sweep, i).id;
     if (fs::exists(run_dir + "/metrics.json")) {
       ++report.skipped;
     } else {
       fs::remove_all(run_dir);  // what an interrupted run may have left: a temporary file
-      todo.push_back(&r);
+      todo.push_back(i);
     }
   }
   // one scene per grid point; a run's scenario is its point's with its controller and seed
   const size_t runs_per_point = sweep.controllers.size() * sweep.seeds;  // consecutive runs
+  const std::vector<std::vector<std::string>> axes = AxisValues(sweep);
   BatchPlan plan;
   plan.runs = todo.size();
-  plan.scenes = all.size() / runs_per_point;
-  plan.scene_of = [&](size_t i) { return static_cast<int>(todo[i]->point); };
+  plan.scenes = total / runs_per_point;
+  plan.scene_of = [&](size_t i) { return static_cast<int>(todo[i] / runs_per_point); };
   plan.scene = [&](int point) {
-    return LoadScenario(sweep.scenario_file,
-                        PointOverrides(sweep, all[point * runs_per_point].values));
+    return LoadScenario(sweep.scenario_file, PointOverrides(sweep, GridPoint(axes, point)));
   };
   plan.spec = [&](size_t i, const Scenario& point) {
+    const SweepRun r = SweepRunAt(sweep, todo[i]);
     RunSpec spec;
     spec.scenario = point;
-    spec.scenario.control.controller = todo[i]->controller;
-    spec.scenario.seed = todo[i]->seed;
+    spec.scenario.control.controller = r.controller;
+    spec.scenario.seed = r.seed;
     return spec;
   };
 
@@ -434,12 +436,12 @@ SweepReport RunSweep(const SweepOptions& o) {
   // by the first of the point's runs to end (they all have its scenario but for the controller
   // and seed; when its scene failed to build, none of them needs a hash)
   std::vector<int> runs_of_point(plan.scenes, 0);
-  for (const SweepRun* r : todo) ++runs_of_point[r->point];
+  for (const size_t i : todo) ++runs_of_point[i / runs_per_point];
   SharedCache<ScenarioHashes> hashes(std::move(runs_of_point));
   std::atomic<int> failed{0};
   const RunDone write = [&](size_t i, const RunSpec& spec, const RunOutcome& outcome,
                             const Timeseries&) {
-    const SweepRun& r = *todo[i];
+    const SweepRun r = SweepRunAt(sweep, todo[i]);
     const std::shared_ptr<const ScenarioHashes> point =
         hashes.Acquire(static_cast<int>(r.point),
                        [&] { return std::make_shared<const ScenarioHashes>(spec.scenario); });

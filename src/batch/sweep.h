@@ -99,8 +99,12 @@ Sweep LoadSweep(const std::string& path);
 // Throws InputError when it is no YAML map.
 bool IsSweepFile(const std::string& path);
 
-// Every run: grid points (last axis fastest) x controllers x seeds.
-std::vector<SweepRun> SweepRuns(const Sweep& sweep);
+// The runs, in order: grid points (last axis fastest) x controllers x seeds.
+size_t SweepRunCount(const Sweep& sweep);
+
+// Run `index` (0 <= index < SweepRunCount) of that order, made from the index alone: no list of
+// the runs is ever held, whatever the size of the grid.
+SweepRun SweepRunAt(const Sweep& sweep, size_t index);
 
 // The seed of the runs at this grid point and seed index, independent of the other runs of the
 // sweep. The controllers share it, so that they meet the same base motion and noise (paired

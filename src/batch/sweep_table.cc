@@ -7,6 +7,7 @@
 
 #include "batch/table.h"
 #include "config/yaml_writer.h"
+#include "record/write_file.h"
 
 namespace mmbench {
 namespace {
@@ -99,18 +100,19 @@ std::string CellText(const SweepCell& c, int digits) {
 
 }  // namespace
 
-std::vector<std::vector<std::string>> GridPoints(
-    const std::vector<std::vector<std::string>>& axes) {
-  std::vector<std::vector<std::string>> points;
-  std::vector<size_t> digit(axes.size(), 0);  // the grid point as an odometer
-  while (true) {
-    std::vector<std::string> point;
-    for (size_t a = 0; a < axes.size(); ++a) point.push_back(axes[a][digit[a]]);
-    points.push_back(std::move(point));
-    size_t a = axes.size();
-    while (a > 0 && ++digit[a - 1] == axes[a - 1].size()) digit[--a] = 0;
-    if (a == 0) return points;
+size_t GridSize(const std::vector<std::vector<std::string>>& axes) {
+  size_t n = 1;
+  for (const std::vector<std::string>& values : axes) n *= values.size();
+  return n;
+}
+
+std::vector<std::string> GridPoint(const std::vector<std::vector<std::string>>& axes, size_t k) {
+  std::vector<std::string> point(axes.size());
+  for (size_t a = axes.size(); a-- > 0;) {
+    point[a] = axes[a][k % axes[a].size()];
+    k /= axes[a].size();
   }
+  return point;
 }
 
 // the runs by grid point (axis values in sweep order) and controller
@@ -137,7 +139,8 @@ void SweepTables::Add(const nlohmann::json& r) {
   }
 }
 
-std::vector<TableFile> SweepTables::Files(const std::string& provenance) const {
+std::vector<std::string> SweepTables::Write(const std::string& folder,
+                                            const std::string& provenance) const {
   const nlohmann::json& sweep = sweep_;
   std::vector<std::string> keys;
   std::vector<std::vector<std::string>> values;
@@ -148,7 +151,7 @@ std::vector<TableFile> SweepTables::Files(const std::string& provenance) const {
   const std::vector<std::string> controllers = sweep.at("controllers");
   const auto& cells = cells_->runs;
 
-  std::vector<TableFile> files;
+  std::vector<std::string> names;
   for (size_t axis = 0; axis < keys.size(); ++axis) {
     // the columns before the controllers: the other axes in sweep order, then this one
     std::vector<size_t> order;
@@ -156,17 +159,23 @@ std::vector<TableFile> SweepTables::Files(const std::string& provenance) const {
       if (a != axis) order.push_back(a);
     }
     order.push_back(axis);
-    // every grid point, this axis fastest, its values back in sweep order
+    // the grid points, this axis fastest
     std::vector<std::vector<std::string>> ordered;
     for (size_t a : order) ordered.push_back(values[a]);
-    std::vector<std::vector<std::string>> rows;
-    for (const std::vector<std::string>& p : GridPoints(ordered)) {
-      std::vector<std::string> point(keys.size());
-      for (size_t i = 0; i < order.size(); ++i) point[order[i]] = p[i];
-      rows.push_back(std::move(point));
-    }
 
+    // axis keys are scenario key paths (letters, digits, '_', '.', and [i] for a list element),
+    // checked when the sweep loads: safe as file names
+    names.push_back(keys[axis] + ".md");
+    names.push_back(keys[axis] + ".csv");
+    AtomicFile md_file(folder + "/" + names[names.size() - 2]);
+    AtomicFile csv_file(folder + "/" + names.back());
     std::ostringstream md, csv;
+    const auto flush = [&] {
+      md_file.Write(md.str());
+      csv_file.Write(csv.str());
+      md.str("");
+      csv.str("");
+    };
     md << "# " << sweep.at("name").get<std::string>() << ": " << keys[axis]
        << "\n\nMean ± standard deviation over the seeds of the runs that did not diverge and have "
           "the metric (the mean alone when one did); runs that diverged or failed are counted in "
@@ -184,7 +193,10 @@ std::vector<TableFile> SweepTables::Files(const std::string& provenance) const {
       md << "\n|";
       for (size_t i = 0; i < order.size() + controllers.size(); ++i) md << "---|";
       md << '\n';
-      for (const std::vector<std::string>& point : rows) {
+      for (size_t row = 0; row < GridSize(ordered); ++row) {
+        const std::vector<std::string> p = GridPoint(ordered, row);
+        std::vector<std::string> point(keys.size());  // its values back in sweep order
+        for (size_t i = 0; i < order.size(); ++i) point[order[i]] = p[i];
         md << '|';
         for (size_t a : order) md << ' ' << point[a] << " |";
         for (const std::string& c : controllers) {
@@ -199,16 +211,16 @@ std::vector<TableFile> SweepTables::Files(const std::string& provenance) const {
               << cell.stats.degraded << ',' << cell.stats.missing << '\n';
         }
         md << '\n';
+        flush();
       }
     }
     md << '\n' << provenance << '\n';
     csv << "# " << provenance << '\n';
-    // axis keys are scenario key paths (letters, digits, '_', '.', and [i] for a list element),
-    // checked when the sweep loads: safe as file names
-    files.push_back({keys[axis] + ".md", md.str()});
-    files.push_back({keys[axis] + ".csv", csv.str()});
+    flush();
+    md_file.Commit();
+    csv_file.Commit();
   }
-  return files;
+  return names;
 }
 
 }  // namespace mmbench

@@ -11,13 +11,12 @@
 
 namespace mmbench {
 
-struct TableFile {
-  std::string name;  // relative to the tables folder, e.g. "wall.stiffness.md"
-  std::string text;
-};
+// The number of combinations of the axes' values (one list per axis, none empty).
+size_t GridSize(const std::vector<std::vector<std::string>>& axes);
 
-// Every combination of the axes' values (one list per axis, none empty), the last axis fastest.
-std::vector<std::vector<std::string>> GridPoints(const std::vector<std::vector<std::string>>& axes);
+// Combination `k` (0 <= k < GridSize) of the axes' values, the last axis fastest: made from `k`
+// alone, so that a grid of any size is never held.
+std::vector<std::string> GridPoint(const std::vector<std::vector<std::string>>& axes, size_t k);
 
 // The tables, built one run at a time: what a run adds is its cell's counts and headline values.
 class SweepTables {
@@ -29,9 +28,10 @@ class SweepTables {
   // a run's record (runs/*/metrics.json), in run order
   void Add(const nlohmann::json& run);
 
-  // `provenance`: the line that ends each table (software versions and the sweep's hash). The
-  // same records give the same bytes.
-  std::vector<TableFile> Files(const std::string& provenance) const;
+  // Writes each table into `folder`, row by row (atomically, record/write_file.h); `provenance`:
+  // the line that ends each table (software versions and the sweep's hash). The same records
+  // give the same bytes. Returns the files' names, in the order written.
+  std::vector<std::string> Write(const std::string& folder, const std::string& provenance) const;
 
  private:
   struct Cells;

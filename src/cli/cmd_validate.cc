@@ -22,7 +22,7 @@ void SetupValidateCommand(CLI::App& app) {
     for (const std::string& f : *files) {
       try {
         if (IsSweepFile(f)) {
-          std::cout << f << ": ok (a sweep of " << SweepRuns(LoadSweep(f)).size() << " runs)\n";
+          std::cout << f << ": ok (a sweep of " << SweepRunCount(LoadSweep(f)) << " runs)\n";
         } else {
           const Scenario s = LoadScenario(f);
           std::cout << f << ": ok\n";

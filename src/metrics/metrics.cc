@@ -94,9 +94,13 @@ std::vector<double> SampleTimes(const Scenario& s, double horizon) {
   const long steps = std::lround(horizon / s.physics.timestep);
   const long every = std::lround(s.output.record_period / s.physics.timestep);
   std::vector<double> times;
+  times.reserve(steps / every + 1);
   double t = 0.0;
-  for (long k = 0; k < steps; ++k) {
-    if (k % every == 0) times.push_back(t);
+  for (long k = 0, next = 0; k < steps; ++k) {
+    if (k == next) {
+      times.push_back(t);
+      next += every;
+    }
     t += s.physics.timestep;
   }
   return times;
@@ -107,8 +111,25 @@ std::vector<double> PlannedSampleTimes(const Scenario& s) {
   return SampleTimes(s, std::max({s.duration, s.task.release_start, s.task.release_end}));
 }
 
+// how many of `times` (ascending) the window holds: the union of its intervals, each counted by
+// bisection
 long CountIn(const std::vector<double>& times, const Window& w) {
-  return std::count_if(times.begin(), times.end(), [&w](double t) { return w.Holds(t); });
+  Intervals merged;
+  Intervals sorted = w.intervals;
+  std::sort(sorted.begin(), sorted.end());
+  for (const auto& [a, b] : sorted) {
+    if (!merged.empty() && a <= merged.back().second) {
+      merged.back().second = std::max(merged.back().second, b);
+    } else {
+      merged.emplace_back(a, b);
+    }
+  }
+  long n = 0;
+  for (const auto& [a, b] : merged) {
+    const auto from = std::lower_bound(times.begin(), times.end(), a);
+    n += std::max<long>(0, std::lower_bound(from, times.end(), b) - from);
+  }
+  return n;
 }
 
 std::vector<Window*> All(Windows& w) {

@@ -82,6 +82,13 @@ TEST(SweepFile, BadFilesNameFileLineAndKey) {
   }
 }
 
+// every run of the sweep, in order
+std::vector<SweepRun> AllRuns(const Sweep& s) {
+  std::vector<SweepRun> runs;
+  for (size_t i = 0; i < SweepRunCount(s); ++i) runs.push_back(SweepRunAt(s, i));
+  return runs;
+}
+
 TEST(SweepFile, RunListAndSeedsAreDeterministicAndIndependent) {
   const TempDir dir("sweep_runs");
   const Sweep a = LoadSweep(
@@ -90,7 +97,7 @@ TEST(SweepFile, RunListAndSeedsAreDeterministicAndIndependent) {
   const Sweep b = LoadSweep(Write(
       dir.path() / "b.yaml", SweepText("  - {key: wall.damping, range: {from: 100, to: 300, "
                                        "steps: 3}}\n  - {key: wall.stiffness, values: [5000]}\n")));
-  const std::vector<SweepRun> runs_a = SweepRuns(a), runs_b = SweepRuns(b);
+  const std::vector<SweepRun> runs_a = AllRuns(a), runs_b = AllRuns(b);
   ASSERT_EQ(runs_a.size(), 2u * 2u * 2u);
   ASSERT_EQ(runs_b.size(), 3u * 1u * 2u);
   EXPECT_EQ(b.axes[0].values, (std::vector<std::string>{"100", "200", "300"}));
@@ -99,7 +106,7 @@ TEST(SweepFile, RunListAndSeedsAreDeterministicAndIndependent) {
   EXPECT_EQ(runs_a[2].values, (std::vector<std::string>{"1000", "100"}));
   EXPECT_EQ(runs_a[3].seed_index, 2);
   for (size_t i = 0; i < runs_a.size(); ++i) EXPECT_EQ(runs_a[i].index, i);
-  EXPECT_EQ(SweepRuns(a)[5].seed, runs_a[5].seed);
+  EXPECT_EQ(SweepRunAt(a, 5).seed, runs_a[5].seed);
 
   // (stiffness 5000, damping 100, C4, seed k) is in both sweeps, with the same seed and id
   for (int k = 1; k <= 2; ++k) {
@@ -118,7 +125,7 @@ TEST(SweepFile, RunListAndSeedsAreDeterministicAndIndependent) {
   std::string text = SweepText("  - {key: wall.stiffness, values: [1000]}\n");
   text.replace(text.find("[C4]"), 4, "[C1, C4]");
   const Sweep two = LoadSweep(Write(dir.path() / "two.yaml", text));
-  const std::vector<SweepRun> runs_two = SweepRuns(two);
+  const std::vector<SweepRun> runs_two = AllRuns(two);
   ASSERT_EQ(runs_two.size(), 4u);
   EXPECT_EQ(runs_two[0].controller, "C1");
   EXPECT_EQ(runs_two[2].controller, "C4");
@@ -127,7 +134,7 @@ TEST(SweepFile, RunListAndSeedsAreDeterministicAndIndependent) {
 
   // the committed smoke sweep: 2 x 2 grid points x 2 controllers x 2 seeds
   const std::string smoke = std::string(MMBENCH_SOURCE_DIR) + "/scenarios/sweeps/smoke.yaml";
-  EXPECT_EQ(SweepRuns(LoadSweep(smoke)).size(), 16u);
+  EXPECT_EQ(SweepRunCount(LoadSweep(smoke)), 16u);
 }
 
 // one grid axis of 2 values x C4 x 2 seeds: 4 short runs
@@ -164,7 +171,7 @@ TEST(Sweep, SameResultWhateverJobsResumedOrSharded) {
   EXPECT_TRUE(fs::exists(one / "tables" / "wall.stiffness.csv"));
 
   // resumed: only the deleted run is computed again, and the result is the same
-  const std::vector<SweepRun> runs = SweepRuns(LoadSweep(file));
+  const std::vector<SweepRun> runs = AllRuns(LoadSweep(file));
   const fs::path kept = one / "runs" / runs[0].id / "metrics.json";
   const std::string kept_text = ReadFile(kept);  // with its wall-clock time: rewritten would differ
   fs::remove(one / "runs" / runs[2].id / "metrics.json");
@@ -319,12 +326,18 @@ TEST(SweepTable, CellsCountDivergedAndFailedRunsNeverAveragingThemDegradedAndNul
   with_null.back()["metrics"]["force"]["rmse"] = nullptr;  // too little of its window recorded
   SweepTables tables(sweep);
   for (const nlohmann::json& r : with_null) tables.Add(r);
-  const std::vector<TableFile> files = tables.Files("provenance line");
-  ASSERT_EQ(files.size(), 4u);
-  EXPECT_EQ(files[0].name, "wall.stiffness.md");
-  EXPECT_EQ(files[1].name, "wall.stiffness.csv");
-  EXPECT_EQ(files[2].name, "wall.damping.md");
-  const std::string& md = files[0].text;
+  const TempDir dir("sweep_tables");
+  const std::vector<std::string> names = tables.Write(dir.path().string(), "provenance line");
+  EXPECT_EQ(names, (std::vector<std::string>{"wall.stiffness.md", "wall.stiffness.csv",
+                                             "wall.damping.md", "wall.damping.csv"}));
+  std::vector<std::string> written;  // nothing else, no temporary file left
+  for (const fs::directory_entry& e : fs::directory_iterator(dir.path())) {
+    written.push_back(e.path().filename().string());
+  }
+  std::sort(written.begin(), written.end());
+  EXPECT_EQ(written, (std::vector<std::string>{"wall.damping.csv", "wall.damping.md",
+                                               "wall.stiffness.csv", "wall.stiffness.md"}));
+  const std::string md = ReadFile(dir.path() / names[0]);
   // the other axis first, this one fastest; the std over 2 seeds; the diverged run left out
   for (const char* row : {
            "| wall.damping | wall.stiffness | C1 | C4 |\n|---|---|---|---|\n"
@@ -337,7 +350,7 @@ TEST(SweepTable, CellsCountDivergedAndFailedRunsNeverAveragingThemDegradedAndNul
        }) {
     EXPECT_NE(md.find(row), std::string::npos) << row << "\nnot in:\n" << md;
   }
-  const std::string& csv = files[1].text;
+  const std::string csv = ReadFile(dir.path() / names[1]);
   for (const char* line : {
            "metric,unit,wall.damping,wall.stiffness,controller,mean,std,n,n_diverged,n_failed,"
            "n_degraded,n_missing\n",
@@ -352,8 +365,8 @@ TEST(SweepTable, CellsCountDivergedAndFailedRunsNeverAveragingThemDegradedAndNul
        }) {
     EXPECT_NE(csv.find(line), std::string::npos) << line << "not in:\n" << csv;
   }
-  EXPECT_NE(files[2].text.find("| 5000 | 100 | 4.000 (1/2 failed) | - |"), std::string::npos)
-      << files[2].text;
+  const std::string damping = ReadFile(dir.path() / names[2]);
+  EXPECT_NE(damping.find("| 5000 | 100 | 4.000 (1/2 failed) | - |"), std::string::npos) << damping;
   EXPECT_EQ(md.substr(md.size() - 17), "\nprovenance line\n");
 }
 

@@ -1,6 +1,6 @@
 // Fuzz target: a sweep file (LoadSweep), written where the sweep files of scenarios/sweeps/ lie
 // (beside links to the rest of scenarios/, which they name), and the runs of a sweep it accepts
-// (SweepRuns, when there are at most 10^5): every run id is unique and filesystem-safe.
+// (SweepRunAt, when there are at most 10^5): every run id is unique and filesystem-safe.
 #include <filesystem>
 #include <set>
 
@@ -37,7 +37,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   for (const SweepAxis& a : sweep.axes) runs *= double(a.values.size());
   if (runs > 1e5) return 0;
   std::set<std::string> ids;
-  for (const SweepRun& r : SweepRuns(sweep)) {
+  if (double(SweepRunCount(sweep)) != runs) fuzz::Fail("SweepRunCount is not the grid's");
+  for (size_t i = 0; i < SweepRunCount(sweep); ++i) {
+    const SweepRun r = SweepRunAt(sweep, i);
+    if (r.index != i)
+      fuzz::Fail("run " + std::to_string(i) + " has the index " + std::to_string(r.index));
     if (!ids.insert(r.id).second) fuzz::Fail("two runs with the id " + r.id);
     if (r.id.find_first_not_of(
             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") !=
@@ -46,6 +50,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       fuzz::Fail("a run id that is not filesystem-safe: " + r.id);
   }
   if (double(ids.size()) != runs)
-    fuzz::Fail("SweepRuns gives " + std::to_string(ids.size()) + " runs, not the grid's");
+    fuzz::Fail("SweepRunAt gives " + std::to_string(ids.size()) + " runs, not the grid's");
   return 0;
 }

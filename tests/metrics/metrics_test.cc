@@ -95,6 +95,28 @@ TEST(MetricsTest, KnownErrorsInEachWindowWithItsEdges) {
   EXPECT_EQ(m.run_window.samples, 1040);
 }
 
+TEST(MetricsTest, EachWindowExpectsTheRowsOfACompleteRunThatItHolds) {
+  // the default steps (1 ms, whose sums binary floating point rounds) and a schedule of five
+  // segments: windows of several intervals, edges between rows; a complete run's rows, counted
+  // one by one (samples), against the planned count of each window (expected)
+  Scenario s;
+  s.duration = 65.0;  // the paper's timeline
+  s.task.force_times = {20.0, 24.37, 29.001, 33.3333, 41.0};
+  s.task.force_levels = {5.0, 8.0, 3.0, 10.0, 5.0};
+  s.base.motion.start_time = 7.77;
+  const RunMetrics m = ComputeMetrics(Series(s, Pressing([](double) { return 0.0; })), s, {});
+  const std::pair<const char*, const Window*> windows[] = {
+      {"force", &m.force_window}, {"sse", &m.sse_window},   {"tracking", &m.tracking_window},
+      {"final", &m.final_window}, {"hold", &m.hold_window}, {"run", &m.run_window},
+      {"drive", &m.drive_window}};
+  for (const auto& [name, w] : windows) {
+    EXPECT_GT(w->samples, 0) << name;
+    EXPECT_EQ(w->expected, w->samples) << name;
+  }
+  EXPECT_EQ(m.sse_window.intervals.size(), 5u);
+  EXPECT_EQ(m.tracking_window.intervals.size(), 5u);
+}
+
 TEST(MetricsTest, AWindowTheRunDidNotRecordIsNullNeverZero) {
   // the paper's low-dynamic case cut at 22 s: 2 s of the 30 s force window
   const Scenario s = Paper(22.0);

@@ -89,6 +89,7 @@ add_library(mmbench_core SHARED
   src/model/nominal_model.cc
   src/model/base_reaction.cc
   src/model/coupling.cc
+  src/scene/compiled_scenes.cc
   src/scene/scene.cc
   src/sim/plant_io.cc
   src/sim/base_command.cc

@@ -13,6 +13,7 @@
 #include "batch/shared_cache.h"
 #include "controllers/registry.h"
 #include "record/write_file.h"
+#include "scene/compiled_scenes.h"
 #include "scene/scene.h"
 #include "sim/run_scenario.h"
 
@@ -22,8 +23,10 @@ namespace {
 
 // what the runs of one scene share, read-only
 struct SharedScene {
-  explicit SharedScene(Scenario s)
-      : scenario(std::move(s)), scene(scenario), nominal(MakeNominalModel(scenario)) {}
+  SharedScene(Scenario s, CompiledScenes& compiled)
+      : scenario(std::move(s)),
+        scene(scenario, compiled.Of(scenario.robot.scene).get()),
+        nominal(MakeNominalModel(scenario)) {}
   const Scenario scenario;
   const Scene scene;
   const NominalModel nominal;
@@ -77,6 +80,7 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
   std::vector<int> runs_of_scene(plan.scenes, 0);
   for (size_t i = 0; i < plan.runs; ++i) ++runs_of_scene[plan.scene_of(i)];
   SharedCache<SharedScene> scenes(std::move(runs_of_scene));
+  CompiledScenes compiled;  // the scenes' MJCF files, each compiled once
   std::atomic<size_t> next{0};
   std::atomic<int> finished{0}, failed{0};
   std::mutex report;
@@ -93,8 +97,9 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
       std::optional<GuardedWatcher> watcher;
       try {
         const int scene = plan.scene_of(i);
-        shared = scenes.Acquire(
-            scene, [&] { return std::make_shared<const SharedScene>(plan.scene(scene)); });
+        shared = scenes.Acquire(scene, [&] {
+          return std::make_shared<const SharedScene>(plan.scene(scene), compiled);
+        });
         spec = plan.spec(i, shared->scenario);
         record = Timeseries(shared->scene.index().arm_joints());
         const Scenario& s = spec.scenario;

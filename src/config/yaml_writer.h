@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config/fields.h"
@@ -67,6 +68,68 @@ class YamlWriter {
   YAML::Emitter* out_;
   bool in_flow_ = false;
 };
+
+// Builds the struct as the tree that YAML::Load gives of YamlWriter's text, without writing and
+// parsing it: the same scalars in the same order, the same flow and block styles, no comments.
+class YamlNodeWriter {
+ public:
+  explicit YamlNodeWriter(YAML::Node node) : node_(std::move(node)) {}
+
+  template <class T>
+  void Field(const char* key, const T& value, const char*, const Check& = {}) {
+    node_[key] = Node(value);
+  }
+
+  template <class S>
+  void Section(const char* key, S& section, const char*) {
+    YAML::Node map(YAML::NodeType::Map);
+    YamlNodeWriter inner(map);
+    section.Visit(inner);
+    node_[key] = map;
+  }
+
+  template <class S, size_t N>
+  void SectionArray(const char* key, std::array<S, N>& sections, const char* help) {
+    SectionSpan(key, sections.data(), N, help);
+  }
+  template <class S>
+  void SectionSpan(const char* key, S* sections, size_t n, const char*) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    for (size_t i = 0; i < n; ++i) {
+      YAML::Node map(YAML::NodeType::Map);
+      map.SetStyle(YAML::EmitterStyle::Flow);
+      YamlNodeWriter inner(map);
+      sections[i].Visit(inner);
+      list.push_back(map);
+    }
+    node_[key] = list;
+  }
+
+ private:
+  static YAML::Node Node(double x) { return YAML::Node(FormatDouble(x)); }
+  static YAML::Node Node(int x) { return YAML::Node(std::to_string(x)); }
+  static YAML::Node Node(std::uint64_t x) { return YAML::Node(std::to_string(x)); }
+  static YAML::Node Node(bool x) { return YAML::Node(x ? "true" : "false"); }
+  static YAML::Node Node(const std::string& s) { return YAML::Node(s); }
+  template <class Array>
+  static YAML::Node Node(const Array& xs) {
+    YAML::Node list(YAML::NodeType::Sequence);
+    list.SetStyle(YAML::EmitterStyle::Flow);
+    for (double x : xs) list.push_back(FormatDouble(x));
+    return list;
+  }
+
+  YAML::Node node_;
+};
+
+// The whole struct as a YAML tree (YamlNodeWriter).
+template <class S>
+YAML::Node ToYamlNode(S s) {
+  YAML::Node root(YAML::NodeType::Map);
+  YamlNodeWriter writer(root);
+  s.Visit(writer);
+  return root;
+}
 
 // The whole struct as a YAML document.
 template <class S>

@@ -106,9 +106,21 @@ std::vector<double> SampleTimes(const Scenario& s, double horizon) {
   return times;
 }
 
-// the rows of a complete run, carried on past the duration to the end of every window
-std::vector<double> PlannedSampleTimes(const Scenario& s) {
-  return SampleTimes(s, std::max({s.duration, s.task.release_start, s.task.release_end}));
+// the rows of a complete run, carried on past the duration to the end of every window; those of
+// the last timeline asked on this thread, kept for the next (a batch's runs share a timeline,
+// and making it takes a loop over each of its physics steps)
+const std::vector<double>& PlannedSampleTimes(const Scenario& s) {
+  struct Timeline {
+    double timestep = 0.0, record_period = 0.0, horizon = -1.0;
+    std::vector<double> times;
+  };
+  thread_local Timeline last;
+  const double horizon = std::max({s.duration, s.task.release_start, s.task.release_end});
+  if (last.timestep != s.physics.timestep || last.record_period != s.output.record_period ||
+      last.horizon != horizon) {
+    last = {s.physics.timestep, s.output.record_period, horizon, SampleTimes(s, horizon)};
+  }
+  return last.times;
 }
 
 // how many of `times` (ascending) the window holds: the union of its intervals, each counted by
@@ -324,7 +336,7 @@ RunMetrics ComputeMetrics(const Timeseries& r, const Scenario& s, const EpisodeR
   const size_t tau = col("tau1"), base_y = col("base_y"), base_yaw = col("base_yaw"),
                base_vx = col("base_vx");
 
-  const std::vector<double> planned = PlannedSampleTimes(s);
+  const std::vector<double>& planned = PlannedSampleTimes(s);
   Windows w = PlanWindows(s);
   for (Window* x : All(w)) x->expected = CountIn(planned, *x);
 
@@ -419,7 +431,8 @@ RunMetrics ComputeMetrics(const Timeseries& r, const Scenario& s, const EpisodeR
 
 std::vector<std::string> WindowWarnings(const Scenario& s) {
   Windows w = PlanWindows(s);
-  const std::vector<double> planned = PlannedSampleTimes(s), run = SampleTimes(s, s.duration);
+  const std::vector<double> run = SampleTimes(s, s.duration);
+  const std::vector<double>& planned = PlannedSampleTimes(s);
   const std::pair<const char*, Window*> named[] = {
       {"force RMSE, MAE and wipe RMSE (task.contact_start to task.release_start)", &w.force},
       {"force SSE (the steady part of each force segment)", &w.sse},

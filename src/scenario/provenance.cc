@@ -69,7 +69,7 @@ ScenarioHashes::ScenarioHashes(const Scenario& base) : values_(std::make_unique<
   Scenario s = base;
   s.robot.scene = ContentName(s.robot.scene);
   s.robot.nominal_urdf = ContentName(s.robot.nominal_urdf);
-  values_->yaml = YAML::Load(ToYaml(s, ""));
+  values_->yaml = ToYamlNode(s);
 
   // a value that YAML writes plain takes the place of a plain marker, character for character
   const std::string controller_mark = "mmbench-controller-slot", seed_mark = "mmbench-seed-slot";

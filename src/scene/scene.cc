@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "config/problems.h"
+#include "scene/compiled_scenes.h"
 
 namespace mmbench {
 
@@ -28,12 +29,8 @@ class Resolver {
 
 }  // namespace
 
-Scene::Scene(const Scenario& s) {
-  char error[1024] = "";
-  model_ = mj_loadXML(s.robot.scene.c_str(), nullptr, error, sizeof(error));
-  if (!model_)
-    throw InputError({s.robot.scene, 0, 0}, "",
-                     std::string("MuJoCo cannot load the scene: ") + error);
+Scene::Scene(const Scenario& s, const mjModel* compiled)
+    : model_(compiled ? mj_copyModel(nullptr, compiled) : CompileScene(s.robot.scene)) {
   try {
     const Resolver id(model_, s.robot.scene);
     SceneIndex& x = index_;

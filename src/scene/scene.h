@@ -32,9 +32,10 @@ struct SceneIndex {
 
 class Scene {
  public:
-  // Compiles the scenario's MJCF and applies its parameters. Throws InputError naming the file
-  // and MuJoCo's message, or the missing element.
-  explicit Scene(const Scenario& scenario);
+  // Compiles the scenario's MJCF (or copies `compiled`, that file as compiled:
+  // scene/compiled_scenes.h) and applies its parameters. Throws InputError naming the file and
+  // MuJoCo's message, or the missing element.
+  explicit Scene(const Scenario& scenario, const mjModel* compiled = nullptr);
   ~Scene();
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;

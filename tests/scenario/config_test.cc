@@ -2,12 +2,14 @@
 // defaults fill in; the resolved copy reads back to the same scenario.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <set>
 #include <string>
 #include <vector>
 
 #include "config/problems.h"
 #include "config/safe_name.h"
+#include "config/yaml_writer.h"
 #include "scenario/load.h"
 #include "scenario/provenance.h"
 
@@ -221,6 +223,29 @@ TEST(ScenarioHashTest, FillingInTheControllerAndSeedEqualsAFullDump) {
   c1.control.controller = "C1";
   c1.seed = 42;
   EXPECT_EQ(ScenarioHash(c1), hashes.Of("C1", 42));
+}
+
+// A scenario's hash dumps its tree as built by YamlNodeWriter: the very tree that YAML::Load
+// gives of the resolved text (comments aside), for the defaults, every shipped scenario and
+// strings that YAML must quote.
+TEST(ScenarioHashTest, TheBuiltTreeDumpsAsTheParsedText) {
+  std::vector<std::pair<std::string, Scenario>> cases = {{"defaults", Scenario{}}};
+  for (const auto& e : std::filesystem::recursive_directory_iterator(
+           std::string(MMBENCH_SOURCE_DIR) + "/scenarios")) {
+    if (e.path().extension() != ".yaml" || e.path().parent_path().filename() == "sweeps") continue;
+    cases.emplace_back(e.path().string(), LoadScenario(e.path().string(), {}));
+  }
+  ASSERT_GT(cases.size(), 10u);  // the shipped scenarios were found
+  Scenario odd;
+  odd.description =
+      "a: b # not a comment, \"quoted\", 'single', yes, ~, [x], {y}, \u00e9\n2nd line";
+  odd.name = "";
+  odd.control.controller = "0x1";
+  cases.emplace_back("odd strings", odd);
+  for (const auto& [name, scenario] : cases) {
+    EXPECT_EQ(YAML::Dump(ToYamlNode(scenario)), YAML::Dump(YAML::Load(ToYaml(scenario, "x"))))
+        << name;
+  }
 }
 
 }  // namespace

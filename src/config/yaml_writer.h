@@ -110,7 +110,12 @@ class YamlNodeWriter {
   static YAML::Node Node(int x) { return YAML::Node(std::to_string(x)); }
   static YAML::Node Node(std::uint64_t x) { return YAML::Node(std::to_string(x)); }
   static YAML::Node Node(bool x) { return YAML::Node(x ? "true" : "false"); }
-  static YAML::Node Node(const std::string& s) { return YAML::Node(s); }
+  // as YamlWriter writes it and YAML reads it back: bytes that are no UTF-8 come back otherwise
+  static YAML::Node Node(const std::string& s) {
+    YAML::Emitter out;
+    out << YAML::DoubleQuoted << s;
+    return YAML::Load(out.c_str());
+  }
   template <class Array>
   static YAML::Node Node(const Array& xs) {
     YAML::Node list(YAML::NodeType::Sequence);

@@ -240,6 +240,7 @@ TEST(ScenarioHashTest, TheBuiltTreeDumpsAsTheParsedText) {
   odd.description =
       "a: b # not a comment, \"quoted\", 'single', yes, ~, [x], {y}, \u00e9\n2nd line";
   odd.name = "";
+  odd.robot.nominal_root_link = "base_li\xff\xfe";  // no UTF-8: YAML reads back other bytes
   odd.control.controller = "0x1";
   cases.emplace_back("odd strings", odd);
   for (const auto& [name, scenario] : cases) {

@@ -1,0 +1,108 @@
+# mmbench resolved scenario: every value this run used
+# mmbench 0.1.0 (git e4b22a4ed1e8), MuJoCo 2.2.2; scenario hash 188a059b59f7e37f
+name: "experiment_rigid_wall"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
+description: "rigid wall, force ramp 0-5 N from 10 s, base along the wall at 0.16 m/s from 14 s"  # what the scenario is for
+duration: 45  # simulated time (s)
+seed: 1  # seed of every random source (noise, random base motion)
+physics:  # the plant's integration
+  timestep: 0.001  # physics time step (s)
+control:  # the control loop
+  period: 0.008  # control period, a whole number of physics steps (s)
+  controller: "C1"  # controller id (mmbench run --help lists them)
+robot:  # the simulated robot
+  scene: "/work/main/models/scene.xml"  # MJCF scene of the plant; relative to the scenario file
+  nominal_urdf: "/work/main/models/ur5e_nominal.urdf"  # URDF of the nominal model; relative to the scenario file
+  nominal_root_link: "base_liŽ”"  # the nominal model's link at the arm's mount (the scene's body arm_base)
+  initial_q: [0.6051, -1.5177, 2.1652, 2.494, -0.6051, 0]  # initial arm joint angles (rad)
+  tool_extra_mass: 0  # payload added to the plant's tool beyond the F/T sensor; the controllers assume the tool's own mass, so they read its weight as a contact force (kg)
+  joint_torque_disturbance: [0, 0, 0, 0, 0, 0]  # constant torque on the arm joints, unknown to the controllers (N m)
+  torque_limits: [150, 150, 150, 28, 28, 28]  # torque limit of each arm actuator (N m)
+  joint_friction: 2  # Coulomb friction of every arm joint (N m)
+  joint_damping: 0.2  # viscous friction of every arm joint (N m s/rad)
+nominal:  # the controllers' nominal model
+  mass_scale: 1  # scale of every nominal link mass and inertia (-)
+  payload_mass: 0  # point mass the nominal model adds at the tool (kg)
+  armature: [0, 0, 0, 0, 0, 0]  # nominal rotor inertia per joint (kg m^2)
+base:  # the mobile base
+  kv_linear: 4000  # velocity gain of the x/y drives (N s/m)
+  kv_yaw: 400  # velocity gain of the yaw drive (N m s/rad)
+  kp_position: 1  # path-following gain: velocity added per metre (radian) off the commanded path (1/s)
+  motion:  # commanded base velocity
+    start_time: 14  # time the base starts moving (s)
+    forward_speed: 0.16  # forward (world x) speed (m/s)
+    forward_accel: 2  # acceleration of the forward ramp (m/s^2)
+    stop_go_period: 0  # 0: drive on; else stop and go: ramp up, cruise, ramp down to rest within the first half of each period, rest the second half (s)
+    lateral_amplitude: 0  # amplitude of the lateral (world y) position sinusoid (m)
+    lateral_period: 8  # period of the lateral sinusoid (s)
+    yaw_amplitude: 0  # amplitude of the yaw sinusoid (rad)
+    yaw_period: 8  # period of the yaw sinusoid (s)
+    random_rms: [0, 0, 0]  # RMS of the random velocity changes: v_x, v_y (m/s), yaw rate (rad/s)
+    random_band: [0.1, 0.5]  # lowest and highest frequency of the random changes (Hz)
+wall:  # the compliant wall
+  stiffness: 1809500  # wall stiffness along its normal (N/m)
+  damping: 1470  # wall damping along its normal (N s/m)
+  friction: 0.2  # tool-wall friction coefficient (-)
+  face_y: 0.8  # world y of the wall face (m)
+sensors:  # measurement noise
+  ft_force_noise: 0.2  # std of the flange force noise (N)
+  ft_torque_noise: 0.01  # std of the flange torque noise (N m)
+  odom_position_noise: 0  # std of the base position noise (m)
+  odom_yaw_noise: 0  # std of the base yaw noise (rad)
+  odom_linear_noise: 0.01  # std of the base velocity noise (m/s)
+  odom_angular_noise: 0.01  # std of the base yaw-rate noise (rad/s)
+  imu_accel_noise: 0  # std of the base accelerometer's noise (m/s^2)
+  imu_gyro_noise: 0  # std of the base gyro's noise (rad/s)
+joint_pd:  # joint PD hold (controller joint_pd)
+  kp: [2000, 2000, 1000, 200, 200, 100]  # joint stiffness (N m/rad)
+  kd: [80, 80, 40, 8, 8, 4]  # joint damping (N m s/rad)
+task:  # the task-space reference: the wall-wiping timeline
+  approach_start: 2  # the tool starts moving to the wall (s)
+  contact_start: 8  # motion/force mode starts, tool at the wall (s)
+  release_start: 35  # force and K_f start ramping to zero (s)
+  release_end: 38  # full motion control from here; the tool then backs off (s)
+  contact_depth: 0  # y reference in contact: tool surface this far beyond the relaxed wall face (m)
+  force_times: [10]  # start of each constant-force segment (s)
+  force_levels: [5]  # normal force on the wall in each segment (N)
+  force_ramp: 2  # each change of the desired force ramps linearly over this time; 0: steps (s)
+  K_f: [0, 1, 0, 0, 0, 0]  # force gains in motion/force mode, per axis of {I} (-)
+  wipe_center: 0.8  # z centre of the wiping sinusoid (m)
+  wipe_amplitude: 0  # amplitude of the wiping sinusoid in z (m)
+  wipe_period: 16  # period of the wiping sinusoid (s)
+task_control:  # the task-space controllers C1-C4
+  K_d: [25, 25, 25, 2.5, 2.5, 2.5]  # task stiffness (N/m x3, N m/rad x3)
+  D_d: [10, 10, 10, 1, 1, 1]  # task damping (N s/m x3, N m s/rad x3)
+  G_f2:  # feedback UDE low-pass per task axis (C1-C3)
+    - {num: [3], den: [1, 3]}
+    - {num: [3], den: [1, 3]}
+    - {num: [3], den: [1, 3]}
+    - {num: [3], den: [1, 3]}
+    - {num: [3], den: [1, 3]}
+    - {num: [3], den: [1, 3]}
+  G_f1:  # extended UDE unit-DC low-pass per task axis (C1)
+    - {num: [36], den: [1, 8.485, 36]}
+    - {num: [36], den: [1, 8.485, 36]}
+    - {num: [36], den: [1, 8.485, 36]}
+    - {num: [36], den: [1, 8.485, 36]}
+    - {num: [36], den: [1, 8.485, 36]}
+    - {num: [36], den: [1, 8.485, 36]}
+  G_f1_factor: 1  # gain on the s G_f1 branch: 1 = theory, 3 = the paper's printed filter (-)
+  G_f2_bandwidth_scale: 1  # multiplies the bandwidth of every G_f2: G_f2(s) becomes G_f2(s / scale) (-)
+  G_f1_bandwidth_scale: 1  # multiplies the bandwidth of every G_f1: G_f1(s) becomes G_f1(s / scale) (-)
+  discretization: "tustin"  # continuous-to-discrete method of every filter
+  base_acceleration: "odometry"  # C1_full's base acceleration: odometry (through s G_f1) or imu (the accelerometer)
+  dls_threshold: 0.01  # singular value of J_hat below which damped least squares starts (-)
+  dls_damping: 0.05  # damping of the least squares at a singularity (-)
+metrics:  # how a run is scored
+  steady_fraction: 0.5  # fraction at the end of each constant-force segment that counts as steady (-)
+  final_window: 5  # the steady-state motion error is the mean error over this last part of the run (s)
+  runaway_error: 0.5  # a tool this far from its reference ends the run as diverged (m)
+  min_coverage: 0.95  # a metric whose window the run recorded less of than this fraction is null (-)
+  settling_time: 2  # left out of the tracking metrics after contact onset and each force step, after the step's ramp (s)
+  settling_band: 1  # the force has settled once |f - f_d| stays within this (N)
+  saturation_time: 0.1  # the run is degraded when a joint torque sits at its limit longer than this (s)
+  joint_speed_limits: [3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793]  # rated maximum speed of each arm joint; faster degrades the run (rad/s)
+  contact_loss_time: 0.1  # the run is degraded when the tool is off the wall longer than this in the force segments, settling excluded (s)
+  force_peak_factor: 3  # the run is degraded when the normal force in the force segments, settling excluded, exceeds this times the largest desired force (-)
+  link_wall_force: 0  # the run is degraded when a link of the arm (not the tool) pushes on the wall harder than this, a force the flange sensor does not measure (N)
+output:  # what a run records
+  record_period: 0.008  # time between rows of timeseries.csv (s)

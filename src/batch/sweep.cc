@@ -153,7 +153,8 @@ void WriteSummaries(const std::string& dir) {
     return dir + "/runs/" + SweepRunAt(runs, i).id + "/metrics.json";
   };
   std::vector<size_t> present;  // the runs whose record is there, by index
-  for (size_t i = 0; i < SweepRunCount(runs); ++i) {
+  const size_t total = SweepRunCount(runs);
+  for (size_t i = 0; i < total; ++i) {
     if (fs::exists(record_of(i))) present.push_back(i);
   }
 
@@ -357,7 +358,9 @@ std::uint64_t DeriveSeed(std::uint64_t sweep_seed, const std::vector<SweepAxis>&
 }
 
 size_t SweepRunCount(const Sweep& s) {
-  return GridSize(AxisValues(s)) * s.controllers.size() * s.seeds;
+  size_t points = 1;
+  for (const SweepAxis& a : s.axes) points *= a.values.size();
+  return points * s.controllers.size() * s.seeds;
 }
 
 SweepRun SweepRunAt(const Sweep& s, size_t index) {
@@ -365,7 +368,9 @@ SweepRun SweepRunAt(const Sweep& s, size_t index) {
   SweepRun r;
   r.index = index;
   r.point = index / per_point;
-  r.values = GridPoint(AxisValues(s), r.point);
+  r.values = GridPoint(
+      s.axes.size(), [&](size_t a) -> const std::vector<std::string>& { return s.axes[a].values; },
+      r.point);
   r.controller = s.controllers[index % per_point / s.seeds];
   r.seed_index = static_cast<int>(index % s.seeds) + 1;
   r.seed = DeriveSeed(s.seed, s.axes, r.values, r.seed_index);

@@ -107,12 +107,8 @@ size_t GridSize(const std::vector<std::vector<std::string>>& axes) {
 }
 
 std::vector<std::string> GridPoint(const std::vector<std::vector<std::string>>& axes, size_t k) {
-  std::vector<std::string> point(axes.size());
-  for (size_t a = axes.size(); a-- > 0;) {
-    point[a] = axes[a][k % axes[a].size()];
-    k /= axes[a].size();
-  }
-  return point;
+  return GridPoint(
+      axes.size(), [&](size_t a) -> const std::vector<std::string>& { return axes[a]; }, k);
 }
 
 // the runs by grid point (axis values in sweep order) and controller

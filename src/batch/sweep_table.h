@@ -14,8 +14,19 @@ namespace mmbench {
 // The number of combinations of the axes' values (one list per axis, none empty).
 size_t GridSize(const std::vector<std::vector<std::string>>& axes);
 
-// Combination `k` (0 <= k < GridSize) of the axes' values, the last axis fastest: made from `k`
-// alone, so that a grid of any size is never held.
+// Combination `k` (0 <= k < GridSize) of the values of `axes` axes, the last axis fastest, where
+// values_of(a) gives axis a's values: made from `k` alone, so that a grid of any size is never
+// held.
+template <class ValuesOf>
+std::vector<std::string> GridPoint(size_t axes, const ValuesOf& values_of, size_t k) {
+  std::vector<std::string> point(axes);
+  for (size_t a = axes; a-- > 0;) {
+    const std::vector<std::string>& values = values_of(a);
+    point[a] = values[k % values.size()];
+    k /= values.size();
+  }
+  return point;
+}
 std::vector<std::string> GridPoint(const std::vector<std::vector<std::string>>& axes, size_t k);
 
 // The tables, built one run at a time: what a run adds is its cell's counts and headline values.

@@ -57,13 +57,6 @@ std::string Coordinates(const std::vector<SweepAxis>& axes, const std::vector<st
   return text;
 }
 
-// the values of each axis of the grid
-std::vector<std::vector<std::string>> AxisValues(const Sweep& s) {
-  std::vector<std::vector<std::string>> axes;
-  for (const SweepAxis& a : s.axes) axes.push_back(a.values);
-  return axes;
-}
-
 // the scenario overrides of a grid point (without controller and seed)
 std::vector<std::string> PointOverrides(const Sweep& s, const std::vector<std::string>& values) {
   std::vector<std::string> overrides = s.set;
@@ -125,7 +118,7 @@ void Flatten(const nlohmann::json& j, const std::string& prefix,
 }
 
 // the grid, controllers and seeds of sweep.json's sweep, from which its runs are made
-Sweep RunsOf(const nlohmann::json& canonical) {
+Sweep SweepOf(const nlohmann::json& canonical) {
   Sweep s;
   s.controllers = canonical.at("controllers").get<std::vector<std::string>>();
   s.seeds = canonical.at("seeds");
@@ -148,7 +141,7 @@ nlohmann::json RunRecord(const std::string& path) {
 void WriteSummaries(const std::string& dir) {
   const nlohmann::json sweep_json = ReadSweepJson(dir);
   const nlohmann::json& sweep = sweep_json.at("sweep");
-  const Sweep runs = RunsOf(sweep);
+  const Sweep runs = SweepOf(sweep);
   const auto record_of = [&](size_t i) {
     return dir + "/runs/" + SweepRunAt(runs, i).id + "/metrics.json";
   };
@@ -420,13 +413,13 @@ SweepReport RunSweep(const SweepOptions& o) {
   }
   // one scene per grid point; a run's scenario is its point's with its controller and seed
   const size_t runs_per_point = sweep.controllers.size() * sweep.seeds;  // consecutive runs
-  const std::vector<std::vector<std::string>> axes = AxisValues(sweep);
   BatchPlan plan;
   plan.runs = todo.size();
   plan.scenes = total / runs_per_point;
   plan.scene_of = [&](size_t i) { return static_cast<int>(todo[i] / runs_per_point); };
   plan.scene = [&](int point) {
-    return LoadScenario(sweep.scenario_file, PointOverrides(sweep, GridPoint(axes, point)));
+    return LoadScenario(sweep.scenario_file,
+                        PointOverrides(sweep, SweepRunAt(sweep, point * runs_per_point).values));
   };
   plan.spec = [&](size_t i, const Scenario& point) {
     const SweepRun r = SweepRunAt(sweep, todo[i]);

@@ -23,10 +23,10 @@ namespace {
 
 // what the runs of one scene share, read-only
 struct SharedScene {
-  SharedScene(Scenario s, CompiledScenes& compiled)
+  SharedScene(Scenario s, CompiledScenes& compiled, UrdfChains& chains)
       : scenario(std::move(s)),
         scene(scenario, compiled.Of(scenario.robot.scene).get()),
-        nominal(MakeNominalModel(scenario)) {}
+        nominal(MakeNominalModel(scenario, chains)) {}
   const Scenario scenario;
   const Scene scene;
   const NominalModel nominal;
@@ -81,6 +81,7 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
   for (size_t i = 0; i < plan.runs; ++i) ++runs_of_scene[plan.scene_of(i)];
   SharedCache<SharedScene> scenes(std::move(runs_of_scene));
   CompiledScenes compiled;  // the scenes' MJCF files, each compiled once
+  UrdfChains chains;        // and their nominal models' URDF files, each parsed once
   std::atomic<size_t> next{0};
   std::atomic<int> finished{0}, failed{0};
   std::mutex report;
@@ -98,7 +99,7 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
       try {
         const int scene = plan.scene_of(i);
         shared = scenes.Acquire(scene, [&] {
-          return std::make_shared<const SharedScene>(plan.scene(scene), compiled);
+          return std::make_shared<const SharedScene>(plan.scene(scene), compiled, chains);
         });
         spec = plan.spec(i, shared->scenario);
         record = Timeseries(shared->scene.index().arm_joints());

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -137,27 +138,30 @@ nlohmann::json RunRecord(const std::string& path) {
 }
 
 // summary.json, summary.csv and tables/ of `dir` from every run's metrics.json present, streamed:
-// one pass for the counts, the CSV's columns and the tables, one that writes each run
+// each record read once, its part of summary.json and its CSV row written to scratch files that
+// follow the heads once the counts and the columns are known
 void WriteSummaries(const std::string& dir) {
   const nlohmann::json sweep_json = ReadSweepJson(dir);
   const nlohmann::json& sweep = sweep_json.at("sweep");
   const Sweep runs = SweepOf(sweep);
-  const auto record_of = [&](size_t i) {
-    return dir + "/runs/" + SweepRunAt(runs, i).id + "/metrics.json";
-  };
-  std::vector<size_t> present;  // the runs whose record is there, by index
-  const size_t total = SweepRunCount(runs);
-  for (size_t i = 0; i < total; ++i) {
-    if (fs::exists(record_of(i))) present.push_back(i);
-  }
+  std::vector<std::string> axes;
+  for (const nlohmann::json& a : sweep.at("axes")) axes.push_back(a.at("key"));
 
-  // summary.csv's columns: the union of the numeric metrics, in order of first appearance
+  // summary.csv's columns: the union of the numeric metrics, in order of first appearance; a row
+  // has those known when it is written, the ones that appear later left empty (a row's length
+  // and its columns are kept: a quoted field may hold a line break)
+  size_t done = 0;
   int failed = 0, degraded = 0;
   std::vector<std::string> columns;
   std::set<std::string> known;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> rows_written;  // (length, columns)
   SweepTables tables(sweep);
-  for (const size_t i : present) {
-    const nlohmann::json r = RunRecord(record_of(i));
+  ScratchFile json_runs(dir + "/summary.json"), csv_rows(dir + "/summary.csv");
+  const size_t total = SweepRunCount(runs);
+  for (size_t i = 0; i < total; ++i) {
+    const std::string record = dir + "/runs/" + SweepRunAt(runs, i).id + "/metrics.json";
+    if (!fs::exists(record)) continue;
+    const nlohmann::json r = RunRecord(record);
     failed += r.at("status") == "failed" || r.at("status") == "diverged";
     degraded += r.at("status") == "degraded";
     std::vector<std::pair<std::string, double>> flat;
@@ -166,40 +170,14 @@ void WriteSummaries(const std::string& dir) {
       if (known.insert(key).second) columns.push_back(key);
     }
     tables.Add(r);
-  }
 
-  // summary.json: its "runs" written one by one where the rest of it has an empty list
-  const nlohmann::json head = {{"provenance", SoftwareJson()},  {"sweep", sweep.at("name")},
-                               {"hash", sweep_json.at("hash")}, {"total", sweep_json.at("total")},
-                               {"done", present.size()},        {"failed", failed},
-                               {"degraded", degraded},          {"runs", nlohmann::json::array()}};
-  const std::string head_text = head.dump(1) + "\n";
-  const std::string runs_key = "\n \"runs\": ";
-  const size_t split = head_text.find(runs_key) + runs_key.size();
-  AtomicFile json(dir + "/summary.json");
-  json.Write(head_text.substr(0, split) + (present.empty() ? "[]" : "["));
-
-  std::vector<std::string> axes;
-  for (const nlohmann::json& a : sweep.at("axes")) axes.push_back(a.at("key"));
-  AtomicFile csv(dir + "/summary.csv");
-  std::ostringstream header;
-  header << "index,id,controller,seed_index,seed";
-  for (const std::string& a : axes) header << ',' << CsvField(a);
-  header << ",status,reason";
-  for (const std::string& c : columns) header << ',' << c;
-  csv.Write(header.str() + '\n');
-
-  for (size_t i = 0; i < present.size(); ++i) {
-    const nlohmann::json r = RunRecord(record_of(present[i]));
     // the record as summary.json's "runs" holds it: two spaces deeper
     std::string text = r.dump(1);
     for (size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at + 3)) {
       text.insert(at + 1, "  ");
     }
-    json.Write((i ? ",\n  " : "\n  ") + text);
+    json_runs.Write((done ? ",\n  " : "\n  ") + text);
 
-    std::vector<std::pair<std::string, double>> flat;
-    if (r.contains("metrics")) Flatten(r.at("metrics"), "", &flat);
     const std::map<std::string, double> values(flat.begin(), flat.end());
     std::ostringstream row;
     row << r.at("index").get<size_t>() << ',' << r.at("id").get<std::string>() << ','
@@ -213,12 +191,49 @@ void WriteSummaries(const std::string& dir) {
       const auto it = values.find(c);
       if (it != values.end()) row << FormatDouble(it->second);
     }
-    csv.Write(row.str() + '\n');
+    const std::string row_text = row.str();
+    csv_rows.Write(row_text);
+    rows_written.emplace_back(row_text.size(), columns.size());
+    ++done;
   }
-  json.Write((present.empty() ? "" : "\n ]") + head_text.substr(split + 2));
+
+  // summary.json: its "runs" where the rest of it has an empty list
+  const nlohmann::json head = {{"provenance", SoftwareJson()},  {"sweep", sweep.at("name")},
+                               {"hash", sweep_json.at("hash")}, {"total", sweep_json.at("total")},
+                               {"done", done},                  {"failed", failed},
+                               {"degraded", degraded},          {"runs", nlohmann::json::array()}};
+  const std::string head_text = head.dump(1) + "\n";
+  const std::string runs_key = "\n \"runs\": ";
+  const size_t split = head_text.find(runs_key) + runs_key.size();
+  AtomicFile json(dir + "/summary.json");
+  json.Write(head_text.substr(0, split) + (done ? "[" : "[]"));
+  std::istream& json_text = json_runs.Read();
+  std::string chunk(1 << 16, '\0');
+  while (json_text.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) ||
+         json_text.gcount() > 0) {
+    json.Write(chunk.substr(0, static_cast<size_t>(json_text.gcount())));
+  }
+  json.Write((done ? "\n ]" : "") + head_text.substr(split + 2));
+
+  AtomicFile csv(dir + "/summary.csv");
+  std::string text = "index,id,controller,seed_index,seed";
+  for (const std::string& a : axes) text += ',' + CsvField(a);
+  text += ",status,reason";
+  for (const std::string& c : columns) text += ',' + c;
+  text += '\n';
+  std::istream& rows = csv_rows.Read();
+  for (const auto& [length, row_columns] : rows_written) {
+    std::string row(length, '\0');
+    rows.read(row.data(), length);
+    text += row + std::string(columns.size() - row_columns, ',') + '\n';
+    if (text.size() >= chunk.size()) {
+      csv.Write(text);
+      text.clear();
+    }
+  }
   const std::string provenance =
       SoftwareLine() + "; sweep hash " + sweep_json.at("hash").get<std::string>();
-  csv.Write("# " + provenance + '\n');
+  csv.Write(text + "# " + provenance + '\n');
   json.Commit();
   csv.Commit();
   tables.Write(dir + "/tables", provenance);
@@ -298,8 +313,10 @@ Sweep LoadSweep(const std::string& path) {
   s.scenario_file = fs::path(c.scenario).is_absolute()
                         ? c.scenario
                         : (dir.empty() ? fs::path(c.scenario) : dir / c.scenario).string();
+  std::optional<ScenarioFile> base;
   try {
-    LoadScenario(s.scenario_file, s.set);
+    base.emplace(s.scenario_file);
+    base->Load(s.set);
   } catch (const InputError& e) {
     const std::string key = ctx.located.count("set") ? "set" : "scenario";
     ctx.problems.Add(LocationOf(ctx, key), key, FirstProblem(e));
@@ -309,7 +326,7 @@ Sweep LoadSweep(const std::string& path) {
     std::vector<std::string> overrides = s.set;
     overrides.push_back("control.controller=" + id);
     try {
-      LoadScenario(s.scenario_file, overrides);
+      base->Load(overrides);
     } catch (const InputError& e) {
       ctx.problems.Add(LocationOf(ctx, "controllers"), "controllers", FirstProblem(e));
     }
@@ -320,7 +337,7 @@ Sweep LoadSweep(const std::string& path) {
       std::vector<std::string> overrides = s.set;
       overrides.push_back(s.axes[i].key + "=" + value);
       try {
-        LoadScenario(s.scenario_file, overrides);
+        base->Load(overrides);
       } catch (const InputError& e) {
         ctx.problems.Add(LocationOf(ctx, item), item,
                          s.axes[i].key + "=" + value + " does not load: " + FirstProblem(e));
@@ -417,9 +434,9 @@ SweepReport RunSweep(const SweepOptions& o) {
   plan.runs = todo.size();
   plan.scenes = total / runs_per_point;
   plan.scene_of = [&](size_t i) { return static_cast<int>(todo[i] / runs_per_point); };
+  const ScenarioFile base(sweep.scenario_file);
   plan.scene = [&](int point) {
-    return LoadScenario(sweep.scenario_file,
-                        PointOverrides(sweep, SweepRunAt(sweep, point * runs_per_point).values));
+    return base.Load(PointOverrides(sweep, SweepRunAt(sweep, point * runs_per_point).values));
   };
   plan.spec = [&](size_t i, const Scenario& point) {
     const SweepRun r = SweepRunAt(sweep, todo[i]);

@@ -87,4 +87,13 @@ KDL::Chain ChainFromUrdfFile(const std::string& path, const std::string& root,
   return ChainFromUrdf(text.str(), path, root, tip);
 }
 
+KDL::Chain UrdfChains::Of(const std::string& path, const std::string& root,
+                          const std::string& tip) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  const auto key = std::make_tuple(path, root, tip);
+  const auto known = chains_.find(key);
+  if (known != chains_.end()) return known->second;
+  return chains_[key] = ChainFromUrdfFile(path, root, tip);
+}
+
 }  // namespace mmbench

@@ -2,7 +2,10 @@
 #pragma once
 
 #include <kdl/chain.hpp>
+#include <map>
+#include <mutex>
 #include <string>
+#include <tuple>
 
 namespace mmbench {
 
@@ -18,5 +21,17 @@ KDL::Chain ChainFromUrdf(const std::string& urdf_xml, const std::string& source,
 // Reads the file at `path` and calls ChainFromUrdf; a missing file is an error naming it.
 KDL::Chain ChainFromUrdfFile(const std::string& path, const std::string& root,
                              const std::string& tip);
+
+// URDF files parsed once for many chains (a batch's grid points share their description); Of may
+// be called from several threads at once.
+class UrdfChains {
+ public:
+  // ChainFromUrdfFile(path, root, tip), parsed at its first use (a throw is that use's).
+  KDL::Chain Of(const std::string& path, const std::string& root, const std::string& tip);
+
+ private:
+  std::mutex mutex_;
+  std::map<std::tuple<std::string, std::string, std::string>, KDL::Chain> chains_;
+};
 
 }  // namespace mmbench

@@ -21,18 +21,25 @@ constexpr const char* kTemporary = ".mmbench-tmp-";
   throw std::runtime_error("cannot write " + path + ": " + std::strerror(error));
 }
 
-}  // namespace
+// why a stream failed: errno when it says, else an I/O error
+int StreamError() { return errno ? errno : EIO; }
 
-AtomicFile::AtomicFile(const std::string& path) : path_(path) {
+// a temporary file's name beside `path`, whose folders it creates
+std::string TemporaryBeside(const std::string& path) {
   const fs::path target(path);
   std::error_code ec;
   if (!target.parent_path().empty()) fs::create_directories(target.parent_path(), ec);
   if (ec) Fail(path, ec.value());
   // unique per process and call: threads write files of their own at once
   static std::atomic<unsigned> counter{0};
-  tmp_ = (target.parent_path() / ("." + target.filename().string() + kTemporary +
+  return (target.parent_path() / ("." + target.filename().string() + kTemporary +
                                   std::to_string(getpid()) + "-" + std::to_string(counter++)))
-             .string();
+      .string();
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(const std::string& path) : path_(path), tmp_(TemporaryBeside(path)) {
   fd_ = open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
   if (fd_ < 0) Fail(path, errno);
 }
@@ -71,6 +78,27 @@ void WriteFileAtomic(const std::string& path, const std::string& text) {
   AtomicFile file(path);
   file.Write(text);
   file.Commit();
+}
+
+ScratchFile::ScratchFile(const std::string& path) : path_(path), tmp_(TemporaryBeside(path)) {
+  file_.open(tmp_, std::ios::in | std::ios::out | std::ios::trunc | std::ios::binary);
+  if (!file_) Fail(path_, StreamError());
+}
+
+ScratchFile::~ScratchFile() {
+  file_.close();
+  unlink(tmp_.c_str());
+}
+
+void ScratchFile::Write(const std::string& text) {
+  if (!file_.write(text.data(), static_cast<std::streamsize>(text.size()))) {
+    Fail(path_, StreamError());
+  }
+}
+
+std::istream& ScratchFile::Read() {
+  if (!file_.flush() || !file_.seekg(0)) Fail(path_, StreamError());
+  return file_;
 }
 
 bool IsTemporaryFile(const std::string& name) { return name.find(kTemporary) != std::string::npos; }

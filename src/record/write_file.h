@@ -2,6 +2,7 @@
 // then renamed into place. A full disk or any other failure throws, naming the file.
 #pragma once
 
+#include <fstream>
 #include <string>
 
 namespace mmbench {
@@ -26,6 +27,25 @@ class AtomicFile {
  private:
   std::string path_, tmp_;
   int fd_ = -1;
+};
+
+// A file of this process beside `path`, written in parts, then read back from its start; removed
+// when destroyed (a killed process's leftover is one of IsTemporaryFile's). A failed write
+// throws, naming `path`.
+class ScratchFile {
+ public:
+  explicit ScratchFile(const std::string& path);
+  ~ScratchFile();
+  ScratchFile(const ScratchFile&) = delete;
+  ScratchFile& operator=(const ScratchFile&) = delete;
+
+  void Write(const std::string& text);
+  // what was written, from its start (writing ends)
+  std::istream& Read();
+
+ private:
+  std::string path_, tmp_;
+  std::fstream file_;
 };
 
 // Whether `name` (a file name, without folders) is one of WriteFileAtomic's temporary files,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <functional>
+#include <mutex>
 
 #include "config/data_dir.h"
 #include "config/overrides.h"
@@ -143,11 +144,9 @@ void FitJointLists(Scenario& s, ReadContext& ctx) {
   }
 }
 
-}  // namespace
-
-Scenario LoadScenarioText(const std::string& text, const std::string& file, const std::string& dir,
+// the scenario of the parsed document `root`, which the overrides change
+Scenario LoadScenarioNode(YAML::Node root, const std::string& file, const std::string& dir,
                           const std::vector<std::string>& overrides) {
-  YAML::Node root = ParseYaml(text, file);
   ReadContext ctx;
   ctx.file = file;
   ctx.overridden =
@@ -166,6 +165,41 @@ Scenario LoadScenarioText(const std::string& text, const std::string& file, cons
   CheckCrossFields(s, ctx);
   if (!ctx.problems.empty()) throw InputError(ctx.problems);
   return s;
+}
+
+}  // namespace
+
+Scenario LoadScenarioText(const std::string& text, const std::string& file, const std::string& dir,
+                          const std::vector<std::string>& overrides) {
+  return LoadScenarioNode(ParseYaml(text, file), file, dir, overrides);
+}
+
+struct ScenarioFile::Parsed {
+  std::mutex mutex;  // yaml-cpp's nodes are shared handles: one clone at a time
+  YAML::Node root;
+};
+
+ScenarioFile::ScenarioFile(const std::string& path)
+    : path_(path), text_(ReadInputFile(path, "scenario file")), parsed_(std::make_unique<Parsed>()) {
+  const std::string dir = fs::path(path).parent_path().string();
+  dir_ = dir.empty() ? "." : dir;
+  parsed_->root = ParseYaml(text_, path_);
+}
+
+ScenarioFile::~ScenarioFile() = default;
+
+Scenario ScenarioFile::Load(const std::vector<std::string>& overrides) const {
+  YAML::Node root;
+  {
+    const std::lock_guard<std::mutex> lock(parsed_->mutex);
+    root = YAML::Clone(parsed_->root);
+  }
+  try {
+    return LoadScenarioNode(root, path_, dir_, overrides);
+  } catch (const InputError&) {
+    // a clone keeps no lines: the problems again from a parse, which has them
+    return LoadScenarioText(text_, path_, dir_, overrides);
+  }
 }
 
 // the scenario's own keys, which no controller section may take

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,24 @@ Scenario LoadScenario(const std::string& path, const std::vector<std::string>& o
 // The same from text (the name `file` appears in messages; relative paths resolve from `dir`).
 Scenario LoadScenarioText(const std::string& text, const std::string& file, const std::string& dir,
                           const std::vector<std::string>& overrides = {});
+
+// A scenario file read and parsed once, to be loaded with many sets of overrides (a sweep's grid
+// points): Load(o) gives what LoadScenario(path, o) gives, problems and their lines included. Load
+// may be called from several threads at once.
+class ScenarioFile {
+ public:
+  explicit ScenarioFile(const std::string& path);  // throws InputError as LoadScenario does
+  ~ScenarioFile();
+  ScenarioFile(const ScenarioFile&) = delete;
+  ScenarioFile& operator=(const ScenarioFile&) = delete;
+
+  Scenario Load(const std::vector<std::string>& overrides) const;
+
+ private:
+  struct Parsed;
+  std::string path_, dir_, text_;
+  std::unique_ptr<Parsed> parsed_;
+};
 
 // The scenario as YAML, every value written out with its unit.
 std::string ResolvedYaml(const Scenario& scenario);

@@ -6,12 +6,18 @@
 namespace mmbench {
 
 NominalModel MakeNominalModel(const Scenario& s) {
+  UrdfChains chains;
+  return MakeNominalModel(s, chains);
+}
+
+NominalModel MakeNominalModel(const Scenario& s, UrdfChains& chains) {
   NominalModelOptions options;
   options.root_link = s.robot.nominal_root_link;
   options.mass_scale = s.nominal.mass_scale;
   options.payload_mass = s.nominal.payload_mass;
   options.armature.assign(s.nominal.armature.begin(), s.nominal.armature.end());
-  return NominalModel::FromUrdfFile(s.robot.nominal_urdf, options);
+  return NominalModel(chains.Of(s.robot.nominal_urdf, options.root_link, options.tip_link),
+                      options);
 }
 
 EpisodeResult RunScenario(const Scenario& s, Timeseries* record, EpisodeObserver* observer) {

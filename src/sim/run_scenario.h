@@ -4,14 +4,16 @@
 #include <memory>
 
 #include "model/nominal_model.h"
+#include "model/urdf_chain.h"
 #include "record/timeseries.h"
 #include "scenario/scenario.h"
 #include "sim/episode.h"
 
 namespace mmbench {
 
-// The nominal model that the scenario's controllers use.
+// The nominal model that the scenario's controllers use; its chain from `chains` when given.
 NominalModel MakeNominalModel(const Scenario& scenario);
+NominalModel MakeNominalModel(const Scenario& scenario, UrdfChains& chains);
 
 // Builds everything `scenario` names and runs it, recording into `record` and reporting to
 // `observer` when given.

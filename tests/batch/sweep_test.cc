@@ -231,6 +231,69 @@ TEST(Sweep, DivergedRunsAreRecordedAndTheSweepGoesOn) {
   EXPECT_NE(csv.find(",0.008,diverged,runaway"), std::string::npos) << csv;
 }
 
+// the records of a CSV text, each a list of fields (quoted fields may hold commas and line breaks)
+std::vector<std::vector<std::string>> CsvRecords(const std::string& text) {
+  std::vector<std::vector<std::string>> records(1, std::vector<std::string>(1));
+  bool quoted = false;
+  for (size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (quoted && c == '"' && i + 1 < text.size() && text[i + 1] == '"') {
+      records.back().back() += '"';
+      ++i;
+    } else if (c == '"') {
+      quoted = !quoted;
+    } else if (!quoted && c == ',') {
+      records.back().emplace_back();
+    } else if (!quoted && c == '\n') {
+      records.emplace_back(1);
+    } else {
+      records.back().back() += c;
+    }
+  }
+  return records;
+}
+
+// A grid point whose axes are each valid but not together fails to load: its run is failed with
+// the loader's message (more than a line) and the summary's other rows still have every column,
+// those of the metrics that only later runs have included.
+TEST(Sweep, AFailedPointHasItsRowWithTheReasonAndTheColumnsOfLaterRuns) {
+  const TempDir dir("sweep_failed_point");
+  const std::string file =
+      Write(dir.path() / "mixed.yaml",
+            "name: mixed\nscenario: " + kBase +
+                "\ncontrollers: [C1]\nset: [duration=0.02]\naxes:\n"
+                "  - {key: physics.timestep, values: [0.004, 0.002]}\n"
+                "  - {key: control.period, values: [0.006, 0.008]}\n");
+  const SweepReport r = RunSweep({file, (dir.path() / "out").string(), 1, 1, 1});
+  EXPECT_EQ(r.ran, 4);
+  EXPECT_EQ(r.failed, 1);
+  std::vector<std::vector<std::string>> records =
+      CsvRecords(ReadFile(dir.path() / "out" / "summary.csv"));
+  ASSERT_EQ(records.size(), 7u);  // header, 4 runs, the provenance line, the empty end
+  const std::vector<std::string>& header = records[0];
+  const size_t status = std::find(header.begin(), header.end(), "status") - header.begin();
+  ASSERT_LT(status + 1, header.size());
+  EXPECT_GT(header.size(), status + 10);  // the metrics' columns
+  for (size_t i = 1; i <= 4; ++i) EXPECT_EQ(records[i].size(), header.size()) << i;
+  EXPECT_EQ(records[1][status], "failed");
+  EXPECT_NE(records[1][status + 1].find("control.period: must be a whole multiple"),
+            std::string::npos)
+      << records[1][status + 1];
+  for (size_t c = status + 2; c < header.size(); ++c) EXPECT_EQ(records[1][c], "") << header[c];
+  for (size_t i = 2; i <= 4; ++i) {
+    EXPECT_EQ(records[i][status], "ok");
+    EXPECT_NE(records[i].back(), "") << i;  // torque.rms, of a run after the failed one
+  }
+  const nlohmann::json summary =
+      nlohmann::json::parse(ReadFile(dir.path() / "out" / "summary.json"));
+  EXPECT_EQ(summary.at("done"), 4);
+  EXPECT_EQ(summary.at("failed"), 1);
+  ASSERT_EQ(summary.at("runs").size(), 4u);
+  EXPECT_EQ(summary.at("runs")[0].at("status"), "failed");
+  EXPECT_EQ(summary.at("runs")[3].at("index"), 3);
+  EXPECT_FALSE(summary.at("runs")[3].contains("timing"));
+}
+
 // the number of runs/*/metrics.json in `dir`, each checked to be a whole run's record
 int FinishedRuns(const fs::path& dir) {
   int n = 0;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
+#include <functional>
 #include <set>
 #include <string>
 #include <vector>
@@ -186,6 +188,43 @@ TEST(ScenarioTest, MissingFileIsNamed) {
     FAIL();
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent/scenario.yaml"), std::string::npos);
+  }
+}
+
+// A file parsed once and loaded many times (a sweep's grid points) gives what LoadScenario gives:
+// every shipped scenario with and without overrides, and the problems with their lines.
+TEST(ScenarioTest, AFileParsedOnceLoadsAsLoadScenario) {
+  const std::vector<std::vector<std::string>> sets = {
+      {}, {"wall.stiffness=3000", "seed=7"}, {"task_control.K_d[2]=300", "duration=1"}};
+  int files = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(
+           std::string(MMBENCH_SOURCE_DIR) + "/scenarios")) {
+    if (e.path().extension() != ".yaml" || e.path().parent_path().filename() == "sweeps") continue;
+    const ScenarioFile file(e.path().string());
+    for (const std::vector<std::string>& set : sets) {
+      EXPECT_EQ(ResolvedYaml(file.Load(set)), ResolvedYaml(LoadScenario(e.path().string(), set)))
+          << e.path();
+    }
+    ++files;
+  }
+  ASSERT_GT(files, 10);  // the shipped scenarios were found
+
+  const std::string bad = ::testing::TempDir() + "/parsed_once_bad.yaml";
+  std::ofstream(bad) << "duration: 2\nwall:\n  stiffness: -1\n";
+  const auto problem = [&](const std::function<Scenario()>& load) {
+    try {
+      load();
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const ScenarioFile file(bad);
+  for (const std::vector<std::string>& set :
+       std::vector<std::vector<std::string>>{{}, {"duration=-3"}}) {
+    const std::string message = problem([&] { return file.Load(set); });
+    EXPECT_EQ(message, problem([&] { return LoadScenario(bad, set); }));
+    EXPECT_NE(message.find(bad + ":3:"), std::string::npos) << message;  // the file's line
   }
 }
 

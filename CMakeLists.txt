@@ -36,6 +36,7 @@ find_package(mujoco 2.2 REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(meshoptimizer REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(KDL REQUIRED IMPORTED_TARGET orocos-kdl)
 pkg_check_modules(URDFDOM REQUIRED IMPORTED_TARGET urdfdom)
@@ -136,7 +137,7 @@ target_link_libraries(mmbench_core
          $<BUILD_INTERFACE:mujoco::mujoco> $<BUILD_INTERFACE:PkgConfig::URDFDOM>
          $<BUILD_INTERFACE:PkgConfig::YAMLCPP> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
          $<BUILD_INTERFACE:PkgConfig::ASSIMP> $<BUILD_INTERFACE:PkgConfig::TINYXML2>
-  PRIVATE ${CMAKE_DL_LIBS})
+  PRIVATE ${CMAKE_DL_LIBS} meshoptimizer::meshoptimizer)
 target_compile_definitions(mmbench_core
   PUBLIC $<BUILD_INTERFACE:MMBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}">
   PRIVATE MMBENCH_DATA_FROM_LIB="${MMBENCH_DATA_FROM_LIB}")

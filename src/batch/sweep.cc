@@ -198,10 +198,14 @@ void WriteSummaries(const std::string& dir) {
   }
 
   // summary.json: its "runs" where the rest of it has an empty list
-  const nlohmann::json head = {{"provenance", SoftwareJson()},  {"sweep", sweep.at("name")},
-                               {"hash", sweep_json.at("hash")}, {"total", sweep_json.at("total")},
-                               {"done", done},                  {"failed", failed},
-                               {"degraded", degraded},          {"runs", nlohmann::json::array()}};
+  const nlohmann::json head = {{"provenance", SoftwareJson()},
+                               {"sweep", sweep.at("name")},
+                               {"hash", sweep_json.at("hash")},
+                               {"total", sweep_json.at("total")},
+                               {"done", done},
+                               {"failed", failed},
+                               {"degraded", degraded},
+                               {"runs", nlohmann::json::array()}};
   const std::string head_text = head.dump(1) + "\n";
   const std::string runs_key = "\n \"runs\": ";
   const size_t split = head_text.find(runs_key) + runs_key.size();

@@ -59,6 +59,10 @@ void SetupImportUrdfCommand(CLI::App& app) {
                       "rotor inertia added to every moving joint of the plant and of the "
                       "scenario's nominal model (kg m^2; kg for a prismatic joint; default 0.1)")
           ->check(NumberIn(0.0, kMaxArmature));
+  cmd->add_option("--simplify-visuals", a->options.simplify_visuals,
+                  "the fraction of its triangles each visual mesh keeps, for faster pictures "
+                  "(meshoptimizer; collision meshes are never simplified; default 1: all)")
+      ->check(CLI::Range(1e-3, 1.0));
   cmd->add_option("--visuals-onto", a->visuals_onto,
                   "instead: put the URDF's visuals onto the bodies of this MJCF scene's robot "
                   "(the same robot: the kinematics are checked) and write DIR/scene.xml only")
@@ -76,8 +80,9 @@ void SetupImportUrdfCommand(CLI::App& app) {
       a->options.packages[p.substr(0, eq)] = p.substr(eq + 1);
     }
     if (!a->visuals_onto.empty()) {
-      const VisualsSummary s = ImportVisualsOnto({a->options.urdf, a->visuals_onto, a->options.out,
-                                                  a->options.packages, a->options.force});
+      const VisualsSummary s =
+          ImportVisualsOnto({a->options.urdf, a->visuals_onto, a->options.out, a->options.packages,
+                             a->options.force, a->options.simplify_visuals});
       std::cout << "mmbench import-urdf: " << s.geoms << " visual geoms of " << s.robot << " ("
                 << s.mesh_files << " mesh files) onto " << a->visuals_onto << "; wrote "
                 << a->options.out << "/scene.xml (no robot.urdf or scenario.yaml: the scene's "

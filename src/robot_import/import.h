@@ -39,6 +39,7 @@ struct ImportOptions {
   std::optional<std::array<double, 3>> base_mount;  // in the base frame; default: the world's
   std::vector<double> initial_q;                    // the scenario's; empty: zeros
   double armature = kDefaultArmature;               // on every moving joint (kg m^2; kg)
+  double simplify_visuals = 1.0;  // the fraction of their triangles the visual meshes keep
   std::string world = DataDir() + "/models/scene.xml";
   // the task of the wiping scenario, laid out for the arm (robot_import/task_layout.h); "":
   // no scenarios written (the scene, meshes and nominal model only)

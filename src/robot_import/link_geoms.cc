@@ -66,7 +66,7 @@ std::vector<PendingGeom> CollectGeoms(const urdf::ModelInterface& model,
 }
 
 ArmGeometry ConvertGeoms(const std::vector<PendingGeom>& pending, const std::string& dir,
-                         int& files) {
+                         int& files, double visual_keep) {
   ArmGeometry geometry;
   std::map<std::string, std::string> link_stem;  // a link's name made safe and unique
   std::set<std::string> stems;
@@ -87,7 +87,7 @@ ArmGeometry ConvertGeoms(const std::vector<PendingGeom>& pending, const std::str
     }
     const std::string stem = link_stem[p.link] + (p.visual ? "_visual" : "_collision") +
                              std::to_string(per_link[{p.link, p.visual}]++);
-    for (const MeshPart& part : ConvertMesh(p.source, p.scale, dir, stem)) {
+    for (const MeshPart& part : ConvertMesh(p.source, p.scale, dir, stem, p.visual ? visual_keep : 1.0)) {
       ImportedGeom g = p.geom;
       g.mesh_file = "meshes/" + fs::path(part.file).filename().string();
       if (part.rgba) g.rgba = part.rgba;

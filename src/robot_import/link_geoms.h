@@ -34,8 +34,9 @@ std::vector<PendingGeom> CollectGeoms(const urdf::ModelInterface& model,
 // The geoms of `pending` by link, their meshes converted into `dir` (one STL per submesh, named
 // <link>_visual<i>_<k>.stl or <link>_collision<i>_<k>.stl, referred to as meshes/<name>, where
 // <link> is the link's name made safe, SafeName, and unique: "-2", "-3" ... after a repeat);
-// adds the number of files written to `files`.
+// adds the number of files written to `files`. The visual meshes keep about `visual_keep` of
+// their triangles (ConvertMesh), the collision meshes all of theirs.
 ArmGeometry ConvertGeoms(const std::vector<PendingGeom>& pending, const std::string& dir,
-                         int& files);
+                         int& files, double visual_keep = 1.0);
 
 }  // namespace mmbench

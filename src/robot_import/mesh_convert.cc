@@ -3,11 +3,13 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <meshoptimizer.h>
 
 #include <assimp/Exporter.hpp>
 #include <assimp/Importer.hpp>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 #include "config/problems.h"
 
@@ -41,8 +43,53 @@ std::string ResolveMeshFile(const std::string& uri, const std::string& urdf,
   return file.string();
 }
 
+namespace {
+
+// `mesh`'s triangles cut to about `keep` of them; its vertices stay, some of them unused. The
+// triangles are simplified over the vertices' positions alone (a vertex is split where its
+// faces' normals differ, which would make every edge of a flat-shaded mesh a border).
+void Simplify(aiMesh& mesh, double keep) {
+  static_assert(sizeof(aiVector3D) == 3 * sizeof(float), "meshoptimizer reads float positions");
+  std::vector<unsigned int> indices;
+  for (unsigned int f = 0; f < mesh.mNumFaces; ++f) {
+    const aiFace& face = mesh.mFaces[f];
+    if (face.mNumIndices == 3) indices.insert(indices.end(), face.mIndices, face.mIndices + 3);
+  }
+  const float* positions = &mesh.mVertices[0].x;
+  std::vector<unsigned int> remap(mesh.mNumVertices);
+  const size_t unique =
+      meshopt_generateVertexRemap(remap.data(), indices.data(), indices.size(), positions,
+                                  mesh.mNumVertices, sizeof(aiVector3D));
+  std::vector<float> welded(3 * unique);
+  meshopt_remapVertexBuffer(welded.data(), positions, mesh.mNumVertices, sizeof(aiVector3D),
+                            remap.data());
+  std::vector<unsigned int> original(unique);  // a vertex of each position
+  for (unsigned int v = 0; v < mesh.mNumVertices; ++v) {
+    if (remap[v] != ~0u) original[remap[v]] = v;
+  }
+  std::vector<unsigned int> welded_indices(indices.size());
+  meshopt_remapIndexBuffer(welded_indices.data(), indices.data(), indices.size(), remap.data());
+
+  const size_t target = 3 * static_cast<size_t>(keep * static_cast<double>(indices.size() / 3));
+  std::vector<unsigned int> kept(indices.size());
+  kept.resize(meshopt_simplify(kept.data(), welded_indices.data(), welded_indices.size(),
+                               welded.data(), unique, 3 * sizeof(float), target, kSimplifyError,
+                               meshopt_SimplifyLockBorder, nullptr));
+  if (kept.empty()) return;  // nothing left of a tiny part: it stays whole
+  delete[] mesh.mFaces;
+  mesh.mNumFaces = static_cast<unsigned int>(kept.size() / 3);
+  mesh.mFaces = new aiFace[mesh.mNumFaces];
+  for (unsigned int f = 0; f < mesh.mNumFaces; ++f) {
+    mesh.mFaces[f].mNumIndices = 3;
+    mesh.mFaces[f].mIndices = new unsigned int[3]{original[kept[3 * f]], original[kept[3 * f + 1]],
+                                                  original[kept[3 * f + 2]]};
+  }
+}
+
+}  // namespace
+
 std::vector<MeshPart> ConvertMesh(const std::string& source, const std::array<double, 3>& scale,
-                                  const std::string& dir, const std::string& stem) {
+                                  const std::string& dir, const std::string& stem, double keep) {
   const auto fail = [&](const std::string& message) {
     throw InputError({source, 0, 0}, "", message);
   };
@@ -65,6 +112,7 @@ std::vector<MeshPart> ConvertMesh(const std::string& source, const std::array<do
       aiVector3D& p = mesh->mVertices[v];
       p = aiVector3D(p.x * scale[0], p.y * scale[1], p.z * scale[2]);
     }
+    if (keep < 1.0) Simplify(*mesh, keep);
     MeshPart part;
     part.file = (fs::path(dir) / (stem + "_" + std::to_string(parts.size()) + ".stl")).string();
     const aiMaterial* material = scene->mMaterials[mesh->mMaterialIndex];

@@ -26,9 +26,15 @@ struct MeshPart {
 };
 
 // Converts `source`, its vertices scaled by `scale` (COLLADA units applied, up axis as written),
-// into `dir`/`stem`_K.stl, one per triangle submesh. Throws InputError naming `source` when
-// assimp cannot read it or it holds no triangles.
+// into `dir`/`stem`_K.stl, one per triangle submesh. With `keep` under 1, each submesh keeps
+// about that fraction of its triangles (meshoptimizer's edge collapse, its border with the other
+// submeshes kept, stopping short where the shape would move by over kSimplifyError of its size).
+// Throws InputError naming `source` when assimp cannot read it or it holds no triangles.
 std::vector<MeshPart> ConvertMesh(const std::string& source, const std::array<double, 3>& scale,
-                                  const std::string& dir, const std::string& stem);
+                                  const std::string& dir, const std::string& stem,
+                                  double keep = 1.0);
+
+// the largest deformation simplifying allows, relative to a submesh's extent
+inline constexpr float kSimplifyError = 0.002f;
 
 }  // namespace mmbench

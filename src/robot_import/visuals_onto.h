@@ -15,7 +15,8 @@ struct VisualsOptions {
   std::string scene;  // the MJCF scene to dress
   std::string out;
   PackagePaths packages;
-  bool force = false;  // --force: replace an existing output of mmbench
+  bool force = false;             // --force: replace an existing output of mmbench
+  double simplify_visuals = 1.0;  // the fraction of their triangles the meshes keep
 };
 
 struct VisualsSummary {

@@ -180,7 +180,9 @@ struct ScenarioFile::Parsed {
 };
 
 ScenarioFile::ScenarioFile(const std::string& path)
-    : path_(path), text_(ReadInputFile(path, "scenario file")), parsed_(std::make_unique<Parsed>()) {
+    : path_(path),
+      text_(ReadInputFile(path, "scenario file")),
+      parsed_(std::make_unique<Parsed>()) {
   const std::string dir = fs::path(path).parent_path().string();
   dir_ = dir.empty() ? "." : dir;
   parsed_->root = ParseYaml(text_, path_);

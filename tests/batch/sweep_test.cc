@@ -259,11 +259,10 @@ std::vector<std::vector<std::string>> CsvRecords(const std::string& text) {
 TEST(Sweep, AFailedPointHasItsRowWithTheReasonAndTheColumnsOfLaterRuns) {
   const TempDir dir("sweep_failed_point");
   const std::string file =
-      Write(dir.path() / "mixed.yaml",
-            "name: mixed\nscenario: " + kBase +
-                "\ncontrollers: [C1]\nset: [duration=0.02]\naxes:\n"
-                "  - {key: physics.timestep, values: [0.004, 0.002]}\n"
-                "  - {key: control.period, values: [0.006, 0.008]}\n");
+      Write(dir.path() / "mixed.yaml", "name: mixed\nscenario: " + kBase +
+                                           "\ncontrollers: [C1]\nset: [duration=0.02]\naxes:\n"
+                                           "  - {key: physics.timestep, values: [0.004, 0.002]}\n"
+                                           "  - {key: control.period, values: [0.006, 0.008]}\n");
   const SweepReport r = RunSweep({file, (dir.path() / "out").string(), 1, 1, 1});
   EXPECT_EQ(r.ran, 4);
   EXPECT_EQ(r.failed, 1);

@@ -248,9 +248,9 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
   for (const std::string& l : arm.lumped) {
     summary.lumped_mass += LinkInertia(*arm.model->getLink(l)).mass;
   }
-  const ArmGeometry geometry =
-      PlaceGeoms(arm, ConvertGeoms(pending, (staging / "meshes").string(), summary.mesh_files,
-                              o.simplify_visuals));
+  const ArmGeometry geometry = PlaceGeoms(
+      arm,
+      ConvertGeoms(pending, (staging / "meshes").string(), summary.mesh_files, o.simplify_visuals));
   RebaseAssetFiles(world, o.world);  // the world's own files, wherever DIR is
   ReplaceArm(world, o.world, arm, geometry, o.base_mount, o.armature);
   SetHeaderComment(world, "\n  Written by mmbench import-urdf from " + o.urdf + ": the world of " +

@@ -87,7 +87,8 @@ ArmGeometry ConvertGeoms(const std::vector<PendingGeom>& pending, const std::str
     }
     const std::string stem = link_stem[p.link] + (p.visual ? "_visual" : "_collision") +
                              std::to_string(per_link[{p.link, p.visual}]++);
-    for (const MeshPart& part : ConvertMesh(p.source, p.scale, dir, stem, p.visual ? visual_keep : 1.0)) {
+    for (const MeshPart& part :
+         ConvertMesh(p.source, p.scale, dir, stem, p.visual ? visual_keep : 1.0)) {
       ImportedGeom g = p.geom;
       g.mesh_file = "meshes/" + fs::path(part.file).filename().string();
       if (part.rgba) g.rgba = part.rgba;

@@ -189,9 +189,8 @@ VisualsSummary ImportVisualsOnto(const VisualsOptions& o) {
   VisualsSummary summary;
   summary.robot = urdf->getName();
   ArmGeometry dressed;  // by body, in the bodies' frames
-  for (auto& [link, geoms] :
-       ConvertGeoms(pending, (staging / "meshes").string(), summary.mesh_files,
-                    o.simplify_visuals)) {
+  for (auto& [link, geoms] : ConvertGeoms(pending, (staging / "meshes").string(),
+                                          summary.mesh_files, o.simplify_visuals)) {
     const LinkOnBody& l = *on_body.at(link);
     for (ImportedGeom& g : geoms.visual) {
       g.origin = ToUrdf(l.offset * FromUrdf(g.origin));

@@ -9,6 +9,7 @@
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 #include <thread>
 
 #include "batch/batch.h"
@@ -217,6 +218,8 @@ void WriteSummaries(const std::string& dir) {
          json_text.gcount() > 0) {
     json.Write(chunk.substr(0, static_cast<size_t>(json_text.gcount())));
   }
+  if (json_text.bad())
+    throw std::runtime_error("cannot read back the runs of " + dir + "/summary.json");
   json.Write((done ? "\n ]" : "") + head_text.substr(split + 2));
 
   AtomicFile csv(dir + "/summary.csv");
@@ -228,7 +231,9 @@ void WriteSummaries(const std::string& dir) {
   std::istream& rows = csv_rows.Read();
   for (const auto& [length, row_columns] : rows_written) {
     std::string row(length, '\0');
-    rows.read(row.data(), length);
+    if (!rows.read(row.data(), length)) {
+      throw std::runtime_error("cannot read back the rows of " + dir + "/summary.csv");
+    }
     text += row + std::string(columns.size() - row_columns, ',') + '\n';
     if (text.size() >= chunk.size()) {
       csv.Write(text);

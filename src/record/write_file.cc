@@ -21,9 +21,6 @@ constexpr const char* kTemporary = ".mmbench-tmp-";
   throw std::runtime_error("cannot write " + path + ": " + std::strerror(error));
 }
 
-// why a stream failed: errno when it says, else an I/O error
-int StreamError() { return errno ? errno : EIO; }
-
 // a temporary file's name beside `path`, whose folders it creates
 std::string TemporaryBeside(const std::string& path) {
   const fs::path target(path);
@@ -37,12 +34,31 @@ std::string TemporaryBeside(const std::string& path) {
       .string();
 }
 
+// all of `text` to `fd`, or a throw naming `path`
+void WriteAll(int fd, const std::string& text, const std::string& path) {
+  for (size_t done = 0; done < text.size();) {
+    const ssize_t n = write(fd, text.data() + done, text.size() - done);
+    if (n > 0) {
+      done += static_cast<size_t>(n);
+    } else if (n < 0 && errno != EINTR) {
+      Fail(path, errno);
+    } else if (n == 0) {
+      Fail(path, EIO);
+    }
+  }
+}
+
+// a new temporary file for writing, or a throw naming `path`
+int CreateTemporary(const std::string& tmp, const std::string& path) {
+  const int fd = open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
+  if (fd < 0) Fail(path, errno);
+  return fd;
+}
+
 }  // namespace
 
-AtomicFile::AtomicFile(const std::string& path) : path_(path), tmp_(TemporaryBeside(path)) {
-  fd_ = open(tmp_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd_ < 0) Fail(path, errno);
-}
+AtomicFile::AtomicFile(const std::string& path)
+    : path_(path), tmp_(TemporaryBeside(path)), fd_(CreateTemporary(tmp_, path)) {}
 
 AtomicFile::~AtomicFile() {
   if (fd_ < 0) return;
@@ -50,18 +66,7 @@ AtomicFile::~AtomicFile() {
   unlink(tmp_.c_str());
 }
 
-void AtomicFile::Write(const std::string& text) {
-  for (size_t done = 0; done < text.size();) {
-    const ssize_t n = write(fd_, text.data() + done, text.size() - done);
-    if (n > 0) {
-      done += static_cast<size_t>(n);
-    } else if (n < 0 && errno != EINTR) {
-      Fail(path_, errno);
-    } else if (n == 0) {
-      Fail(path_, EIO);
-    }
-  }
-}
+void AtomicFile::Write(const std::string& text) { WriteAll(fd_, text, path_); }
 
 void AtomicFile::Commit() {
   const int fd = fd_;
@@ -80,25 +85,31 @@ void WriteFileAtomic(const std::string& path, const std::string& text) {
   file.Commit();
 }
 
-ScratchFile::ScratchFile(const std::string& path) : path_(path), tmp_(TemporaryBeside(path)) {
-  file_.open(tmp_, std::ios::in | std::ios::out | std::ios::trunc | std::ios::binary);
-  if (!file_) Fail(path_, StreamError());
-}
+ScratchFile::ScratchFile(const std::string& path)
+    : path_(path), tmp_(TemporaryBeside(path)), fd_(CreateTemporary(tmp_, path)) {}
 
 ScratchFile::~ScratchFile() {
-  file_.close();
+  if (fd_ >= 0) close(fd_);
+  in_.close();
   unlink(tmp_.c_str());
 }
 
 void ScratchFile::Write(const std::string& text) {
-  if (!file_.write(text.data(), static_cast<std::streamsize>(text.size()))) {
-    Fail(path_, StreamError());
-  }
+  pending_ += text;
+  if (pending_.size() < (1u << 16)) return;
+  WriteAll(fd_, pending_, path_);
+  pending_.clear();
 }
 
 std::istream& ScratchFile::Read() {
-  if (!file_.flush() || !file_.seekg(0)) Fail(path_, StreamError());
-  return file_;
+  WriteAll(fd_, pending_, path_);
+  pending_.clear();
+  const int fd = fd_;
+  fd_ = -1;
+  if (close(fd) != 0) Fail(path_, errno);
+  in_.open(tmp_, std::ios::binary);
+  if (!in_) Fail(path_, errno ? errno : EIO);
+  return in_;
 }
 
 bool IsTemporaryFile(const std::string& name) { return name.find(kTemporary) != std::string::npos; }

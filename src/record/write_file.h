@@ -40,12 +40,14 @@ class ScratchFile {
   ScratchFile& operator=(const ScratchFile&) = delete;
 
   void Write(const std::string& text);
-  // what was written, from its start (writing ends)
+  // what was written, from its start: the writing is closed first, so that a failure the system
+  // reports only then (a full disk) throws here
   std::istream& Read();
 
  private:
-  std::string path_, tmp_;
-  std::fstream file_;
+  std::string path_, tmp_, pending_;  // pending_: written at 64 KiB, and by Read
+  int fd_ = -1;
+  std::ifstream in_;
 };
 
 // Whether `name` (a file name, without folders) is one of WriteFileAtomic's temporary files,

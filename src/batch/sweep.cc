@@ -151,7 +151,6 @@ void WriteSummaries(const std::string& dir) {
   // summary.csv's columns: the union of the numeric metrics, in order of first appearance; a row
   // has those known when it is written, the ones that appear later left empty (a row's length
   // and its columns are kept: a quoted field may hold a line break)
-  size_t done = 0;
   int failed = 0, degraded = 0;
   std::vector<std::string> columns;
   std::set<std::string> known;
@@ -177,7 +176,7 @@ void WriteSummaries(const std::string& dir) {
     for (size_t at = text.find('\n'); at != std::string::npos; at = text.find('\n', at + 3)) {
       text.insert(at + 1, "  ");
     }
-    json_runs.Write((done ? ",\n  " : "\n  ") + text);
+    json_runs.Write((rows_written.empty() ? "\n  " : ",\n  ") + text);
 
     const std::map<std::string, double> values(flat.begin(), flat.end());
     std::ostringstream row;
@@ -195,8 +194,8 @@ void WriteSummaries(const std::string& dir) {
     const std::string row_text = row.str();
     csv_rows.Write(row_text);
     rows_written.emplace_back(row_text.size(), columns.size());
-    ++done;
   }
+  const size_t done = rows_written.size();
 
   // summary.json: its "runs" where the rest of it has an empty list
   const nlohmann::json head = {{"provenance", SoftwareJson()},

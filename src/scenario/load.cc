@@ -144,6 +144,12 @@ void FitJointLists(Scenario& s, ReadContext& ctx) {
   }
 }
 
+// the folder of the scenario file `path`, from which its relative paths resolve
+std::string FileDir(const std::string& path) {
+  const std::string dir = fs::path(path).parent_path().string();
+  return dir.empty() ? "." : dir;
+}
+
 // the scenario of the parsed document `root`, which the overrides change
 Scenario LoadScenarioNode(YAML::Node root, const std::string& file, const std::string& dir,
                           const std::vector<std::string>& overrides) {
@@ -181,10 +187,9 @@ struct ScenarioFile::Parsed {
 
 ScenarioFile::ScenarioFile(const std::string& path)
     : path_(path),
+      dir_(FileDir(path)),
       text_(ReadInputFile(path, "scenario file")),
       parsed_(std::make_unique<Parsed>()) {
-  const std::string dir = fs::path(path).parent_path().string();
-  dir_ = dir.empty() ? "." : dir;
   parsed_->root = ParseYaml(text_, path_);
 }
 
@@ -229,9 +234,7 @@ void LoadPlugin(const std::string& path) {
 }
 
 Scenario LoadScenario(const std::string& path, const std::vector<std::string>& overrides) {
-  const std::string text = ReadInputFile(path, "scenario file");
-  const std::string dir = fs::path(path).parent_path().string();
-  return LoadScenarioText(text, path, dir.empty() ? "." : dir, overrides);
+  return LoadScenarioText(ReadInputFile(path, "scenario file"), path, FileDir(path), overrides);
 }
 
 std::string ResolvedYaml(const Scenario& scenario) {

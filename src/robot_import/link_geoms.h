@@ -37,6 +37,6 @@ std::vector<PendingGeom> CollectGeoms(const urdf::ModelInterface& model,
 // adds the number of files written to `files`. The visual meshes keep about `visual_keep` of
 // their triangles (ConvertMesh), the collision meshes all of theirs.
 ArmGeometry ConvertGeoms(const std::vector<PendingGeom>& pending, const std::string& dir,
-                         int& files, double visual_keep = 1.0);
+                         int& files, double visual_keep);
 
 }  // namespace mmbench

@@ -9,10 +9,9 @@
 #include <kdl/jntarrayvel.hpp>
 #include <kdl/jntspaceinertiamatrix.hpp>
 #include <stdexcept>
-
-#include "model/kdl_eigen.h"
 #include <utility>
 
+#include "model/kdl_eigen.h"
 #include "model/urdf_chain.h"
 
 namespace mmbench {
@@ -45,6 +44,57 @@ KDL::Chain ApplyOptions(const KDL::Chain& in, const NominalModelOptions& o) {
 }
 
 }  // namespace
+
+CoriolisProbes::CoriolisProbes(const KDL::Chain& chain)
+    : chain_(chain),
+      n_segments_(chain.getNrOfSegments()),
+      q_(n_segments_),
+      X_(n_segments_),
+      S_(n_segments_),
+      v_(n_segments_),
+      a_(n_segments_),
+      f_(n_segments_) {}
+
+// ChainIdSolver_RNE::CartToJnt of KDL 1.5.1 as ChainDynParam::JntToCoriolis calls it: no
+// gravity, no joint acceleration, no external wrench; each term written as KDL writes it
+void CoriolisProbes::SetPose(const KDL::JntArray& q) {
+  unsigned int j = 0;
+  for (unsigned int i = 0; i < n_segments_; ++i) {
+    const KDL::Segment& segment = chain_.getSegment(i);
+    q_[i] = segment.getJoint().getType() != KDL::Joint::Fixed ? q(j++) : 0.0;
+    X_[i] = segment.pose(q_[i]);
+    S_[i] = X_[i].M.Inverse(segment.twist(q_[i], 1.0));
+  }
+  a0_ = X_[0].Inverse(-KDL::Twist(KDL::Vector::Zero(), KDL::Vector::Zero()));
+}
+
+void CoriolisProbes::Torques(const KDL::JntArray& qd, KDL::JntArray& tau) {
+  unsigned int j = 0;
+  for (unsigned int i = 0; i < n_segments_; ++i) {
+    const KDL::Segment& segment = chain_.getSegment(i);
+    const double qd_ = segment.getJoint().getType() != KDL::Joint::Fixed ? qd(j++) : 0.0;
+    const KDL::Twist vj = X_[i].M.Inverse(segment.twist(q_[i], qd_));
+    if (i == 0) {
+      v_[i] = vj;
+      a_[i] = a0_ + S_[i] * 0.0 + v_[i] * vj;
+    } else {
+      v_[i] = X_[i].Inverse(v_[i - 1]) + vj;
+      a_[i] = X_[i].Inverse(a_[i - 1]) + S_[i] * 0.0 + v_[i] * vj;
+    }
+    const KDL::RigidBodyInertia& I = segment.getInertia();
+    f_[i] = I * a_[i] + v_[i] * (I * v_[i]) - KDL::Wrench::Zero();
+  }
+  j = chain_.getNrOfJoints() - 1;
+  for (int i = static_cast<int>(n_segments_) - 1; i >= 0; --i) {
+    const KDL::Segment& segment = chain_.getSegment(i);
+    if (segment.getJoint().getType() != KDL::Joint::Fixed) {
+      tau(j) = dot(S_[i], f_[i]);
+      tau(j) += segment.getJoint().getInertia() * 0.0;
+      --j;
+    }
+    if (i != 0) f_[i - 1] = f_[i - 1] + X_[i] * f_[i];
+  }
+}
 
 NominalModel::NominalModel(const KDL::Chain& chain, NominalModelOptions options)
     : chain_(ApplyOptions(chain, options)), options_(std::move(options)) {}
@@ -91,6 +141,7 @@ NominalDynamics::NominalDynamics(const NominalModel& model)
       fk_(std::make_unique<KDL::ChainFkSolverPos_recursive>(chain_)),
       jac_(std::make_unique<KDL::ChainJntToJacSolver>(chain_)),
       jacdot_(std::make_unique<KDL::ChainJntToJacDotSolver>(chain_)),
+      coriolis_(chain_),
       s_(std::make_unique<Scratch>(model.dof())) {
   jacdot_->setHybridRepresentation();
 }
@@ -112,12 +163,13 @@ void NominalDynamics::Compute(const Eigen::VectorXd& q, const Eigen::VectorXd& q
 
   // Coriolis matrix by polarising the quadratic form h(v) = C(q, v) v that KDL evaluates:
   // C(q, qd) e_j = (h(qd + e_j) - h(qd - e_j)) / 4, which is exact and Christoffel-consistent.
+  coriolis_.SetPose(s.q);
   for (int j = 0; j < n; ++j) {
     s.probe.data = qd;
     s.probe(j) += 1.0;
-    dyn_->JntToCoriolis(s.q, s.probe, s.h_plus);
+    coriolis_.Torques(s.probe, s.h_plus);
     s.probe(j) -= 2.0;
-    dyn_->JntToCoriolis(s.q, s.probe, s.h_minus);
+    coriolis_.Torques(s.probe, s.h_minus);
     out.C.col(j) = 0.25 * (s.h_plus.data - s.h_minus.data);
   }
 

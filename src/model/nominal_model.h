@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <kdl/chain.hpp>
+#include <kdl/frames.hpp>
+#include <kdl/jntarray.hpp>
 #include <memory>
 #include <string>
 #include <vector>
@@ -57,6 +59,25 @@ struct NominalTerms {
   void Resize(int n);
 };
 
+// h(qd) = C(q, qd) qd, KDL's Coriolis torques, at many qd for one q: what depends on q alone
+// (each segment's pose and joint axis) is computed once by SetPose, the rest by Torques in
+// KDL's own operations and order, so the torques are ChainDynParam::JntToCoriolis' to the bit.
+class CoriolisProbes {
+ public:
+  explicit CoriolisProbes(const KDL::Chain& chain);  // `chain` must outlive this
+  void SetPose(const KDL::JntArray& q);
+  void Torques(const KDL::JntArray& qd, KDL::JntArray& tau);  // `tau` sized n
+
+ private:
+  const KDL::Chain& chain_;
+  unsigned int n_segments_;
+  std::vector<double> q_;  // each segment's joint position, 0 for a fixed joint
+  std::vector<KDL::Frame> X_;
+  std::vector<KDL::Twist> S_, v_, a_;
+  std::vector<KDL::Wrench> f_;
+  KDL::Twist a0_;  // the root's acceleration, in the first segment's frame
+};
+
 // Per-worker evaluator: KDL's solvers keep scratch buffers and its joints cache their last pose
 // (mutable members), so each thread owns one, with its own copy of the chain.
 class NominalDynamics {
@@ -80,6 +101,7 @@ class NominalDynamics {
   std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk_;
   std::unique_ptr<KDL::ChainJntToJacSolver> jac_;
   std::unique_ptr<KDL::ChainJntToJacDotSolver> jacdot_;
+  CoriolisProbes coriolis_;
   struct Scratch;
   std::unique_ptr<Scratch> s_;
 };

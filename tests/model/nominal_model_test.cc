@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <kdl/chaindynparam.hpp>
 #include <random>
+#include <vector>
 
 #include "model/urdf_chain.h"
 #include "scene/scene.h"
@@ -133,6 +135,55 @@ TEST_F(NominalModelTest, MismatchKnobsChangeTheModel) {
   const Eigen::Vector3d payload_weight(0.0, 0.0, -9.81);
   const Eigen::VectorXd expected = 1.5 * ta.G - ta.J.topRows<3>().transpose() * payload_weight;
   EXPECT_LT((tb.G - expected).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+// KDL's own Coriolis torques at many velocities, against CoriolisProbes' to the bit: on the
+// UR5e's nominal chain and on a chain with every kind of KDL joint, fixed segments between them
+// and first, an offset and a scale, and a moving root
+void ExpectKdlCoriolisBits(const KDL::Chain& chain, std::mt19937_64& rng) {
+  const unsigned int n = chain.getNrOfJoints();
+  KDL::ChainDynParam kdl(chain, KDL::Vector(0.0, 0.0, -9.81));
+  CoriolisProbes probes(chain);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  KDL::JntArray q(n), qd(n), expected(n), got(n);
+  for (int trial = 0; trial < 20; ++trial) {
+    for (unsigned int i = 0; i < n; ++i) q(i) = u(rng);
+    probes.SetPose(q);
+    for (int probe = 0; probe < 5; ++probe) {
+      for (unsigned int i = 0; i < n; ++i) qd(i) = probe == 0 ? 0.0 : u(rng);
+      kdl.JntToCoriolis(q, qd, expected);
+      probes.Torques(qd, got);
+      for (unsigned int i = 0; i < n; ++i) {
+        EXPECT_EQ(got(i), expected(i))
+            << "trial " << trial << ", probe " << probe << ", joint " << i;
+      }
+    }
+  }
+}
+
+TEST_F(NominalModelTest, CoriolisProbesAreKdlsCoriolisTorquesToTheBit) {
+  ExpectKdlCoriolisBits(set_b_.chain(), rng_);
+
+  const KDL::RigidBodyInertia link(1.3, KDL::Vector(0.02, -0.01, 0.1),
+                                   KDL::RotationalInertia(0.02, 0.03, 0.01, 0.001, -0.002, 0.003));
+  const KDL::Frame tip(KDL::Rotation::RPY(0.3, -0.2, 0.5), KDL::Vector(0.1, 0.05, 0.3));
+  const KDL::Vector axis = KDL::Vector(0.3, -0.5, 0.8) / KDL::Vector(0.3, -0.5, 0.8).Norm();
+  KDL::Chain chain;
+  chain.addSegment(KDL::Segment("mount", KDL::Joint(KDL::Joint::Fixed), tip));
+  const std::vector<KDL::Joint> joints = {
+      KDL::Joint(KDL::Vector(0.01, 0.02, 0.0), axis, KDL::Joint::RotAxis, 1.0, 0.0, 0.01),
+      KDL::Joint(KDL::Joint::RotX),
+      KDL::Joint(KDL::Joint::RotY, 2.0, 0.4),
+      KDL::Joint(KDL::Joint::RotZ),
+      KDL::Joint(KDL::Vector(0.0, 0.1, 0.0), axis, KDL::Joint::TransAxis),
+      KDL::Joint(KDL::Joint::TransX),
+      KDL::Joint(KDL::Joint::TransY),
+      KDL::Joint(KDL::Joint::TransZ)};
+  for (const KDL::Joint& joint : joints) {
+    chain.addSegment(KDL::Segment(joint, tip, link));
+    chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), tip.Inverse(), 0.5 * link));
+  }
+  ExpectKdlCoriolisBits(chain, rng_);
 }
 
 TEST(UrdfChainTest, ErrorsNameTheFileAndTheLink) {

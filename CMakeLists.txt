@@ -82,6 +82,7 @@ add_library(mmbench_core SHARED
   src/config/overrides.cc
   src/config/safe_name.cc
   src/config/hash.cc
+  src/config/read_file.cc
   src/scenario/load.cc
   src/scenario/run_overrides.cc
   src/scenario/provenance.cc

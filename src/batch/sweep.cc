@@ -17,6 +17,7 @@
 #include "batch/sweep_table.h"
 #include "batch/table.h"
 #include "config/problems.h"
+#include "config/read_file.h"
 #include "config/safe_name.h"
 #include "config/yaml_reader.h"
 #include "config/yaml_writer.h"
@@ -29,13 +30,6 @@ namespace mmbench {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string ReadText(const std::string& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 Location LocationOf(const ReadContext& ctx, const std::string& key) {
   const auto it = ctx.located.find(key);
@@ -361,7 +355,7 @@ Sweep LoadSweep(const std::string& path) {
   s.canonical = {{"name", s.name},   {"scenario", c.scenario}, {"controllers", s.controllers},
                  {"seeds", s.seeds}, {"seed", s.seed},         {"set", s.set},
                  {"axes", axes}};
-  s.hash = Hex(Fnv1a64(s.canonical.dump() + "\n" + ReadText(s.scenario_file)));
+  s.hash = Hex(Fnv1a64(s.canonical.dump() + "\n" + ReadFileText(s.scenario_file).value_or("")));
   return s;
 }
 
@@ -532,7 +526,7 @@ void MergeSweeps(const std::vector<std::string>& dirs, const std::string& out, b
       const fs::path metrics = e.path() / "metrics.json";
       if (!fs::exists(metrics)) continue;
       WriteFileAtomic(into + "/runs/" + e.path().filename().string() + "/metrics.json",
-                      ReadText(metrics.string()));
+                      ReadFileText(metrics.string()).value_or(""));
     }
   }
   WriteSummaries(into);

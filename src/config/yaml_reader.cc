@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
+#include <optional>
 #include <sstream>
+
+#include "config/read_file.h"
 
 namespace mmbench {
 
@@ -158,14 +160,12 @@ std::string ReadInputFile(const std::string& path, const std::string& what) {
   if (std::filesystem::is_directory(path)) {
     throw InputError({path, 0, 0}, "", "is a folder, not a " + what);
   }
-  std::ifstream in(path);
-  if (!in) throw InputError({path, 0, 0}, "", "cannot read the " + what);
-  std::ostringstream text;
-  text << in.rdbuf();  // nothing to copy fails the stream: an empty file, reported below
-  std::istringstream lines(text.str());
+  const std::optional<std::string> text = ReadFileText(path);
+  if (!text) throw InputError({path, 0, 0}, "", "cannot read the " + what);
+  std::istringstream lines(*text);
   for (std::string line; std::getline(lines, line);) {
     const size_t first = line.find_first_not_of(" \t\r");
-    if (first != std::string::npos && line[first] != '#') return text.str();
+    if (first != std::string::npos && line[first] != '#') return *text;
   }
   throw InputError({path, 0, 0}, "", "the " + what + " is empty (nothing but blanks and comments)");
 }

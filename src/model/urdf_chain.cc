@@ -1,14 +1,14 @@
 #include "model/urdf_chain.h"
 
-#include <fstream>
 #include <kdl/frames.hpp>
 #include <kdl/rigidbodyinertia.hpp>
 #include <kdl/rotationalinertia.hpp>
-#include <sstream>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
 #include "config/problems.h"
+#include "config/read_file.h"
 #include "model/urdf_parse.h"
 
 namespace mmbench {
@@ -80,11 +80,9 @@ KDL::Chain ChainFromUrdf(const std::string& urdf_xml, const std::string& source,
 
 KDL::Chain ChainFromUrdfFile(const std::string& path, const std::string& root,
                              const std::string& tip) {
-  std::ifstream in(path);
-  if (!in) throw InputError({path, 0, 0}, "", "cannot open the URDF file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ChainFromUrdf(text.str(), path, root, tip);
+  const std::optional<std::string> text = ReadFileText(path);
+  if (!text) throw InputError({path, 0, 0}, "", "cannot open the URDF file");
+  return ChainFromUrdf(*text, path, root, tip);
 }
 
 KDL::Chain UrdfChains::Of(const std::string& path, const std::string& root,

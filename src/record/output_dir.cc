@@ -10,13 +10,12 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
 #include "config/problems.h"
+#include "config/read_file.h"
 #include "record/write_file.h"
 #include "version.h"
 
@@ -34,13 +33,6 @@ InputError Refused(const std::string& path, const std::string& why) {
 
 std::runtime_error SystemError(const std::string& what, int error) {
   return std::runtime_error(what + ": " + std::strerror(error));
-}
-
-std::string ReadText(const fs::path& path) {
-  std::ifstream in(path);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
 }
 
 // whether `inner` is `outer` or lies inside it
@@ -154,7 +146,8 @@ void OutputDir::Prepare() {
   fs::remove_all(aside_);  // a replaced folder that a killed process did not delete
   const fs::path staging(staging_);
   // what an interrupted process left: kept when it was doing this same work, else emptied
-  const bool resumed = !claim_.identity.empty() && ReadText(staging / kPartial) == PartialText();
+  const bool resumed =
+      !claim_.identity.empty() && ReadFileText(staging / kPartial).value_or("") == PartialText();
   std::vector<fs::path> stale;
   if (resumed) {
     for (const fs::directory_entry& e : fs::recursive_directory_iterator(staging)) {

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
-#include <sstream>
+#include <optional>
 #include <system_error>
 
 #include "config/problems.h"
+#include "config/read_file.h"
 #include "record/write_file.h"
 
 namespace mmbench::report {
@@ -14,11 +14,9 @@ namespace mmbench::report {
 using nlohmann::json;
 
 std::string ReadBytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError({path.string(), 0, 0}, "", "cannot read");
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
+  std::optional<std::string> bytes = ReadFileText(path.string());
+  if (!bytes) throw InputError({path.string(), 0, 0}, "", "cannot read");
+  return std::move(*bytes);
 }
 
 json ReadJson(const fs::path& path) {

@@ -1,10 +1,10 @@
 #include "robot_import/urdf_tree.h"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
+#include <optional>
 
 #include "config/problems.h"
+#include "config/read_file.h"
 #include "model/urdf_chain.h"
 #include "model/urdf_parse.h"
 #include "robot_import/rigid_body.h"
@@ -90,11 +90,9 @@ urdf::ModelInterfaceSharedPtr ParseUrdfFile(const std::string& path) {
   const auto fail = [&](const std::string& message) {
     throw InputError({path, 0, 0}, "", message);
   };
-  std::ifstream in(path);
-  if (!in) fail("cannot open the URDF file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  urdf::ModelInterfaceSharedPtr model = ParseUrdf(text.str(), path);
+  const std::optional<std::string> text = ReadFileText(path);
+  if (!text) fail("cannot open the URDF file");
+  urdf::ModelInterfaceSharedPtr model = ParseUrdf(*text, path);
   for (const auto& [name, joint] : model->joints_) {
     const int t = joint->type;
     if (t != urdf::Joint::REVOLUTE && t != urdf::Joint::CONTINUOUS && t != urdf::Joint::PRISMATIC &&

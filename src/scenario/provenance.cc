@@ -6,12 +6,12 @@
 #include <algorithm>
 #include <array>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <mutex>
-#include <sstream>
+#include <optional>
 
 #include "config/hash.h"
+#include "config/read_file.h"
 #include "config/yaml_writer.h"
 #include "controllers/registry.h"
 #include "version.h"
@@ -33,10 +33,8 @@ std::string ContentName(const std::string& path) {
   const std::lock_guard<std::mutex> lock(mutex);
   const auto known = names.find(path);
   if (known != names.end()) return known->second;
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return names[path] = in ? "content " + Hex(Fnv1a64(text.str())) : path;
+  const std::optional<std::string> text = ReadFileText(path);
+  return names[path] = text ? "content " + Hex(Fnv1a64(*text)) : path;
 }
 
 // `text` as YAML writes it alone: the text itself when it needs no quotes

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "config/problems.h"
+#include "config/read_file.h"
 #include "config/safe_name.h"
 #include "config/yaml_writer.h"
 #include "scenario/load.h"
@@ -286,6 +287,17 @@ TEST(ScenarioHashTest, TheBuiltTreeDumpsAsTheParsedText) {
     EXPECT_EQ(YAML::Dump(ToYamlNode(scenario)), YAML::Dump(YAML::Load(ToYaml(scenario, "x"))))
         << name;
   }
+}
+
+TEST(ReadFileText, GivesEveryByteAndNothingForAFileThatIsNotThere) {
+  const std::string path = ::testing::TempDir() + "/read_file_text.bin";
+  const std::string bytes("a\r\nb\0c\xff", 7);  // a line break of two bytes, a NUL, no last newline
+  std::ofstream(path, std::ios::binary) << bytes;
+  EXPECT_EQ(ReadFileText(path), bytes);
+  std::ofstream(path, std::ios::trunc).close();
+  EXPECT_EQ(ReadFileText(path), "");
+  std::filesystem::remove(path);
+  EXPECT_EQ(ReadFileText(path), std::nullopt);
 }
 
 }  // namespace

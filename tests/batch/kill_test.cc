@@ -8,9 +8,7 @@
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <random>
-#include <sstream>
 #include <thread>
 
 #include "support/cli.h"
@@ -19,6 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 using mmbench::testing::Outcome;
+using mmbench::testing::ReadFile;
 using mmbench::testing::RunMmbench;
 using mmbench::testing::SpawnMmbench;
 using mmbench::testing::TempDir;
@@ -38,10 +37,7 @@ std::string Summaries(const fs::path& dir, const std::vector<std::string>& files
   std::sort(paths.begin(), paths.end());
   std::string text;
   for (const fs::path& p : paths) {
-    std::ifstream in(p);
-    std::ostringstream content;
-    content << in.rdbuf();
-    text += "== " + p.lexically_relative(dir).string() + "\n" + content.str();
+    text += "== " + p.lexically_relative(dir).string() + "\n" + ReadFile(p);
   }
   return text;
 }

@@ -1,7 +1,6 @@
 #include "robot_import/test_robot.h"
 
 #include <Eigen/Geometry>
-#include <fstream>
 #include <sstream>
 #include <utility>
 
@@ -196,10 +195,7 @@ std::string TestArmUrdf(const std::string& extra) {
 }
 
 std::string Ur5eUrdfWithVisuals(const std::string& extra) {
-  std::ifstream in(std::string(MMBENCH_SOURCE_DIR) + "/models/ur5e_nominal.urdf");
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::string urdf = text.str();
+  std::string urdf = ReadFile(std::string(MMBENCH_SOURCE_DIR) + "/models/ur5e_nominal.urdf");
   const auto visual = [](const char* origin, const char* geometry) {
     return std::string("<visual><origin ") + origin + "/><geometry>" + geometry +
            "</geometry></visual>";

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <system_error>
 
+#include "config/read_file.h"
+
 namespace mmbench::testing {
 
 namespace fs = std::filesystem;
@@ -52,10 +54,7 @@ void WriteFakeFfmpeg(const fs::path& dir) {
   fs::permissions(dir / "ffmpeg", fs::perms::owner_all);
 }
 
-std::string ReadFile(const fs::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+std::string ReadFile(const fs::path& path) { return ReadFileText(path.string()).value_or(""); }
 
 TempDir::TempDir(const std::string& name, bool create)
     : path_(fs::temp_directory_path() / ("mmbench_test_" + name + "_" + std::to_string(getpid()))) {

@@ -1,5 +1,5 @@
 // Values that several runs of a batch share, each built by the first of its uses and released
-// after the last: a grid point's scene, its scenario hashes. Memory holds the values in use only.
+// after the last: a grid point's scene. Memory holds the values in use only.
 #pragma once
 
 #include <functional>

@@ -13,7 +13,6 @@
 #include <thread>
 
 #include "batch/batch.h"
-#include "batch/shared_cache.h"
 #include "batch/sweep_table.h"
 #include "batch/table.h"
 #include "config/problems.h"
@@ -449,19 +448,15 @@ SweepReport RunSweep(const SweepOptions& o) {
     return spec;
   };
 
-  // each run's record, written atomically as it ends; its scenario's hash from its point's, made
-  // by the first of the point's runs to end (they all have its scenario but for the controller
-  // and seed; when its scene failed to build, none of them needs a hash)
-  std::vector<int> runs_of_point(plan.scenes, 0);
-  for (const size_t i : todo) ++runs_of_point[i / runs_per_point];
-  SharedCache<ScenarioHashes> hashes(std::move(runs_of_point));
+  // each run's record, written atomically as it ends; its scenario's hash filled into the dump
+  // of the base scenario's at the keys that differ between the runs
+  std::vector<std::string> varied = {"control.controller", "seed"};
+  for (const SweepAxis& a : sweep.axes) varied.push_back(a.key);
+  const ScenarioHashes hashes(base.Load(sweep.set), varied);
   std::atomic<int> failed{0};
   const RunDone write = [&](size_t i, const RunSpec& spec, const RunOutcome& outcome,
                             const Timeseries&) {
     const SweepRun r = SweepRunAt(sweep, todo[i]);
-    const std::shared_ptr<const ScenarioHashes> point =
-        hashes.Acquire(static_cast<int>(r.point),
-                       [&] { return std::make_shared<const ScenarioHashes>(spec.scenario); });
     nlohmann::json record = {
         {"index", r.index},           {"id", r.id},     {"controller", r.controller},
         {"seed_index", r.seed_index}, {"seed", r.seed}, {"axes", nlohmann::json::object()}};
@@ -479,7 +474,7 @@ SweepReport RunSweep(const SweepOptions& o) {
       record["status"] = outcome.metrics.status.state;
       if (!outcome.metrics.status.ok()) record["reason"] = outcome.metrics.status.reason;
       record["metrics"] = ToJson(outcome.metrics);
-      record["provenance"] = ProvenanceJson(point->Of(r.controller, r.seed));
+      record["provenance"] = ProvenanceJson(hashes.Of(spec.scenario));
       record["timing"] = {{"wall_seconds", outcome.wall_seconds},
                           {"realtime_factor", outcome.metrics.realtime_factor}};
     }

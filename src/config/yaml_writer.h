@@ -17,6 +17,12 @@ namespace mmbench {
 // Shortest text that reads back as exactly `x`.
 std::string FormatDouble(double x);
 
+// A scalar's text in the tree of YamlNodeWriter: FormatDouble, decimal integers, true or false.
+inline std::string ScalarText(double x) { return FormatDouble(x); }
+inline std::string ScalarText(int x) { return std::to_string(x); }
+inline std::string ScalarText(std::uint64_t x) { return std::to_string(x); }
+inline std::string ScalarText(bool x) { return x ? "true" : "false"; }
+
 class YamlWriter {
  public:
   explicit YamlWriter(YAML::Emitter* out) : out_(out) {}
@@ -106,10 +112,10 @@ class YamlNodeWriter {
   }
 
  private:
-  static YAML::Node Node(double x) { return YAML::Node(FormatDouble(x)); }
-  static YAML::Node Node(int x) { return YAML::Node(std::to_string(x)); }
-  static YAML::Node Node(std::uint64_t x) { return YAML::Node(std::to_string(x)); }
-  static YAML::Node Node(bool x) { return YAML::Node(x ? "true" : "false"); }
+  static YAML::Node Node(double x) { return YAML::Node(ScalarText(x)); }
+  static YAML::Node Node(int x) { return YAML::Node(ScalarText(x)); }
+  static YAML::Node Node(std::uint64_t x) { return YAML::Node(ScalarText(x)); }
+  static YAML::Node Node(bool x) { return YAML::Node(ScalarText(x)); }
   // as YamlWriter writes it and YAML reads it back: bytes that are no UTF-8 come back otherwise
   static YAML::Node Node(const std::string& s) {
     YAML::Emitter out;

@@ -2,10 +2,10 @@
 // of the resolved scenario. Every metrics.json, resolved scenario, table and summary names them.
 #pragma once
 
-#include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "scenario/scenario.h"
 
@@ -19,22 +19,21 @@ std::string SoftwareLine();
 // the hash of their content (the same in any checkout).
 std::string ScenarioHash(const Scenario& scenario);
 
-// The ScenarioHash of scenarios that differ from `base` only in their controller and seed (the
-// runs of a grid point): `base` written and read back once, and its YAML dumped once with
-// markers in the two places; each hash then fills them in (a controller name that YAML would
-// quote takes a full dump). Threads may share it.
+// The ScenarioHash of scenarios that differ from `base` only in the values of `keys` (the runs
+// of a sweep: their controller, seed and axis values). `base`'s YAML is dumped once with a marker
+// in place of each of those values; a hash compares a scenario's values with `base`'s and fills
+// its own into the markers. One that differs elsewhere, or whose value YAML would not write plain
+// there (a list, a string that needs quotes), takes a full dump. Threads may share it.
 class ScenarioHashes {
  public:
-  explicit ScenarioHashes(const Scenario& base);
+  ScenarioHashes(const Scenario& base, const std::vector<std::string>& keys);
   ~ScenarioHashes();
 
-  std::string Of(const std::string& controller, std::uint64_t seed) const;
-  // the same from a full dump of the YAML: what Of does for a name that YAML quotes
-  std::string FullDumpOf(const std::string& controller, std::uint64_t seed) const;
+  std::string Of(Scenario scenario) const;
 
  private:
-  struct Values;
-  std::unique_ptr<Values> values_;
+  struct Template;
+  std::unique_ptr<Template> template_;
 };
 
 // {"mmbench": version, "git": commit, "mujoco": version}, and "plugins": [{"file": its name,

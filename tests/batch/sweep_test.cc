@@ -10,11 +10,15 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
 #include <sstream>
 #include <thread>
 
 #include "batch/sweep_table.h"
 #include "config/problems.h"
+#include "scenario/load.h"
+#include "scenario/provenance.h"
 #include "support/cli.h"
 
 namespace mmbench {
@@ -214,6 +218,36 @@ TEST(Sweep, SameResultWhateverJobsResumedOrSharded) {
   EXPECT_EQ(mixed.code, 2) << mixed.output;
   EXPECT_NE(mixed.output.find("of another sweep"), std::string::npos) << mixed.output;
   EXPECT_EQ(RunMmbench("sweep " + file + " --shard 4/3 --out " + one.string()).code, 2);
+}
+
+// Each run's record names the hash of its own scenario, as loading it alone gives it: the
+// sweep's fills the controller, the seed and the axis values (one of a controller section) into
+// one dump.
+TEST(Sweep, EachRunNamesTheHashOfItsOwnScenario) {
+  const TempDir dir("sweep_hashes");
+  std::string text = SweepText(
+      "  - {key: wall.stiffness, values: [1000, 2500.5]}\n"
+      "  - {key: task_control.G_f1_factor, values: [1, 3]}\n");
+  text.replace(text.find("[C4]"), 4, "[C1, C4]");
+  text.replace(text.find("duration=21"), 11, "duration=0.02");
+  const std::string file = Write(dir.path() / "hashes.yaml", text);
+  RunSweep({file, (dir.path() / "out").string(), 2, 1, 1});
+  const Sweep sweep = LoadSweep(file);
+  const std::vector<SweepRun> runs = AllRuns(sweep);
+  ASSERT_EQ(runs.size(), 16u);
+  std::set<std::string> seen;
+  for (const SweepRun& r : runs) {
+    std::vector<std::string> overrides = {"duration=0.02", "control.controller=" + r.controller,
+                                          "seed=" + std::to_string(r.seed)};
+    for (size_t a = 0; a < sweep.axes.size(); ++a)
+      overrides.push_back(sweep.axes[a].key + "=" + r.values[a]);
+    const nlohmann::json record =
+        nlohmann::json::parse(ReadFile(dir.path() / "out" / "runs" / r.id / "metrics.json"));
+    const std::string hash = record.at("provenance").at("scenario_hash").get<std::string>();
+    EXPECT_EQ(hash, ScenarioHash(LoadScenario(kBase, overrides))) << r.id;
+    seen.insert(hash);
+  }
+  EXPECT_EQ(seen.size(), runs.size());
 }
 
 TEST(Sweep, DivergedRunsAreRecordedAndTheSweepGoesOn) {

@@ -2,6 +2,7 @@
 // defaults fill in; the resolved copy reads back to the same scenario.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -245,24 +246,67 @@ TEST(ClosestMatchTest, SuggestsOnlyPlausibleNames) {
   EXPECT_EQ(ClosestMatch("zzzzzz", {"stiffness", "damping"}), "");
 }
 
-// A grid point's hashes fill the controller and the seed into one dump: the same as a full dump
-// of the YAML for each, quoted names included, and every value moves the hash.
-TEST(ScenarioHashTest, FillingInTheControllerAndSeedEqualsAFullDump) {
-  const Scenario s = LoadScenario(std::string(MMBENCH_SOURCE_DIR) + "/scenarios/wipe.yaml", {});
-  const ScenarioHashes hashes(s);
-  std::set<std::string> seen;
-  for (const std::string controller : {"C1", "C4", "my_pd-2", "a: b", "#x", "yes", "", "0x1"}) {
+// A sweep's hashes fill the values of its varied keys into one dump: the same as a full dump for
+// every change, at those keys (plain numbers and names, names YAML quotes, lists, a plug-in
+// section's scalar) and elsewhere, and with a base whose text holds a marker; every value
+// moves the hash.
+TEST(ScenarioHashTest, FillingInTheVariedValuesEqualsAFullDump) {
+  const Scenario base =
+      LoadScenario(std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/low_dynamic.yaml", {});
+  const std::vector<std::string> keys = {
+      "control.controller",       "seed",       "wall.stiffness", "name", "robot.initial_q",
+      "task_control.G_f1_factor", "no.such.key"};
+  std::vector<Scenario> cases;
+  for (const std::string controller :
+       {"C1", "C4", "my_pd-2", "a: b", "#x", "yes", "", "0x1", "null", "1e5"}) {
     for (const std::uint64_t seed : {0ull, 1ull, 42ull, 18446744073709551615ull}) {
-      const std::string h = hashes.Of(controller, seed);
-      EXPECT_EQ(h, hashes.FullDumpOf(controller, seed)) << controller << ' ' << seed;
-      seen.insert(h);
+      Scenario s = base;
+      s.control.controller = controller;
+      s.seed = seed;
+      cases.push_back(s);
     }
   }
-  EXPECT_EQ(seen.size(), 32u);
-  Scenario c1 = s;
-  c1.control.controller = "C1";
-  c1.seed = 42;
-  EXPECT_EQ(ScenarioHash(c1), hashes.Of("C1", 42));
+  for (const double k : {1000.0, 1e-05, -0.0, 1e300, 1.0 / 3.0, HUGE_VAL}) {
+    cases.push_back(base);
+    cases.back().wall.stiffness = k;
+    cases.back().seed = 7;  // and a second slot at once
+  }
+  for (const std::string name : {"plain_name-2.x", "a: b", "", "two words", "[x]"}) {
+    cases.push_back(base);
+    cases.back().name = name;
+  }
+  cases.push_back(base);
+  cases.back().robot.initial_q[2] += 0.1;  // a list: a full dump
+  cases.push_back(base);
+  cases.back().robot.initial_q.push_back(0.0);
+  cases.push_back(base);
+  cases.back().wall.damping += 1.0;  // not a varied key: a full dump
+  cases.push_back(base);
+  cases.back().wall.stiffness = 2000.0;
+  cases.back().wall.damping += 1.0;
+  // a controller section's scalar, set through the scenario's text
+  cases.push_back(
+      LoadScenario(std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/low_dynamic.yaml",
+                   {"task_control.G_f1_factor=3"}));
+
+  const ScenarioHashes hashes(base, keys);
+  std::set<std::string> seen;
+  for (const Scenario& s : cases) {
+    const std::string h = hashes.Of(s);
+    EXPECT_EQ(h, ScenarioHash(s)) << s.control.controller << ' ' << s.seed << ' '
+                                  << s.wall.stiffness << " '" << s.name << "'";
+    seen.insert(h);
+  }
+  EXPECT_EQ(seen.size(), cases.size());
+  EXPECT_EQ(hashes.Of(base), ScenarioHash(base));
+
+  // a base whose own text holds a marker: every hash a full dump, the same
+  Scenario marked = base;
+  marked.description = "mmbench-slot-2-mark";  // the marker of wall.stiffness
+  const ScenarioHashes marked_hashes(marked, keys);
+  for (const Scenario& s : {marked, cases[5], cases[41]}) {
+    EXPECT_EQ(marked_hashes.Of(s), ScenarioHash(s));
+  }
 }
 
 // A scenario's hash dumps its tree as built by YamlNodeWriter: the very tree that YAML::Load

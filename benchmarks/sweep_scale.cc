@@ -3,7 +3,9 @@
 // per run and what of it is outside the runs' simulated steps (loading, scenes, hashes, metrics,
 // records, summaries), and the merge's time. A benchmark, not a test:
 //   build/benchmarks/sweep_scale [runs ...]     (default 1000 10000; MMBENCH=path: another build)
-// Each grid point has 10 seeds of one controller, so the grid points grow with the runs.
+// Each grid point has 10 seeds of one controller, so the grid points grow with the runs. It fails
+// when a process fails or the merged summary lacks an ok run, never on a time; a size whose
+// records the temporary folder has no room for is skipped, saying so.
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/resource.h>
@@ -71,6 +73,23 @@ double EpisodeSeconds(const fs::path& shard) {
   return n ? sum / n : 0.0;
 }
 
+// the merged summary's rows whose status is ok: every run's, when the sweep did what it asked
+size_t OkRows(const fs::path& merged) {
+  std::ifstream in(merged / "summary.csv");
+  std::string line;
+  std::getline(in, line);  // the head: index,id,controller,seed_index,seed,<axis>,status,...
+  size_t ok = 0;
+  while (std::getline(in, line)) {
+    size_t at = 0;
+    for (int field = 0; field < 6 && at != std::string::npos; ++field) {
+      at = line.find(',', at);
+      if (at != std::string::npos) ++at;
+    }
+    ok += at != std::string::npos && line.compare(at, 3, "ok,") == 0;
+  }
+  return ok;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -89,6 +108,15 @@ int main(int argc, char** argv) {
     fs::remove_all(dir);
     fs::create_directories(dir);
     const int points = std::max(1, runs / seeds);
+    // the records of the shards and of the merge: about 22 KB a run on ext4
+    const double needed_gb = 30e3 * points * seeds / 1e9;
+    const double free_gb = fs::space(dir).available / 1e9;
+    if (free_gb < needed_gb) {
+      std::printf("%8d skipped: needs about %.1f GB free in %s, has %.1f GB\n", points * seeds,
+                  needed_gb, dir.c_str(), free_gb);
+      fs::remove_all(dir);
+      continue;
+    }
     const std::string file = (dir / "scale.yaml").string();
     std::ofstream(file) << "name: scale\nscenario: " << MMBENCH_SOURCE_DIR
                         << "/scenarios/paper/low_dynamic.yaml\ncontrollers: [C1]\nseeds: " << seeds
@@ -119,6 +147,10 @@ int main(int argc, char** argv) {
     merge.insert(merge.end(), {"--out", (dir / "merged").string()});
     const Child m = Wait(Spawn(merge), merge_start);
     const int total = points * seeds;
+    if (const size_t ok = OkRows(dir / "merged"); ok != static_cast<size_t>(total)) {
+      std::fprintf(stderr, "sweep_scale: the merged summary has %zu ok runs of %d\n", ok, total);
+      return 1;
+    }
     std::printf("%8d %7d %9.0f MB %8.1f s %8.2f ms %8.2f ms %8.2f ms %7.1f s %9.0f MB\n", total,
                 points, worst.peak_mb, worst.wall_s, 1e3 * cpu / total, 1e3 * episode,
                 1e3 * (cpu / total - episode), m.wall_s, m.peak_mb);

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
-# Install, build and run every test (GoogleTest under ctest); then the same suite built with
-# AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer (gcc, build-asan/); then each
-# fuzz target of tests/fuzz for FUZZ_SECONDS (default 60) under libFuzzer (clang, build-fuzz/).
+# Install, build and run every test (GoogleTest under ctest) and the 100,000-run sweep benchmark;
+# then the same suite built with AddressSanitizer, LeakSanitizer and UndefinedBehaviorSanitizer
+# (gcc, build-asan/); then each fuzz target of tests/fuzz for FUZZ_SECONDS (default 60) under
+# libFuzzer (clang, build-fuzz/).
 # Any failing test, crash, leak or undefined behaviour fails the script. Each stage's time is
 # printed.
 set -euo pipefail
@@ -16,6 +17,9 @@ stage() {  # NAME COMMAND...: runs the command, then prints how long it took
 jobs=$(nproc)
 stage build ./scripts/build.sh
 stage tests ctest --test-dir build --output-on-failure -j "$jobs"
+# the 100,000-run sweep through shards and a merge: its figures for the record; it fails on a
+# failed process or a run missing from the merge, never on a time (docs/cluster.md)
+stage "sweep benchmark" build/benchmarks/sweep_scale 100000
 
 # asserts on (no NDEBUG), line tables for the sanitizers' reports
 checked=(-DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1")

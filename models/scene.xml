@@ -22,7 +22,11 @@
   penetration, k and b the scenario's wall stiffness and damping, never pulling) and Coulomb
   friction (src/sim/wall_contact.h). A plate on a spring-damper slide joint behind a stiff MuJoCo
   contact was tried first: a plate light enough not to add its own resonance chatters on the
-  contact at the physics rate. The arm's links still collide with the plane through MuJoCo.
+  contact at the physics rate. The arm's links still collide with the plane through MuJoCo, as
+  the explicit pairs of <contact> below, the only collisions checked (collision="predefined":
+  nothing else in the scene may collide, and the broad phase over every geom cost most of a
+  step's collision time while finding nothing). A pair's contact has the defaults that the
+  geoms' own would give (condim 3, friction 1 1 0.005 0.0001 0.0001, default solref and solimp).
 
   Names the code relies on: joints base_x, base_y, base_yaw; the arm's six joints, whatever
   their names, are the joints below body arm_base in tree order (mmbench import-urdf replaces
@@ -34,7 +38,7 @@
 -->
 <mujoco model="mmbench_ur5e_mir100">
   <compiler angle="radian" autolimits="true"/>
-  <option timestep="0.001" gravity="0 0 -9.81" integrator="Euler"/>
+  <option timestep="0.001" gravity="0 0 -9.81" integrator="Euler" collision="predefined"/>
   <size nconmax="100" njmax="300"/>
 
   <visual>
@@ -90,28 +94,32 @@
         <body name="shoulder_link" pos="0 0 0.1625">
           <inertial mass="3.7" pos="0 0 0" diaginertia="0.0102675 0.0102675 0.00666"/>
           <joint name="shoulder_pan_joint" axis="0 0 1"/>
-          <geom class="link" size="0.06 0.06" pos="0 0 -0.04" material="urblue"/>
+          <geom name="shoulder_geom" class="link" size="0.06 0.06" pos="0 0 -0.04"
+                material="urblue"/>
           <body name="upper_arm_link" pos="0 0.138 0" quat="1 0 1 0">
             <inertial mass="8.393" pos="0 0 0.2125" diaginertia="0.133886 0.133886 0.0151074"/>
             <joint name="shoulder_lift_joint"/>
-            <geom class="link" size="0.05 0.2" pos="0 0 0.2"/>
+            <geom name="upper_arm_geom" class="link" size="0.05 0.2" pos="0 0 0.2"/>
             <body name="forearm_link" pos="0 -0.131 0.425">
               <inertial mass="2.275" pos="0 0 0.196" diaginertia="0.0311796 0.0311796 0.004095"/>
               <joint name="elbow_joint" range="-3.1415 3.1415"/>
-              <geom class="link" size="0.038 0.19" pos="0 0 0.2"/>
+              <geom name="forearm_geom" class="link" size="0.038 0.19" pos="0 0 0.2"/>
               <body name="wrist_1_link" pos="0 0 0.3922" quat="1 0 1 0">
                 <inertial mass="1.219" pos="0 0.127 0" diaginertia="0.0025599 0.0025599 0.0021942"/>
                 <joint name="wrist_1_joint"/>
-                <geom class="link" size="0.04 0.03" pos="0 0.05 0" quat="1 1 0 0" material="urblue"/>
+                <geom name="wrist_1_geom" class="link" size="0.04 0.03" pos="0 0.05 0"
+                      quat="1 1 0 0" material="urblue"/>
                 <body name="wrist_2_link" pos="0 0.1263 0">
                   <inertial mass="1.219" pos="0 0 0.1" diaginertia="0.0025599 0.0025599 0.0021942"/>
                   <joint name="wrist_2_joint" axis="0 0 1"/>
-                  <geom class="link" size="0.04 0.03" pos="0 0 0.04" material="urblue"/>
+                  <geom name="wrist_2_geom" class="link" size="0.04 0.03" pos="0 0 0.04"
+                        material="urblue"/>
                   <body name="wrist_3_link" pos="0 0 0.0997">
                     <inertial mass="0.1889" pos="0 0.0771683 0" quat="1 0 0 1"
                               diaginertia="0.000132134 9.90863e-05 9.90863e-05"/>
                     <joint name="wrist_3_joint"/>
-                    <geom class="link" size="0.04 0.01" pos="0 0.08 0" quat="1 1 0 0"/>
+                    <geom name="wrist_3_geom" class="link" size="0.04 0.01" pos="0 0.08 0"
+                          quat="1 1 0 0"/>
                     <!-- the wiping tool behind the flange F/T sensor; z out of the flange -->
                     <body name="tool" pos="0 0.0996 0" quat="-1 1 0 0">
                       <inertial mass="0.1" pos="0 0 0.03" diaginertia="3.6e-5 3.6e-5 3.6e-5"/>
@@ -137,6 +145,17 @@
     <geom name="wall_face" type="plane" size="30 1 0.05" pos="10 0.8 1" quat="1 1 0 0"
           contype="0" conaffinity="1" material="wall"/>
   </worldbody>
+
+  <!-- every geom of the arm against the wall (mmbench import-urdf drops these with the arm) -->
+  <contact>
+    <pair geom1="base_link" geom2="wall_face"/>
+    <pair geom1="shoulder_geom" geom2="wall_face"/>
+    <pair geom1="upper_arm_geom" geom2="wall_face"/>
+    <pair geom1="forearm_geom" geom2="wall_face"/>
+    <pair geom1="wrist_1_geom" geom2="wall_face"/>
+    <pair geom1="wrist_2_geom" geom2="wall_face"/>
+    <pair geom1="wrist_3_geom" geom2="wall_face"/>
+  </contact>
 
   <actuator>
     <velocity name="base_x_vel" joint="base_x" kv="4000"/>

@@ -175,11 +175,11 @@ XMLElement* FindTool(XMLDocument& world, const std::string& world_file) {
   return tool;
 }
 
-void CollectJoints(const XMLElement* e, std::set<std::string>& names) {
+// the names of the elements `tag` below `e`
+void CollectNames(const XMLElement* e, const char* tag, std::set<std::string>& names) {
   for (const XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) {
-    if (std::string(c->Name()) == "joint" && c->Attribute("name"))
-      names.insert(c->Attribute("name"));
-    CollectJoints(c, names);
+    if (std::string(c->Name()) == tag && c->Attribute("name")) names.insert(c->Attribute("name"));
+    CollectNames(c, tag, names);
   }
 }
 
@@ -281,19 +281,39 @@ void ReplaceArm(XMLDocument& world, const std::string& world_file, const ArmTree
   const XMLElement* tool = FindTool(world, world_file);
 
   // the old arm's classes and the meshes only it used go with it (the new ones may reuse a name);
-  // visuals never collide; collisions meet the wall (its conaffinity is 1) as the UR5e's links do
+  // visuals never collide; collisions meet the wall (its conaffinity is 1) through the broad
+  // phase: the contact pairs of the old arm's geoms go too, and a world that checked its pairs
+  // only (collision="predefined") checks every collision
+  std::set<std::string> old_geoms;
+  CollectNames(old_arm, "geom", old_geoms);
+  XMLElement* mujoco = MujocoRoot(world, world_file);
+  if (XMLElement* contact = mujoco->FirstChildElement("contact")) {
+    for (XMLElement* pair = contact->FirstChildElement("pair"); pair;) {
+      XMLElement* next = pair->NextSiblingElement("pair");
+      const auto of_old_arm = [&](const char* side) {
+        return pair->Attribute(side) && old_geoms.count(pair->Attribute(side));
+      };
+      if (of_old_arm("geom1") || of_old_arm("geom2")) contact->DeleteChild(pair);
+      pair = next;
+    }
+    if (contact->NoChildren()) mujoco->DeleteChild(contact);
+  }
+  for (XMLElement* option = mujoco->FirstChildElement("option"); option;
+       option = option->NextSiblingElement("option")) {
+    if (option->Attribute("collision", "predefined")) option->SetAttribute("collision", "all");
+  }
   if (const char* cls = old_arm->Attribute("childclass")) {
     DeleteDefaultClass(Section(world, "default"), cls);
   }
   DeleteDefaultClass(Section(world, "default"), kVisualClass);
-  DeleteUnusedMeshes(MujocoRoot(world, world_file), old_arm);
+  DeleteUnusedMeshes(mujoco, old_arm);
   AddGeomClass(world, kVisualClass, 0, 2);
   AddGeomClass(world, "arm_collision", 1, 3);
   AddMeshAssets(world, geometry);
 
   // the motors of the old arm's joints go with it; one per moving joint of the new arm
   std::set<std::string> old_joints;
-  CollectJoints(old_arm, old_joints);
+  CollectNames(old_arm, "joint", old_joints);
   XMLElement* actuators = Section(world, "actuator");
   for (XMLElement* a = actuators->FirstChildElement(); a;) {
     XMLElement* next = a->NextSiblingElement();

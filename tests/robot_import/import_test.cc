@@ -9,6 +9,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <filesystem>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <random>
@@ -118,15 +119,28 @@ TEST_F(SmallRobotImport, MeshesKeepVerticesUnitsScaleAndPlace) {
   }
   // the collision box collides with the wall, as the UR5e's links do
   const int link1 = mj_name2id(m.get(), mjOBJ_BODY, "link1");
-  int boxes = 0;
+  int box = -1;
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_bodyid[g] == link1 && m->geom_type[g] == mjGEOM_BOX) {
-      ++boxes;
+      EXPECT_EQ(box, -1);  // one box
+      box = g;
       EXPECT_EQ(m->geom_contype[g], 1);
       EXPECT_NEAR(m->geom_size[3 * g + 2], 0.1, 1e-12);
     }
   }
-  EXPECT_EQ(boxes, 1);
+  ASSERT_GE(box, 0);
+  // and meets it: the UR5e's pairs with the wall went with its arm, the broad phase finds it
+  EXPECT_EQ(m->npair, 0);
+  EXPECT_EQ(m->opt.collision, mjCOL_ALL);
+  const int wall = mj_name2id(m.get(), mjOBJ_GEOM, "wall_face");
+  ASSERT_GE(wall, 0);
+  const std::unique_ptr<mjData, void (*)(mjData*)> d(mj_makeData(m.get()), mj_deleteData);
+  mj_forward(m.get(), d.get());
+  m->geom_pos[3 * wall + 1] = d->geom_xpos[3 * box + 1];  // the wall's plane through the box
+  mj_forward(m.get(), d.get());
+  ASSERT_GE(d->ncon, 1);
+  EXPECT_EQ(std::min(d->contact[0].geom1, d->contact[0].geom2), std::min(box, wall));
+  EXPECT_EQ(std::max(d->contact[0].geom1, d->contact[0].geom2), std::max(box, wall));
 }
 
 TEST_F(SmallRobotImport, KinematicsAndInertiaEqualTheUrdfs) {
@@ -380,8 +394,8 @@ TEST_F(Ur5eVisuals, RunOnTheDressedSceneGivesTheSameTimeSeries) {
 }
 
 // models/scene.visuals.xml, the picture twin of models/scene.xml, is the same world: the same
-// joints, bodies, masses, inertias and colliding geoms in the same order; every geom it adds
-// touches nothing (the physics never loads it: src/render/picture_model.h)
+// joints, bodies, masses, inertias, colliding geoms in the same order and contact pairs; every
+// geom it adds touches nothing (the physics never loads it: src/render/picture_model.h)
 TEST(SceneVisuals, TheTwinIsTheSceneWithVisualGeomsOnly) {
   const fs::path models = fs::path(MMBENCH_SOURCE_DIR) / "models";
   const ModelPtr plain = Load(models / "scene.xml"), twin = Load(models / "scene.visuals.xml");
@@ -410,6 +424,16 @@ TEST(SceneVisuals, TheTwinIsTheSceneWithVisualGeomsOnly) {
     return geoms;
   };
   EXPECT_EQ(colliding(plain.get()), colliding(twin.get()));
+  // checking the same pairs only
+  EXPECT_EQ(plain->opt.collision, mjCOL_PAIR);
+  EXPECT_EQ(twin->opt.collision, mjCOL_PAIR);
+  ASSERT_EQ(plain->npair, twin->npair);
+  for (int p = 0; p < plain->npair; ++p) {
+    EXPECT_STREQ(mj_id2name(plain.get(), mjOBJ_GEOM, plain->pair_geom1[p]),
+                 mj_id2name(twin.get(), mjOBJ_GEOM, twin->pair_geom1[p]));
+    EXPECT_STREQ(mj_id2name(plain.get(), mjOBJ_GEOM, plain->pair_geom2[p]),
+                 mj_id2name(twin.get(), mjOBJ_GEOM, twin->pair_geom2[p]));
+  }
   for (int b = 0; b < plain->nbody; ++b) {
     EXPECT_STREQ(mj_id2name(plain.get(), mjOBJ_BODY, b), mj_id2name(twin.get(), mjOBJ_BODY, b));
     EXPECT_EQ(plain->body_mass[b], twin->body_mass[b]);

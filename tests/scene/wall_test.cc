@@ -1,6 +1,6 @@
 // The wall means what it says: the tool pushed into it with a known constant force settles at
 // penetration F/k, and the flange F/T sensor reads that force; sliding, friction is mu f_n; a
-// link pushed into it is pushed out.
+// link pushed into it is pushed out, through pairs that find what MuJoCo's broad phase would.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <utility>
+#include <vector>
 
 #include "scene/scene.h"
 #include "sim/plant_io.h"
@@ -155,14 +156,14 @@ std::pair<int, double> DeepestLink(const mjModel* m, const mjData* d, double fac
 }
 
 // The links collide with the wall through MuJoCo: a link moved 10 mm into it is in contact at
-// that depth and is pushed out, while with the wall's collisions off it stays inside.
+// that depth and is pushed out, while with contacts off it stays inside.
 TEST(LinkWallCollisionTest, ALinkMovedIntoTheWallIsPushedOut) {
   const Scenario s = testing::DefaultScenario();
   const Scene scene(s);
   const SceneIndex& x = scene.index();
   for (const bool collide : {true, false}) {
     mjModel* m = mj_copyModel(nullptr, scene.model());
-    if (!collide) m->geom_conaffinity[x.geom_wall] = 0;
+    if (!collide) m->opt.disableflags |= mjDSBL_CONTACT;
     testing::DataPtr data = testing::StartState(m, scene, s);
     mjData* d = data.get();
     const auto [link, reach] = DeepestLink(m, d, s.wall.face_y);
@@ -193,6 +194,54 @@ TEST(LinkWallCollisionTest, ALinkMovedIntoTheWallIsPushedOut) {
     }
     mj_deleteModel(m);
   }
+}
+
+// The scene checks only its pairs of each link with the wall (collision "predefined"), and they
+// find what MuJoCo's broad phase over every geom would (collision "dynamic", by contype and
+// conaffinity), contact for contact and in the same order: with the wall's plane through each
+// geom that may collide in turn, in the start pose and with the arm swung towards the wall.
+TEST(LinkWallCollisionTest, ThePairsFindWhatTheBroadPhaseFinds) {
+  const Scenario s = testing::DefaultScenario();
+  const Scene scene(s);
+  const SceneIndex& x = scene.index();
+  mjModel* m = mj_copyModel(nullptr, scene.model());
+  ASSERT_EQ(m->opt.collision, mjCOL_PAIR);
+  testing::DataPtr data = testing::StartState(m, scene, s);
+  mjData* d = data.get();
+  const auto contacts = [&](int collision) {
+    m->opt.collision = collision;
+    mj_forward(m, d);
+    std::vector<std::vector<double>> found;
+    for (int i = 0; i < d->ncon; ++i) {
+      const mjContact& c = d->contact[i];
+      found.push_back({double(c.geom1), double(c.geom2), double(c.dim), c.dist, c.includemargin});
+      found.back().insert(found.back().end(), c.pos, c.pos + 3);
+      found.back().insert(found.back().end(), c.frame, c.frame + 9);
+      found.back().insert(found.back().end(), c.friction, c.friction + 5);
+      found.back().insert(found.back().end(), c.solref, c.solref + mjNREF);
+      found.back().insert(found.back().end(), c.solimp, c.solimp + mjNIMP);
+    }
+    return found;
+  };
+  int checked = 0, several = 0;
+  for (const double shoulder : {0.0, 0.6}) {
+    d->qpos[x.arm_qpos[0]] = s.robot.initial_q[0] + shoulder;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (g == x.geom_wall || (!m->geom_contype[g] && !m->geom_conaffinity[g])) continue;
+      mj_forward(m, d);
+      m->geom_pos[3 * x.geom_wall + 1] = d->geom_xpos[3 * g + 1];
+      const auto pairs = contacts(mjCOL_PAIR);
+      EXPECT_EQ(pairs, contacts(mjCOL_DYNAMIC)) << mj_id2name(m, mjOBJ_GEOM, g);
+      EXPECT_TRUE(std::any_of(pairs.begin(), pairs.end(), [&](const auto& c) {
+        return c[0] == g || c[1] == g;
+      })) << mj_id2name(m, mjOBJ_GEOM, g);
+      ++checked;
+      several += pairs.size() > 1;
+    }
+  }
+  EXPECT_EQ(checked, 2 * 7);  // the arm's 7 geoms
+  EXPECT_GT(several, 0);      // and planes through several links at once
+  mj_deleteModel(m);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git e4b22a4ed1e8), MuJoCo 2.2.2; scenario hash 656b8c75e15216f2
+# mmbench 0.1.0 (git d95f047c0463), MuJoCo 2.2.2; scenario hash 700ab2f73d5680b3
 name: "coupling_validation"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "arm held at the paper's joint position while the base runs the high-dynamic motion"  # what the scenario is for
 duration: 40  # simulated time (s)

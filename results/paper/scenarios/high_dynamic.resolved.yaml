@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git e4b22a4ed1e8), MuJoCo 2.2.2; scenario hash 5a4c672954a3f238
+# mmbench 0.1.0 (git d95f047c0463), MuJoCo 2.2.2; scenario hash 061dc1a4044fa7d9
 name: "high_dynamic"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "low-dynamic plus a lateral sinusoid (8 s) and a yaw oscillation of the base"  # what the scenario is for
 duration: 65  # simulated time (s)

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git e4b22a4ed1e8), MuJoCo 2.2.2; scenario hash 150f68a5aecf8411
+# mmbench 0.1.0 (git d95f047c0463), MuJoCo 2.2.2; scenario hash 1a09bc6e230ecb82
 name: "low_dynamic"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "base at 0.2 m/s with seeded random velocity changes; wiping a compliant wall"  # what the scenario is for
 duration: 65  # simulated time (s)

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git 9197c9fca3a4), MuJoCo 2.2.2; scenario hash 482511852b4fd8f1
+# mmbench 0.1.0 (git d95f047c0463), MuJoCo 2.2.2; scenario hash fab17f642d86d07b
 name: "sway_2s"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "lateral sway, 2 s period, 0.5 m/s^2 peak, while wiping"  # what the scenario is for
 duration: 65  # simulated time (s)
@@ -103,5 +103,6 @@ metrics:  # how a run is scored
   joint_speed_limits: [3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793, 3.141592653589793]  # rated maximum speed of each arm joint; faster degrades the run (rad/s)
   contact_loss_time: 0.1  # the run is degraded when the tool is off the wall longer than this in the force segments, settling excluded (s)
   force_peak_factor: 3  # the run is degraded when the normal force in the force segments, settling excluded, exceeds this times the largest desired force (-)
+  link_wall_force: 0  # the run is degraded when a link of the arm (not the tool) pushes on the wall harder than this, a force the flange sensor does not measure (N)
 output:  # what a run records
   record_period: 0.008  # time between rows of timeseries.csv (s)

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git e4b22a4ed1e8), MuJoCo 2.2.2; scenario hash 188a059b59f7e37f
+# mmbench 0.1.0 (git d95f047c0463), MuJoCo 2.2.2; scenario hash 3a413f3f805f2362
 name: "experiment_rigid_wall"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "rigid wall, force ramp 0-5 N from 10 s, base along the wall at 0.16 m/s from 14 s"  # what the scenario is for
 duration: 45  # simulated time (s)

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git e4b22a4ed1e8), MuJoCo 2.2.2; scenario hash 0e4d5e0a48f78efb
+# mmbench 0.1.0 (git d95f047c0463), MuJoCo 2.2.2; scenario hash 412a9b84512db412
 name: "sway_1s"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "lateral sway, 1 s period, 2.5 m/s^2 peak, while wiping"  # what the scenario is for
 duration: 65  # simulated time (s)

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git e4b22a4ed1e8), MuJoCo 2.2.2; scenario hash 9cac5514e975998f
+# mmbench 0.1.0 (git d95f047c0463), MuJoCo 2.2.2; scenario hash 5697d09be94ef0a0
 name: "vibration"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "base vibration, 1-5 Hz, 0.05 m/s RMS, while wiping"  # what the scenario is for
 duration: 65  # simulated time (s)

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git e4b22a4ed1e8), MuJoCo 2.2.2; scenario hash 0c251431da171602
+# mmbench 0.1.0 (git d95f047c0463), MuJoCo 2.2.2; scenario hash d69436c11572b065
 name: "yaw_2s"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "yaw oscillation, 2 s period, 2.5 rad/s^2 peak, while wiping"  # what the scenario is for
 duration: 65  # simulated time (s)

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git e4b22a4ed1e8), MuJoCo 2.2.2; scenario hash 3ff3360a429a89af
+# mmbench 0.1.0 (git d95f047c0463), MuJoCo 2.2.2; scenario hash 881fd7ae51572d40
 name: "stop_go"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "stop and go along the wall, 0.5 m/s, 2 m/s^2 ramps, 4 s period, while wiping"  # what the scenario is for
 duration: 65  # simulated time (s)

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git e4b22a4ed1e8), MuJoCo 2.2.2; scenario hash b9f6db82a3fa7079
+# mmbench 0.1.0 (git d95f047c0463), MuJoCo 2.2.2; scenario hash 0b0297ae48ae0664
 name: "sway_1s"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "lateral sway, 1 s period, 2.5 m/s^2 peak, while wiping"  # what the scenario is for
 duration: 65  # simulated time (s)

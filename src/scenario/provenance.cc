@@ -173,13 +173,17 @@ Scenario ContentNamed(Scenario s) {
   return s;
 }
 
-}  // namespace
-
-std::string ScenarioHash(const Scenario& scenario) {
-  return Hex(Fnv1a64(YAML::Dump(ToYamlNode(ContentNamed(scenario)))));
+// the hash of a scenario whose model files are named by their content already
+std::string HashOfNamed(const Scenario& named) {
+  return Hex(Fnv1a64(YAML::Dump(ToYamlNode(named))));
 }
 
-// base's values, and its dump cut at the markers: head, then each slot's text and what follows it
+}  // namespace
+
+std::string ScenarioHash(const Scenario& scenario) { return HashOfNamed(ContentNamed(scenario)); }
+
+// base's values (its model files named by content, as in its dump), and its dump cut at the
+// markers: head, then each slot's text and what follows it
 struct ScenarioHashes::Template {
   std::vector<Leaf> leaves;
   size_t slots = 0;
@@ -191,15 +195,15 @@ struct ScenarioHashes::Template {
 ScenarioHashes::ScenarioHashes(const Scenario& base, const std::vector<std::string>& keys)
     : template_(std::make_unique<Template>()) {
   Template& t = *template_;
-  Scenario s = base;
+  Scenario named = ContentNamed(base);
   Leaves record;
-  s.Visit(record);
+  named.Visit(record);
   t.leaves = std::move(record.recording);
   t.slots = keys.size();
 
   // a marker in the place of each key's value in the tree (a scalar, reached by its key path)
   const auto marker = [](int slot) { return "mmbench-slot-" + std::to_string(slot) + "-mark"; };
-  YAML::Node yaml = ToYamlNode(ContentNamed(base));
+  YAML::Node yaml = ToYamlNode(named);
   std::vector<std::pair<size_t, int>> marks;  // where in the dump, which slot
   for (size_t k = 0; k < keys.size(); ++k) {
     const auto leaf = std::find_if(t.leaves.begin(), t.leaves.end(),
@@ -237,11 +241,12 @@ ScenarioHashes::~ScenarioHashes() = default;
 
 std::string ScenarioHashes::Of(Scenario scenario) const {
   const Template& t = *template_;
-  if (!t.cut) return ScenarioHash(scenario);
+  Scenario named = ContentNamed(std::move(scenario));
+  if (!t.cut) return HashOfNamed(named);
   std::vector<std::string> texts(t.slots);
   Leaves compare(&t.leaves, &texts);
-  scenario.Visit(compare);
-  if (!compare.same()) return ScenarioHash(scenario);
+  named.Visit(compare);
+  if (!compare.same()) return HashOfNamed(named);
   std::string dump = t.head;
   for (const auto& [slot, text] : t.tail) {
     dump += texts[slot];

@@ -254,8 +254,8 @@ TEST(ScenarioHashTest, FillingInTheVariedValuesEqualsAFullDump) {
   const Scenario base =
       LoadScenario(std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/low_dynamic.yaml", {});
   const std::vector<std::string> keys = {
-      "control.controller",       "seed",       "wall.stiffness", "name", "robot.initial_q",
-      "task_control.G_f1_factor", "no.such.key"};
+      "control.controller",       "seed",        "wall.stiffness", "name", "robot.initial_q",
+      "task_control.G_f1_factor", "robot.scene", "no.such.key"};
   std::vector<Scenario> cases;
   for (const std::string controller :
        {"C1", "C4", "my_pd-2", "a: b", "#x", "yes", "", "0x1", "null", "1e5"}) {
@@ -284,6 +284,9 @@ TEST(ScenarioHashTest, FillingInTheVariedValuesEqualsAFullDump) {
   cases.push_back(base);
   cases.back().wall.stiffness = 2000.0;
   cases.back().wall.damping += 1.0;
+  // another model file: its dump holds the file's content name, not its path
+  cases.push_back(base);
+  cases.back().robot.scene = std::string(MMBENCH_SOURCE_DIR) + "/models/scene.visuals.xml";
   // a controller section's scalar, set through the scenario's text
   cases.push_back(
       LoadScenario(std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/low_dynamic.yaml",

@@ -88,6 +88,7 @@ add_library(mmbench_core SHARED
   src/scenario/provenance.cc
   src/model/urdf_parse.cc
   src/model/urdf_chain.cc
+  src/model/kdl_at_pose.cc
   src/model/nominal_model.cc
   src/model/base_reaction.cc
   src/model/coupling.cc

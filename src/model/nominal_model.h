@@ -14,12 +14,11 @@
 
 namespace KDL {
 class ChainDynParam;
-class ChainFkSolverPos_recursive;
-class ChainJntToJacSolver;
-class ChainJntToJacDotSolver;
 }  // namespace KDL
 
 namespace mmbench {
+
+class KdlAtPose;
 
 // Parameters of the nominal model; the mismatch knobs default to the description as written.
 struct NominalModelOptions {
@@ -59,25 +58,6 @@ struct NominalTerms {
   void Resize(int n);
 };
 
-// h(qd) = C(q, qd) qd, KDL's Coriolis torques, at many qd for one q: what depends on q alone
-// (each segment's pose and joint axis) is computed once by SetPose, the rest by Torques in
-// KDL's own operations and order, so the torques are ChainDynParam::JntToCoriolis' to the bit.
-class CoriolisProbes {
- public:
-  explicit CoriolisProbes(const KDL::Chain& chain);  // `chain` must outlive this
-  void SetPose(const KDL::JntArray& q);
-  void Torques(const KDL::JntArray& qd, KDL::JntArray& tau);  // `tau` sized n
-
- private:
-  const KDL::Chain& chain_;
-  unsigned int n_segments_;
-  std::vector<double> q_;  // each segment's joint position, 0 for a fixed joint
-  std::vector<KDL::Frame> X_;
-  std::vector<KDL::Twist> S_, v_, a_;
-  std::vector<KDL::Wrench> f_;
-  KDL::Twist a0_;  // the root's acceleration, in the first segment's frame
-};
-
 // Per-worker evaluator: KDL's solvers keep scratch buffers and its joints cache their last pose
 // (mutable members), so each thread owns one, with its own copy of the chain.
 class NominalDynamics {
@@ -96,12 +76,9 @@ class NominalDynamics {
 
  private:
   const NominalModel& model_;
-  KDL::Chain chain_;  // this evaluator's copy: the solvers below refer to it
-  std::unique_ptr<KDL::ChainDynParam> dyn_;
-  std::unique_ptr<KDL::ChainFkSolverPos_recursive> fk_;
-  std::unique_ptr<KDL::ChainJntToJacSolver> jac_;
-  std::unique_ptr<KDL::ChainJntToJacDotSolver> jacdot_;
-  CoriolisProbes coriolis_;
+  KDL::Chain chain_;                         // this evaluator's copy: the solvers below refer to it
+  std::unique_ptr<KDL::ChainDynParam> dyn_;  // the inertia matrix
+  std::unique_ptr<KdlAtPose> at_pose_;       // every other term
   struct Scratch;
   std::unique_ptr<Scratch> s_;
 };

@@ -6,10 +6,18 @@
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
+#include <cstdint>
+#include <cstring>
 #include <kdl/chaindynparam.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacdotsolver.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <kdl/jntarrayvel.hpp>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "model/kdl_at_pose.h"
 #include "model/urdf_chain.h"
 #include "scene/scene.h"
 #include "sim/plant_io.h"
@@ -137,32 +145,86 @@ TEST_F(NominalModelTest, MismatchKnobsChangeTheModel) {
   EXPECT_LT((tb.G - expected).cwiseAbs().maxCoeff(), 1e-9);
 }
 
-// KDL's own Coriolis torques at many velocities, against CoriolisProbes' to the bit: on the
-// UR5e's nominal chain and on a chain with every kind of KDL joint, fixed segments between them
-// and first, an offset and a scale, and a moving root
-void ExpectKdlCoriolisBits(const KDL::Chain& chain, std::mt19937_64& rng) {
-  const unsigned int n = chain.getNrOfJoints();
-  KDL::ChainDynParam kdl(chain, KDL::Vector(0.0, 0.0, -9.81));
-  CoriolisProbes probes(chain);
-  std::uniform_real_distribution<double> u(-2.0, 2.0);
-  KDL::JntArray q(n), qd(n), expected(n), got(n);
-  for (int trial = 0; trial < 20; ++trial) {
-    for (unsigned int i = 0; i < n; ++i) q(i) = u(rng);
-    probes.SetPose(q);
-    for (int probe = 0; probe < 5; ++probe) {
-      for (unsigned int i = 0; i < n; ++i) qd(i) = probe == 0 ? 0.0 : u(rng);
-      kdl.JntToCoriolis(q, qd, expected);
-      probes.Torques(qd, got);
-      for (unsigned int i = 0; i < n; ++i) {
-        EXPECT_EQ(got(i), expected(i))
-            << "trial " << trial << ", probe " << probe << ", joint " << i;
-      }
+bool SameBits(double a, double b) {
+  std::uint64_t x, y;
+  std::memcpy(&x, &a, sizeof x);
+  std::memcpy(&y, &b, sizeof y);
+  return x == y;
+}
+
+void ExpectSameBits(const Eigen::MatrixXd& got, const Eigen::MatrixXd& expected,
+                    const std::string& what) {
+  ASSERT_EQ(got.rows(), expected.rows()) << what;
+  ASSERT_EQ(got.cols(), expected.cols()) << what;
+  for (int r = 0; r < got.rows(); ++r) {
+    for (int c = 0; c < got.cols(); ++c) {
+      EXPECT_TRUE(SameBits(got(r, c), expected(r, c)))
+          << what << " (" << r << ", " << c << "): " << got(r, c) << " against KDL's "
+          << expected(r, c);
     }
   }
 }
 
-TEST_F(NominalModelTest, CoriolisProbesAreKdlsCoriolisTorquesToTheBit) {
-  ExpectKdlCoriolisBits(set_b_.chain(), rng_);
+// KdlAtPose against KDL's own solvers at many poses and velocities, to the bit: the gravity
+// torques, the Jacobian, the tip's pose, the Jacobian's derivative, and the Coriolis matrix
+// polarised from JntToCoriolis
+void ExpectKdlBits(const KDL::Chain& chain, std::mt19937_64& rng) {
+  const unsigned int n = chain.getNrOfJoints();
+  const KDL::Vector gravity(0.3, -0.2, -9.81);
+  KDL::ChainDynParam dyn(chain, gravity);
+  KDL::ChainJntToJacSolver jac(chain);
+  KDL::ChainJntToJacDotSolver jac_dot(chain);
+  jac_dot.setHybridRepresentation();
+  KDL::ChainFkSolverPos_recursive fk(chain);
+  KdlAtPose at_pose(chain, gravity);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  KDL::JntArray q(n), qd(n), kdl_tau(n), h_plus(n), h_minus(n);
+  KDL::JntArrayVel q_qd(n);
+  KDL::Jacobian kdl_J(n), kdl_J_dot(n);
+  KDL::Frame kdl_tip, tip;
+  Eigen::VectorXd G(n);
+  Eigen::MatrixXd J(6, n), J_dot(6, n), C(n, n), kdl_C(n, n);
+  for (int trial = 0; trial < 20; ++trial) {
+    const std::string at = "trial " + std::to_string(trial);
+    for (unsigned int i = 0; i < n; ++i) q(i) = u(rng);
+    at_pose.SetPose(q);
+    at_pose.Gravity(G);
+    dyn.JntToGravity(q, kdl_tau);
+    ExpectSameBits(G, kdl_tau.data, "gravity, " + at);
+    at_pose.Jacobian(J, tip);
+    jac.JntToJac(q, kdl_J);
+    ExpectSameBits(J, kdl_J.data, "Jacobian, " + at);
+    fk.JntToCart(q, kdl_tip);
+    for (int r = 0; r < 3; ++r) {
+      EXPECT_TRUE(SameBits(tip.p(r), kdl_tip.p(r))) << "tip position, " << at;
+      for (int c = 0; c < 3; ++c) EXPECT_TRUE(SameBits(tip.M(r, c), kdl_tip.M(r, c))) << at;
+    }
+    for (int probe = 0; probe < 5; ++probe) {
+      const std::string with = at + ", velocity " + std::to_string(probe);
+      for (unsigned int i = 0; i < n; ++i) qd(i) = probe == 0 ? 0.0 : u(rng);
+      KdlAtPose::JacobianDot(J, qd.data, J_dot);
+      q_qd.q = q;
+      q_qd.qdot = qd;
+      jac_dot.JntToJacDot(q_qd, kdl_J_dot);
+      ExpectSameBits(J_dot, kdl_J_dot.data, "Jacobian's derivative, " + with);
+      at_pose.CoriolisMatrix(qd.data, C);
+      for (unsigned int j = 0; j < n; ++j) {
+        KDL::JntArray rate = qd;
+        rate(j) += 1.0;
+        dyn.JntToCoriolis(q, rate, h_plus);
+        rate(j) -= 2.0;
+        dyn.JntToCoriolis(q, rate, h_minus);
+        kdl_C.col(j) = 0.25 * (h_plus.data - h_minus.data);
+      }
+      ExpectSameBits(C, kdl_C, "Coriolis matrix, " + with);
+    }
+  }
+}
+
+// on the UR5e's nominal chain, and on one with every kind of KDL joint, fixed segments first and
+// between them, an offset and a scale
+TEST_F(NominalModelTest, KdlAtPoseGivesKdlsOwnTermsToTheBit) {
+  ExpectKdlBits(set_b_.chain(), rng_);
 
   const KDL::RigidBodyInertia link(1.3, KDL::Vector(0.02, -0.01, 0.1),
                                    KDL::RotationalInertia(0.02, 0.03, 0.01, 0.001, -0.002, 0.003));
@@ -183,7 +245,7 @@ TEST_F(NominalModelTest, CoriolisProbesAreKdlsCoriolisTorquesToTheBit) {
     chain.addSegment(KDL::Segment(joint, tip, link));
     chain.addSegment(KDL::Segment(KDL::Joint(KDL::Joint::Fixed), tip.Inverse(), 0.5 * link));
   }
-  ExpectKdlCoriolisBits(chain, rng_);
+  ExpectKdlBits(chain, rng_);
 }
 
 TEST(UrdfChainTest, ErrorsNameTheFileAndTheLink) {

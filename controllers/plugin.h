@@ -25,12 +25,13 @@
 
 #include "config/param_sections.h"
 #include "controllers/controller.h"
+#include "controllers/tuning_space.h"
 
 namespace mmbench {
 
 // Raised when the interface of controllers/ changes incompatibly; a plug-in built for another
 // is refused.
-constexpr int kPluginAbi = 2;
+constexpr int kPluginAbi = 3;
 
 using ControllerFactory = std::function<std::unique_ptr<Controller>(const ParamSections&)>;
 
@@ -48,11 +49,16 @@ class ControllerRegistrar {
                   std::unique_ptr<ParamSection> defaults) {
     AddSectionDefaults(name, help, std::move(defaults));
   }
-  // The controller `id` (the scenario's control.controller), made from the scenario's sections.
-  virtual void AddController(const std::string& id, const std::string& help,
-                             ControllerFactory make) = 0;
+  // The controller `id` (the scenario's control.controller), made from the scenario's sections;
+  // `tuning`: what `mmbench tune` searches of its sections (controllers/tuning_space.h).
+  void AddController(const std::string& id, const std::string& help, ControllerFactory make,
+                     TuningSpace tuning = {}) {
+    AddControllerType(id, help, std::move(make), std::move(tuning));
+  }
 
  protected:
+  virtual void AddControllerType(const std::string& id, const std::string& help,
+                                 ControllerFactory make, TuningSpace tuning) = 0;
   virtual void AddSectionDefaults(const std::string& name, const std::string& help,
                                   std::unique_ptr<ParamSection> defaults) = 0;
 };

@@ -3,6 +3,7 @@
 #include <dlfcn.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <mutex>
 #include <stdexcept>
@@ -21,19 +22,20 @@ namespace {
 struct ControllerType {
   std::string id, help;
   ControllerFactory make;
+  TuningSpace tuning;
 };
 
 // What a registrar collects: every section and controller of one source, registered together.
 class Collected final : public ControllerRegistrar {
  public:
-  void AddController(const std::string& id, const std::string& help,
-                     ControllerFactory make) override {
-    controllers.push_back({id, help, std::move(make)});
-  }
   std::vector<ControllerType> controllers;
   ParamSections sections;
 
  protected:
+  void AddControllerType(const std::string& id, const std::string& help, ControllerFactory make,
+                         TuningSpace tuning) override {
+    controllers.push_back({id, help, std::move(make), std::move(tuning)});
+  }
   void AddSectionDefaults(const std::string& name, const std::string& help,
                           std::unique_ptr<ParamSection> defaults) override {
     sections.Add(name, help, std::move(defaults));
@@ -45,26 +47,51 @@ std::unique_ptr<Controller> Task(const ParamSections& p, TaskControllerVariant v
                                                    variant, p.Get<JointPdConfig>(kJointPdSection));
 }
 
+// what tune searches of C1-C4: the impedance's stiffness and damping, translational and
+// rotational, the force gain on the wall's normal (y of {I}), and each UDE filter's bandwidth
+TuningSpace TaskTuning(TaskControllerVariant variant) {
+  TuningSpace space{
+      {"task_control.K_d", {0, 1, 2}, 20.0, 2000.0, true, "translational stiffness (N/m)"},
+      {"task_control.D_d", {0, 1, 2}, 0.2, 200.0, true, "translational damping (N s/m)"},
+      {"task_control.K_d", {3, 4, 5}, 2.0, 200.0, true, "rotational stiffness (N m/rad)"},
+      {"task_control.D_d", {3, 4, 5}, 0.1, 100.0, true, "rotational damping (N m s/rad)"},
+      {"task.K_f", {1}, 0.5, 50.0, true, "force gain on the wall's normal (-)"}};
+  if (variant.ude) {
+    space.push_back({"task_control.G_f2_bandwidth_scale",
+                     {},
+                     0.25,
+                     4.0,
+                     true,
+                     "bandwidth of the feedback UDE's filters (-)"});
+  }
+  if (variant.extended_ude) {
+    space.push_back({"task_control.G_f1_bandwidth_scale",
+                     {},
+                     0.25,
+                     4.0,
+                     true,
+                     "bandwidth of the extended UDE's filters (-)"});
+  }
+  return space;
+}
+
+void AddTask(ControllerRegistrar& r, const std::string& id, const std::string& help,
+             TaskControllerVariant variant) {
+  r.AddController(
+      id, help, [variant](const ParamSections& p) { return Task(p, variant); },
+      TaskTuning(variant));
+}
+
 void RegisterBuiltIns(ControllerRegistrar& r) {
   r.AddSection<JointPdConfig>(kJointPdSection, "joint PD hold (controller joint_pd)");
   r.AddSection<TaskControlConfig>(kTaskControlSection, "the task-space controllers C1-C4");
   // the paper's ablation: C4 impedance, C3 + UDE, C2 + coupling model, C1 + extended UDE
-  r.AddController("C1", "extended UDE (the paper's)", [](const ParamSections& p) {
-    return Task(p, {true, true, true});
-  });
-  r.AddController("C2", "UDE and the coupling model", [](const ParamSections& p) {
-    return Task(p, {true, true, false});
-  });
-  r.AddController("C3", "UDE", [](const ParamSections& p) {
-    return Task(p, {true, false, false});
-  });
-  r.AddController("C4", "impedance control", [](const ParamSections& p) {
-    return Task(p, {false, false, false});
-  });
+  AddTask(r, "C1", "extended UDE (the paper's)", {true, true, true});
+  AddTask(r, "C2", "UDE and the coupling model", {true, true, false});
+  AddTask(r, "C3", "UDE", {true, false, false});
+  AddTask(r, "C4", "impedance control", {false, false, false});
   // beyond the paper: C1 feeding the net coupling forward (docs/controllers.md)
-  r.AddController("C1_full", "C1 with the net coupling fed forward", [](const ParamSections& p) {
-    return Task(p, {true, true, true, true});
-  });
+  AddTask(r, "C1_full", "C1 with the net coupling fed forward", {true, true, true, true});
   r.AddController("joint_pd", "joint PD hold of the start configuration",
                   [](const ParamSections& p) {
                     return std::make_unique<JointPdHold>(p.Get<JointPdConfig>(kJointPdSection));
@@ -107,6 +134,10 @@ std::string Refusal(const Collected& c, const Registry& r,
       return "its controller id '" + t.id + "' is registered already";
     }
     names.push_back(t.id);
+    for (const Tunable& d : t.tuning) {
+      const std::string bad = TunableProblem(d);
+      if (!bad.empty()) return "its controller '" + t.id + "' tunes " + bad;
+    }
   }
   for (const ParamSections::Entry& e : c.sections.entries()) {
     if (!IsSafeName(e.name)) return "its section '" + e.name + "' is no safe name";
@@ -210,6 +241,29 @@ void RegisterControllers(const std::function<void(ControllerRegistrar&)>& add,
   Registry& r = TheRegistry();
   const std::lock_guard<std::mutex> lock(r.mutex);
   Register(r, add, reserved);
+}
+
+TuningSpace TuningSpaceOf(const std::string& id) {
+  Registry& r = TheRegistry();
+  const std::lock_guard<std::mutex> lock(r.mutex);
+  const ControllerType* c = r.Find(id);
+  if (!c) throw std::runtime_error("unknown controller '" + id + "'");
+  return c->tuning;
+}
+
+std::string TunableProblem(const Tunable& d) {
+  const std::string what = "'" + d.key + "'";
+  if (d.key.find('.') == std::string::npos || d.key.front() == '.' || d.key.back() == '.') {
+    return what + ": the key is no section.field";
+  }
+  for (int e : d.elements) {
+    if (e < 0 || e > 1000) return what + ": element " + std::to_string(e) + " is out of range";
+  }
+  if (!std::isfinite(d.lo) || !std::isfinite(d.hi) || !(d.lo < d.hi)) {
+    return what + ": its bounds are not finite with lo < hi";
+  }
+  if (d.log && d.lo <= 0.0) return what + ": a log-scaled dimension needs bounds > 0";
+  return "";
 }
 
 std::vector<std::string> LoadedPlugins() {

@@ -10,6 +10,7 @@
 #include "config/param_sections.h"
 #include "controllers/controller.h"
 #include "controllers/plugin.h"
+#include "controllers/tuning_space.h"
 
 namespace mmbench {
 
@@ -33,6 +34,13 @@ void LoadControllerPlugin(const std::string& path, const std::vector<std::string
 // controllers come this way), under the same refusals.
 void RegisterControllers(const std::function<void(ControllerRegistrar&)>& add,
                          const std::vector<std::string>& reserved);
+
+// What `mmbench tune` searches for controller `id` (empty: nothing declared); throws
+// std::runtime_error for an unknown id.
+TuningSpace TuningSpaceOf(const std::string& id);
+
+// What is wrong with the dimension `d` ("'key': why"), or "" when it is well formed.
+std::string TunableProblem(const Tunable& d);
 
 // The plug-ins loaded, by absolute path, in the order loaded.
 std::vector<std::string> LoadedPlugins();

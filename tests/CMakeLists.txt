@@ -75,7 +75,8 @@ function(mmbench_plugin_variants source prefix)
   set(MMBENCH_PLUGIN_TARGETS ${MMBENCH_PLUGIN_TARGETS} PARENT_SCOPE)
 endfunction()
 mmbench_plugin_variants(controllers/plugins/refused_plugin.cc refused
-                        other_abi scenario_key built_in_id unsafe_id no_controller throws)
+                        other_abi scenario_key built_in_id unsafe_id no_controller bad_tuning
+                        throws)
 # and ones whose controllers misbehave at run time
 mmbench_plugin_variants(controllers/plugins/misbehaving_plugin.cc misbehaving
                         nan_torque inf_torque resized_tau null_factory factory_throws_int

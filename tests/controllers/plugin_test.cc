@@ -108,6 +108,9 @@ TEST(PluginTest, OneThatWouldClashIsRefusedBeforeAnythingRuns) {
            {"built_in_id", "its controller id 'C1' is registered already"},
            {"unsafe_id", "its controller id '../escape' is no safe name"},
            {"no_controller", "it registers no controller"},
+           {"bad_tuning",
+            "its controller 'tuned' tunes 'tuned.kp': a log-scaled dimension needs "
+            "bounds > 0"},
            {"throws", "its registration failed: parameter section 'thrower' added twice"},
        }) {
     const std::string lib = std::string(REFUSED_PLUGIN_DIR) + "/librefused_" + kind + ".so";

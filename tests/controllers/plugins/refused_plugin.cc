@@ -32,6 +32,9 @@ MMBENCH_PLUGIN(r) {
   r.AddController("../escape", "a name that is no file name", None);
 #elif defined(REFUSED_NO_CONTROLLER)
   r.AddSection<Gains>("lonely", "a section of no controller");
+#elif defined(REFUSED_BAD_TUNING)
+  r.AddSection<Gains>("tuned", "");
+  r.AddController("tuned", "", None, {{"tuned.kp", {}, 0.0, 10.0, true, "log from 0"}});
 #elif defined(REFUSED_THROWS)
   r.AddSection<Gains>("thrower", "");
   r.AddSection<Gains>("thrower", "twice");

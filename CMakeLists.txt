@@ -47,6 +47,7 @@ pkg_check_modules(LIBPNG REQUIRED IMPORTED_TARGET libpng)
 pkg_check_modules(ASSIMP REQUIRED IMPORTED_TARGET assimp)
 pkg_check_modules(TINYXML2 REQUIRED IMPORTED_TARGET tinyxml2)
 pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt_cxx)  # mmbench tune's searches
 
 # version string with the git commit ("-dirty" with uncommitted changes), baked in at configure
 # time; a commit or a checkout re-runs the configuration
@@ -91,6 +92,7 @@ add_library(mmbench_core SHARED
   src/config/yaml_reader.cc
   src/config/yaml_writer.cc
   src/config/overrides.cc
+  src/config/fragment.cc
   src/config/safe_name.cc
   src/config/hash.cc
   src/config/read_file.cc
@@ -132,6 +134,9 @@ add_library(mmbench_core SHARED
   src/batch/findings.cc
   src/batch/sweep.cc
   src/batch/sweep_table.cc
+  src/tune/search_space.cc
+  src/tune/objective.cc
+  src/tune/tune.cc
   src/studies/coupling_validation.cc
   src/studies/plant_coupling.cc
   src/robot_import/urdf_tree.cc
@@ -161,7 +166,7 @@ target_link_libraries(mmbench_core
          $<BUILD_INTERFACE:mujoco::mujoco> $<BUILD_INTERFACE:PkgConfig::URDFDOM>
          $<BUILD_INTERFACE:PkgConfig::YAMLCPP> $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>
          $<BUILD_INTERFACE:PkgConfig::ASSIMP> $<BUILD_INTERFACE:PkgConfig::TINYXML2>
-  PRIVATE ${CMAKE_DL_LIBS} meshoptimizer::meshoptimizer Boost::headers)
+  PRIVATE ${CMAKE_DL_LIBS} meshoptimizer::meshoptimizer Boost::headers PkgConfig::NLOPT)
 target_compile_definitions(mmbench_core
   PUBLIC $<BUILD_INTERFACE:MMBENCH_SOURCE_DIR="${CMAKE_SOURCE_DIR}">
   PRIVATE MMBENCH_DATA_FROM_LIB="${MMBENCH_DATA_FROM_LIB}")
@@ -230,6 +235,7 @@ add_executable(mmbench
   src/cli/cmd_import_urdf.cc
   src/cli/cmd_report.cc
   src/cli/cmd_view.cc
+  src/cli/cmd_tune.cc
   src/cli/option_checks.cc
 )
 target_link_libraries(mmbench PRIVATE mmbench_core mmbench_render mmbench_view mmbench_report

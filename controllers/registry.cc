@@ -51,7 +51,7 @@ std::unique_ptr<Controller> Task(const ParamSections& p, TaskControllerVariant v
 // rotational, the force gain on the wall's normal (y of {I}), and each UDE filter's bandwidth
 TuningSpace TaskTuning(TaskControllerVariant variant) {
   TuningSpace space{
-      {"task_control.K_d", {0, 1, 2}, 20.0, 2000.0, true, "translational stiffness (N/m)"},
+      {"task_control.K_d", {0, 1, 2}, 20.0, 10000.0, true, "translational stiffness (N/m)"},
       {"task_control.D_d", {0, 1, 2}, 0.2, 200.0, true, "translational damping (N s/m)"},
       {"task_control.K_d", {3, 4, 5}, 2.0, 200.0, true, "rotational stiffness (N m/rad)"},
       {"task_control.D_d", {3, 4, 5}, 0.1, 100.0, true, "rotational damping (N m s/rad)"},

@@ -11,6 +11,7 @@ packages=(
   libosmesa6-dev libpng-dev libassimp-dev libtinyxml2-dev
   libmeshoptimizer-dev              # import-urdf --simplify-visuals
   libboost-math-dev                 # Boost.Math: the statistics' distributions
+  libnlopt-cxx-dev                  # NLopt: mmbench tune's searches
   python3-scipy                     # tests/stats: SciPy's reference values
   libglfw3-dev xvfb xauth           # mmbench view; its test runs under Xvfb
   python3-matplotlib python3-numpy  # scripts/plot_*.py

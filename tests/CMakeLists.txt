@@ -18,6 +18,7 @@ function(mmbench_test name)
 endfunction()
 
 mmbench_test(config_test scenario/config_test.cc)
+mmbench_test(tune_test tune/search_space_test.cc tune/tune_cli_test.cc)
 mmbench_test(model_test model/nominal_model_test.cc model/coupling_test.cc
              model/base_reaction_test.cc model/tilted_base_reaction_test.cc
              model/plant_urdf_test.cc)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <optional>
 #include <thread>
 
@@ -10,10 +11,12 @@
 #include "batch/paired.h"
 #include "batch/table.h"
 #include "config/data_dir.h"
+#include "config/fragment.h"
 #include "config/hash.h"
 #include "config/json_text.h"
 #include "config/problems.h"
 #include "config/read_file.h"
+#include "config/safe_name.h"
 #include "controllers/registry.h"
 #include "record/output_dir.h"
 #include "record/write_file.h"
@@ -54,6 +57,33 @@ std::optional<RunMetrics> FinishedRun(const std::filesystem::path& metrics_json)
   } catch (const nlohmann::json::exception&) {
     return std::nullopt;
   }
+}
+
+// a column of the table: a controller, or a variant's label with its controller and values
+struct Column {
+  std::string id;
+  std::vector<std::string> sets;
+};
+
+// the variant "LABEL=FILE" as a column; throws InputError naming --variant
+std::pair<std::string, Column> Variant(const std::string& variant,
+                                       const std::vector<std::string>& taken) {
+  const Location where{"command line (--variant " + variant + ")", 0, 0};
+  const size_t eq = variant.find('=');
+  const std::string label = variant.substr(0, eq);
+  if (eq == std::string::npos || !IsSafeName(label)) {
+    throw InputError(where, "", "a variant is LABEL=FILE, LABEL a safe name (A-Z a-z 0-9 _ . -)");
+  }
+  if (std::count(taken.begin(), taken.end(), label)) {
+    throw InputError(where, "", "'" + label + "' names a controller or variant already");
+  }
+  Column column;
+  column.sets = FragmentOverrides(variant.substr(eq + 1));
+  for (const std::string& set : column.sets) {
+    if (set.rfind("control.controller=", 0) == 0) column.id = set.substr(set.find('=') + 1);
+  }
+  if (column.id.empty()) throw InputError(where, "", "its fragment names no control.controller");
+  return {label, column};
 }
 
 std::string ProvenanceLine(const std::string& software, const std::vector<std::string>& names,
@@ -102,11 +132,20 @@ Ablation RunAblation(const AblationOptions& o) {
   if (o.watch) {
     for (const Scenario& s : scenarios) o.watch->Check(s);
   }
+  std::map<std::string, Column> columns;
   for (const std::string& id : o.controllers) {
     const std::string unknown = Check::OneOf(ControllerIds()).Violation(id);
     if (!unknown.empty()) throw InputError({"command line (--controllers)", 0, 0}, "", unknown);
+    columns[id] = {id, {}};
   }
   a.controllers = TableOrder(o.controllers);
+  for (const std::string& v : o.variants) {
+    std::vector<std::string> taken = ControllerIds();
+    taken.insert(taken.end(), a.controllers.begin(), a.controllers.end());
+    auto [label, column] = Variant(v, taken);
+    columns[label] = std::move(column);
+    a.controllers.push_back(label);
+  }
   const std::vector<std::string> baselines =
       o.baselines.empty() ? DefaultBaselines(a.controllers) : o.baselines;
   for (const std::string& id : baselines) {
@@ -118,9 +157,11 @@ Ablation RunAblation(const AblationOptions& o) {
   std::vector<RunSpec> specs;
   for (size_t i = 0; i < scenarios.size(); ++i) {
     for (const std::string& id : a.controllers) {
+      const Column& column = columns.at(id);
       for (int seed = 1; seed <= o.seeds; ++seed) {
         std::vector<std::string> overrides = o.overrides;
-        overrides.push_back("control.controller=" + id);
+        overrides.insert(overrides.end(), column.sets.begin(), column.sets.end());
+        overrides.push_back("control.controller=" + column.id);
         overrides.push_back("seed=" + std::to_string(seed));
         RunSpec spec;
         spec.scene = static_cast<int>(i);
@@ -180,6 +221,13 @@ Ablation RunAblation(const AblationOptions& o) {
   for (size_t i = 0; i < scenarios.size(); ++i) {
     const std::string resolved = out.File("scenarios/" + a.scenarios[i] + ".resolved.yaml");
     WriteFileAtomic(resolved, ResolvedYaml(scenarios[i], resolved));
+  }
+  for (const std::string& label : a.controllers) {
+    const Column& column = columns.at(label);
+    if (column.id == label) continue;
+    std::string text;
+    for (const std::string& set : column.sets) text += set + "\n";
+    WriteFileAtomic(out.File("variants/" + label + ".txt"), text);
   }
   WriteFileAtomic(out.File("summary.json"), SummaryJson(a).dump(1) + "\n");
   WriteFileAtomic(out.File("table.md"), TableMarkdown(a));

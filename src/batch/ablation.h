@@ -52,6 +52,9 @@ struct AblationOptions {
   bool force = false;                  // --force: replace an existing output of mmbench
   std::string timeseries = "first";    // per-run time series kept: none | first (seed 1) | all
   std::vector<std::string> overrides;  // --set key=value, applied to every scenario
+  // --variant LABEL=FILE: a column LABEL, the controller that the scenario fragment FILE names
+  // (config/fragment.h) with the fragment's values, over every other override
+  std::vector<std::string> variants;
   std::vector<std::string> baselines;  // of the paired differences; empty: C2 and C4
   // optional: watches chosen runs (the command line renders them), never their numbers
   std::shared_ptr<AblationWatch> watch;
@@ -66,8 +69,9 @@ struct AblationRun {
 };
 
 struct Ablation {
-  std::vector<std::string> scenarios;    // names, in the order given
-  std::vector<std::string> controllers;  // in table order: C4, C3, C2, C1, then any others
+  std::vector<std::string> scenarios;  // names, in the order given
+  // in table order: C4, C3, C2, C1, then any others, then the variants' labels
+  std::vector<std::string> controllers;
   std::vector<AblationRun> runs;
   double wall_seconds = 0.0;  // the whole batch
   int jobs = 1;
@@ -80,7 +84,7 @@ struct Ablation {
 std::vector<std::string> PaperScenarios();
 
 // Runs the ablation and writes, under options.out: runs/<scenario>/<controller>/seed_<n>/,
-// summary.json, table.md, table.csv, table.tex, and the paired differences against the
+// variants/<label>.txt (each variant's overrides, one a line), summary.json, table.md, table.csv, table.tex, and the paired differences against the
 // baselines, paired.md and paired.csv (batch/paired.h). The directory appears when complete
 // (record/output_dir.h). Resumable: after a crash or a kill the same ablation (the same build,
 // resolved scenarios, controllers, seeds, --timeseries and watch) keeps the runs it finished. The

@@ -9,6 +9,7 @@
 #include "cli/ablation_render.h"
 #include "cli/commands.h"
 #include "cli/option_checks.h"
+#include "config/fragment.h"
 
 namespace mmbench {
 
@@ -34,7 +35,14 @@ void SetupAblationCommand(CLI::App& app) {
   cmd->add_flag("--force", o->force, kForceHelp);
   cmd->add_option("--timeseries", o->timeseries, "per-run time series kept: none, first, all")
       ->capture_default_str();
+  auto with = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("--with", *with,
+                  "a scenario fragment (e.g. mmbench tune's tuned.yaml) applied to every "
+                  "scenario before --set (repeatable)");
   cmd->add_option("--set", o->overrides, "override a value of every scenario, key.path=value");
+  cmd->add_option("--variant", o->variants,
+                  "LABEL=FILE: a column LABEL running the controller that the scenario fragment "
+                  "FILE names with its values (repeatable)");
   cmd->add_option("--baselines", o->baselines,
                   "controllers every other is paired against by seed, comma separated (default: "
                   "C2 and C4 where run, else the first)")
@@ -47,7 +55,8 @@ void SetupAblationCommand(CLI::App& app) {
       "also render seed 1 of every scenario and controller (frames, video, composite) and the "
       "controllers side by side per scenario (side_by_side/)");
   AddRenderOptions(cmd, *render, enable);
-  cmd->callback([o, render] {
+  cmd->callback([o, render, with] {
+    o->overrides = WithFragments(*with, o->overrides);
     std::shared_ptr<AblationRender> watch;
     if (render->enabled) watch = std::make_shared<AblationRender>(*render, o->controllers);
     o->watch = watch;

@@ -8,6 +8,7 @@
 
 #include "cli/commands.h"
 #include "cli/option_checks.h"
+#include "config/fragment.h"
 #include "controllers/registry.h"
 #include "metrics/metrics.h"
 #include "record/output_dir.h"
@@ -19,7 +20,8 @@
 
 namespace mmbench {
 Scenario LoadRunScenario(const RunOptions& o, bool warn) {
-  const Scenario scenario = LoadScenario(o.scenario, RunOverrides(o.sets, o.seed, o.controller));
+  const Scenario scenario = LoadScenario(
+      o.scenario, RunOverrides(WithFragments(o.fragments, o.sets), o.seed, o.controller));
   if (warn) {
     for (const std::string& w : WindowWarnings(scenario)) std::cerr << "warning: " << w << '\n';
   }
@@ -68,6 +70,9 @@ std::vector<CLI::Option*> AddScenarioOptions(CLI::App* cmd, RunOptions& o, bool 
       cmd->add_option("--seed", o.seed, "override the scenario's seed")
           ->check(WholeIn(0, UINT64_MAX)),
       cmd->add_option("--controller", o.controller, "override the scenario's controller: " + ids),
+      cmd->add_option("--with", o.fragments,
+                      "a scenario fragment (e.g. mmbench tune's tuned.yaml) applied before --set "
+                      "(repeatable)"),
       cmd->add_option("--set", o.sets, "override a scenario value, key.path=value (repeatable)")};
 }
 

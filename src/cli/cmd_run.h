@@ -14,20 +14,21 @@
 namespace mmbench {
 
 struct RunOptions {
-  std::string scenario;               // scenario file
-  std::string out;                    // output directory; "": out/<scenario name>
-  bool force = false;                 // --force: replace an existing output of mmbench
-  std::optional<std::uint64_t> seed;  // overrides the scenario's seed
-  std::string controller;             // overrides the scenario's controller id
-  std::vector<std::string> sets;      // overrides "key.path=value"
-  RenderOptions render;               // frames, video and composite
+  std::string scenario;                // scenario file
+  std::string out;                     // output directory; "": out/<scenario name>
+  bool force = false;                  // --force: replace an existing output of mmbench
+  std::optional<std::uint64_t> seed;   // overrides the scenario's seed
+  std::string controller;              // overrides the scenario's controller id
+  std::vector<std::string> fragments;  // scenario fragments applied before `sets`
+  std::vector<std::string> sets;       // overrides "key.path=value"
+  RenderOptions render;                // frames, video and composite
 };
 
 // Registers SCENARIO, --out, --seed, --controller and --set on `cmd`, storing into `o`.
 void AddRunOptions(CLI::App* cmd, RunOptions& o);
 
-// Registers SCENARIO (required unless `optional`), --seed, --controller and --set on `cmd`,
-// storing into `o`; returns SCENARIO and the three overrides.
+// Registers SCENARIO (required unless `optional`), --seed, --controller, --with and --set on
+// `cmd`, storing into `o`; returns SCENARIO and the four overrides.
 std::vector<CLI::Option*> AddScenarioOptions(CLI::App* cmd, RunOptions& o, bool optional = false);
 
 // The scenario of `o` with its overrides; prints the warnings about its metric windows when

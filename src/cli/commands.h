@@ -37,5 +37,7 @@ void SetupImportUrdfCommand(CLI::App& app);
 void SetupReportCommand(CLI::App& app);
 // mmbench view: an episode live in a window, or a recorded run replayed (src/view/).
 void SetupViewCommand(CLI::App& app);
+// mmbench tune: cmd_tune.cc
+void SetupTuneCommand(CLI::App& app);
 
 }  // namespace mmbench

@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
   mmbench::SetupImportUrdfCommand(app);
   mmbench::SetupReportCommand(app);
   mmbench::SetupViewCommand(app);
+  mmbench::SetupTuneCommand(app);
 
   try {
     app.parse(argc, argv);

@@ -149,7 +149,8 @@ Ablation RunAblation(const AblationOptions& o) {
   const std::vector<std::string> baselines =
       o.baselines.empty() ? DefaultBaselines(a.controllers) : o.baselines;
   for (const std::string& id : baselines) {
-    if (std::find(a.controllers.begin(), a.controllers.end(), id) == a.controllers.end()) {
+    if (id != kBestBaseline &&
+        std::find(a.controllers.begin(), a.controllers.end(), id) == a.controllers.end()) {
       throw InputError({"command line (--baselines)", 0, 0}, "",
                        "'" + id + "' is not among the controllers run");
     }
@@ -233,7 +234,13 @@ Ablation RunAblation(const AblationOptions& o) {
   WriteFileAtomic(out.File("table.md"), TableMarkdown(a));
   WriteFileAtomic(out.File("table.csv"), TableCsv(a));
   WriteFileAtomic(out.File("table.tex"), TableLatex(a));
-  const std::vector<PairedDifference> paired = PairedDifferences(a, baselines);
+  // "best" named once the runs are in; left out when no controller is ranked everywhere
+  std::vector<std::string> chosen;
+  for (const std::string& id : baselines) {
+    const std::optional<std::string> b = id == kBestBaseline ? BestController(a) : id;
+    if (b && std::find(chosen.begin(), chosen.end(), *b) == chosen.end()) chosen.push_back(*b);
+  }
+  const std::vector<PairedDifference> paired = PairedDifferences(a, chosen);
   WriteFileAtomic(out.File("paired.md"), PairedMarkdown(a, paired));
   WriteFileAtomic(out.File("paired.csv"), PairedCsv(paired));
   out.Commit();

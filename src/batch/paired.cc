@@ -86,6 +86,26 @@ std::vector<std::string> DefaultBaselines(const std::vector<std::string>& contro
   return out;
 }
 
+std::optional<std::string> BestController(const Ablation& a) {
+  std::optional<std::string> best;
+  double lowest = 0.0;
+  for (const std::string& id : a.controllers) {
+    double sum = 0.0;
+    bool ranked = !a.scenarios.empty();
+    for (const std::string& s : a.scenarios) {
+      const CellStats c = Cell(a, s, id, "rmse");
+      ranked = ranked && c.ranked();
+      sum += c.mean;
+    }
+    const double mean = sum / static_cast<double>(std::max<size_t>(1, a.scenarios.size()));
+    if (ranked && (!best || mean < lowest)) {
+      best = id;
+      lowest = mean;
+    }
+  }
+  return best;
+}
+
 std::vector<PairedDifference> PairedDifferences(const Ablation& a,
                                                 const std::vector<std::string>& baselines) {
   // each cell's runs by seed
@@ -152,8 +172,7 @@ std::string PairedMarkdown(const Ablation& a, const std::vector<PairedDifference
       continue;
     }
     md << Signed(*p.mean) << " (n=" << p.pairs << ") | ";
-    if (p.ci95)
-      md << '[' << Signed(*p.mean - *p.ci95) << ", " << Signed(*p.mean + *p.ci95) << ']';
+    if (p.ci95) md << '[' << Signed(*p.mean - *p.ci95) << ", " << Signed(*p.mean + *p.ci95) << ']';
     md << " | ";
     if (*p.mean_b != 0.0) md << Fixed(100.0 * *p.mean / std::abs(*p.mean_b), 1) << " %";
     md << " | " << (p.seeds_for_5pct ? std::to_string(*p.seeds_for_5pct) : "") << " |\n";

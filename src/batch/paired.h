@@ -38,6 +38,12 @@ struct PairedDifference {
 // The default baselines: C2 and C4 where the ablation has them, else its first controller.
 std::vector<std::string> DefaultBaselines(const std::vector<std::string>& controllers);
 
+// The baseline named "best" in --baselines: the controller whose force RMSE, the mean of its
+// cells' means with every scenario weighted alike, is lowest among those ranked in every
+// scenario (batch/table.h); none when no controller is.
+constexpr const char* kBestBaseline = "best";
+std::optional<std::string> BestController(const Ablation& a);
+
 // Every controller against every baseline (itself left out), per scenario and metric, in
 // the ablation's order; holm_p over all of them.
 std::vector<PairedDifference> PairedDifferences(const Ablation& a,

@@ -44,8 +44,9 @@ void SetupAblationCommand(CLI::App& app) {
                   "LABEL=FILE: a column LABEL running the controller that the scenario fragment "
                   "FILE names with its values (repeatable)");
   cmd->add_option("--baselines", o->baselines,
-                  "controllers every other is paired against by seed, comma separated (default: "
-                  "C2 and C4 where run, else the first)")
+                  "controllers every other is paired against by seed, comma separated; 'best': the "
+                  "lowest mean force RMSE ranked in every scenario (default: C2 and C4 where run, "
+                  "else the first)")
       ->delimiter(',');
   auto render = std::make_shared<RenderOptions>();
   render->size = "640x360";  // the grid of C1-C4 then 1280x720

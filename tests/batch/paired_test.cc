@@ -95,8 +95,7 @@ TEST(PairedTest, ACellOfSurvivorsIsNotRanked) {
             std::string::npos)
       << md;
   EXPECT_NE(PairedCsv({p}).find(",false,1,"), std::string::npos) << PairedCsv({p});
-  EXPECT_NE(TableMarkdown(a).find("| not ranked (1 of 5 finished) [4 diverged]"),
-            std::string::npos)
+  EXPECT_NE(TableMarkdown(a).find("| not ranked (1 of 5 finished) [4 diverged]"), std::string::npos)
       << TableMarkdown(a);
   EXPECT_NE(TableMarkdown(a).find("| C1 | 1 of 5; 20 % [4, 62] |"), std::string::npos)
       << TableMarkdown(a);
@@ -149,8 +148,8 @@ TEST(PairedTest, TiesMissingAndDivergedSeedsCountedByHand) {
   ASSERT_EQ(rows.size(), 2u);
   // both ran seeds 1-9 and 12-14; paired: seeds 1, 2, 3, 4, 13, 14; d = -0.25, 0, 0.25, 0.5,
   // 0.25, 0.5 (RMSE); the losses: of A at 5, 8, 12 (RMSE) or 5, 9, 12 (MAE), of B at 6, 9 or 6, 8
-  const std::vector<double> outcomes_rmse = {-0.25, 0.0, 0.25, 0.5, INFINITY, -INFINITY,
-                                             0.0,   INFINITY, -INFINITY, INFINITY, 0.25, 0.5};
+  const std::vector<double> outcomes_rmse = {
+      -0.25, 0.0, 0.25, 0.5, INFINITY, -INFINITY, 0.0, INFINITY, -INFINITY, INFINITY, 0.25, 0.5};
   for (const PairedDifference& p : rows) {
     SCOPED_TRACE(p.metric);
     const bool rmse = p.metric == "rmse";
@@ -158,11 +157,11 @@ TEST(PairedTest, TiesMissingAndDivergedSeedsCountedByHand) {
     EXPECT_EQ(p.seeds, 12);
     EXPECT_EQ(p.finished_a, 8);
     EXPECT_EQ(p.finished_b, 9);
-    EXPECT_EQ(p.diverged_a, 3);                 // seeds 5, 7, 12
-    EXPECT_EQ(p.diverged_b, 2);                 // seeds 6, 7
-    EXPECT_EQ(p.ties, 2);                       // seeds 2 and 7
-    EXPECT_EQ(p.a_better, rmse ? 3 : 6);        // 1, 6, 9; or 3, 4, 6, 8, 13, 14
-    EXPECT_EQ(p.b_better, rmse ? 7 : 4);        // 3, 4, 5, 8, 12, 13, 14; or 1, 5, 9, 12
+    EXPECT_EQ(p.diverged_a, 3);           // seeds 5, 7, 12
+    EXPECT_EQ(p.diverged_b, 2);           // seeds 6, 7
+    EXPECT_EQ(p.ties, 2);                 // seeds 2 and 7
+    EXPECT_EQ(p.a_better, rmse ? 3 : 6);  // 1, 6, 9; or 3, 4, 6, 8, 13, 14
+    EXPECT_EQ(p.b_better, rmse ? 7 : 4);  // 3, 4, 5, 8, 12, 13, 14; or 1, 5, 9, 12
     EXPECT_TRUE(p.ranked);
     // the sign test over the 10 seeds with a better one: 2 P(X <= 3) or 2 P(X <= 4)
     EXPECT_NEAR(*p.sign_p, (rmse ? 2.0 * 176 : 2.0 * 386) / 1024.0, 1e-15);
@@ -173,12 +172,10 @@ TEST(PairedTest, TiesMissingAndDivergedSeedsCountedByHand) {
     EXPECT_NEAR(*p.mean_b, (p.metric == "rmse" ? 7.0 : 8.25) / 6.0, 1e-15);
   }
   const std::string md = PairedMarkdown(a, rows);
-  EXPECT_NE(md.find("| s | RMSE | C1 - C2 | 8 / 9 of 12 | 3 / 7 / 2 | 0.344 | "),
-            std::string::npos)
+  EXPECT_NE(md.find("| s | RMSE | C1 - C2 | 8 / 9 of 12 | 3 / 7 / 2 | 0.344 | "), std::string::npos)
       << md;
   EXPECT_NE(md.find(" | +0.208 (n=6) | "), std::string::npos) << md;
-  EXPECT_NE(md.find("| s | MAE | C1 - C2 | 8 / 9 of 12 | 6 / 4 / 2 | 0.754 | "),
-            std::string::npos)
+  EXPECT_NE(md.find("| s | MAE | C1 - C2 | 8 / 9 of 12 | 6 / 4 / 2 | 0.754 | "), std::string::npos)
       << md;
   // the CSV's counts: seeds, finished, diverged, better, ties
   const std::string csv = PairedCsv(rows);
@@ -253,6 +250,40 @@ TEST(PairedTest, TheAblationWritesItsPairedDifferencesAndRefusesAnUnknownBaselin
   const std::string md = testing::ReadFile(dir.path() / "ok" / "paired.md");
   EXPECT_NE(md.find("| low_dynamic | RMSE | C1 - C2 |"), std::string::npos) << md;
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "ok" / "paired.csv"));
+}
+
+}  // namespace
+}  // namespace mmbench
+
+namespace mmbench {
+namespace {
+
+TEST(PairedTest, TheBestIsTheLowestMeanRankedInEveryScenario) {
+  // over two scenarios: A the lowest (0.5, 0.5) but in "t" only 1 of its 3 runs finished; B
+  // (1.0, 2.0) mean 1.5; C (1.8, 1.0) mean 1.4: C is the best, though B wins "s"
+  Ablation a;
+  a.scenarios = {"s", "t"};
+  a.controllers = {"A", "B", "C"};
+  const auto add = [&a](const char* s, const char* c, int seed, double rmse, bool ok = true) {
+    AblationRun r{s, c, static_cast<std::uint64_t>(seed), {}, 0.0};
+    r.metrics.force_rmse = rmse;
+    if (!ok) r.metrics.status = {"diverged", 3.0, "non-finite position"};
+    a.runs.push_back(r);
+  };
+  for (int seed = 1; seed <= 3; ++seed) {
+    add("s", "A", seed, 0.5);
+    add("t", "A", seed, 0.5, seed == 1);
+    add("s", "B", seed, 1.0);
+    add("t", "B", seed, 2.0);
+    add("s", "C", seed, 1.8);
+    add("t", "C", seed, 1.0);
+  }
+  EXPECT_EQ(BestController(a), "C");
+  a.runs.erase(std::remove_if(a.runs.begin(), a.runs.end(),
+                              [](const AblationRun& r) { return r.controller != "A"; }),
+               a.runs.end());
+  a.controllers = {"A"};
+  EXPECT_EQ(BestController(a), std::nullopt);
 }
 
 }  // namespace

@@ -79,5 +79,10 @@ MMBENCH_PLUGIN(registrar) {
   registrar.AddController("task_pd", "task-space PD, desired wrench fed forward",
                           [](const mmbench::ParamSections& sections) {
                             return std::make_unique<TaskPd>(sections.Get<TaskPdParams>("task_pd"));
-                          });
+                          },
+                          // what mmbench tune may search (docs/tuning.md)
+                          {{"task_pd.kp", {}, 30.0, 10000.0, true, "stiffness (N/m)"},
+                           {"task_pd.kd", {}, 1.0, 1000.0, true, "damping (N s/m)"},
+                           {"task_pd.kp_rot", {}, 3.0, 1000.0, true, "rotational stiffness"},
+                           {"task_pd.kd_rot", {}, 0.3, 100.0, true, "rotational damping"}});
 }

@@ -354,8 +354,8 @@ TuneResult RunTune(const TuneOptions& o) {
       std::to_string(kTrainingSeedBase + 1) +
       (o.train_seeds > 1 ? "-" + std::to_string(kTrainingSeedBase + o.train_seeds) : "");
   const std::string header =
-      o.controller + " tuned by mmbench tune (docs/tuning.md): objective " + FormatDouble(r.best) +
-      " N against " + FormatDouble(r.published) + " N at the published values,\nover " +
+      o.controller + " tuned by mmbench tune (docs/tuning.md): objective " + Short(r.best) +
+      " N against " + Short(r.published) + " N at the published values,\nover " +
       std::to_string(per_evaluation) + " runs of " + names + " at training seeds " + seeds + "; " +
       std::to_string(r.evaluations) + " evaluations, " + std::to_string(r.runs) +
       " runs of a budget of " + std::to_string(o.budget) + ", seed " + std::to_string(o.seed) +

@@ -522,3 +522,39 @@ case("tool_tip_not_a_sphere",
      "name=\"tool_tip\" type=\"box\" contype=\"1\" size=\"0.03 0.03 0.03\"|' "
      f"$SRC/models/scene.xml > box.xml && $MM run {HOLD} --set robot.scene=$PWD/box.xml --out o",
      2, "tool_tip.*not a sphere", leaves=("box.xml",))
+
+# tuning and scenario fragments: budgets, ranges and fragments from a stranger
+for name, args, why in [("budget_huge", "--budget 99999999999", "--budget"),
+                        ("budget_negative", "--budget -5", "--budget"),
+                        ("range_nan", "--budget 200 --range 'task.K_f[1]=nan:5'", "finite numbers"),
+                        ("range_inf", "--budget 200 --range 'task.K_f[1]=1:inf'", "finite numbers"),
+                        ("range_unknown", "--budget 200 --range '../x=1:2'", "no dimension"),
+                        ("range_refused_by_the_field",
+                         "--budget 200 --range 'task_control.K_d[0,1,2]=1:1e9'", "does not load"),
+                        ("penalty_nan", "--budget 200 --penalty nan", "--penalty"),
+                        ("seeds_huge", "--budget 200 --train-seeds 100000", "--train-seeds")]:
+    case(f"tune_{name}", f"$MM tune C4 {args} --out o", 2, why)
+case("tune_scenario_fifo", "$MM tune C4 --budget 200 --scenario fifo --out o", 2, "fifo",
+     setup=FIFO, leaves=("fifo",))
+DEEP = ("$PY -c \"print(''.join('  ' * i + 'k:\\n' for i in range(300)) + '  ' * 300 + 'x: 1')\""
+        " > deep.yaml")
+for name, path, setup, made, why in [("dev_zero", "/dev/zero", "", (), "/dev/zero"),
+                                     ("fifo", "fifo", FIFO, ("fifo",), "fifo"),
+                                     ("big", "big", BIG, ("big",), "big"),
+                                     ("deep", "deep.yaml", DEEP, ("deep.yaml",), "deep"),
+                                     ("folder", "victim", "", (), "victim")]:
+    case(f"with_{name}", f"$MM run {HOLD} --with {path} --out o", 2, why, setup=setup,
+         leaves=made)
+    case(f"variant_{name}", f"$MM ablation {HOLD} --controllers joint_pd --variant v={path} --out o",
+         2, why, setup=setup, leaves=made)
+FRAGMENT = "printf 'task_control:\\n  K_d: [1, 1, 1, 1, 1, 1]\\n' > f.yaml"
+case("variant_names_no_controller", f"$MM ablation {HOLD} --variant v=f.yaml --out o", 2,
+     "names no control.controller", setup=FRAGMENT, leaves=("f.yaml",))
+case("variant_unknown_controller", f"$MM ablation {HOLD} --variant v=f.yaml --out o", 2, "C9",
+     setup="printf 'control:\\n  controller: C9\\n' > f.yaml", leaves=("f.yaml",))
+case("variant_label_is_a_path", f"$MM ablation {HOLD} --variant ../x=f.yaml --out o", 2,
+     "safe name", setup=FRAGMENT, leaves=("f.yaml",))
+case("variant_label_takes_an_id", f"$MM ablation {HOLD} --variant C1=f.yaml --out o", 2,
+     "names a controller or variant already", setup=FRAGMENT, leaves=("f.yaml",))
+case("with_value_nan", f"$MM run {HOLD} --with f.yaml --out o", 2, "K_d",
+     setup="printf 'task_control:\\n  K_d: [.nan, 1, 1, 1, 1, 1]\\n' > f.yaml", leaves=("f.yaml",))

@@ -130,6 +130,10 @@ if(Python3_FOUND)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_sweep_test.sh
                    $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
   set_tests_properties(plot_sweep PROPERTIES SKIP_RETURN_CODE 77)
+  add_test(NAME plot_tune_leaderboard
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_tune_leaderboard_test.sh
+                   $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})
+  set_tests_properties(plot_tune_leaderboard PROPERTIES SKIP_RETURN_CODE 77)
   add_test(NAME plot_run
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/plot_run_test.sh
                    $<TARGET_FILE_DIR:mmbench> ${CMAKE_SOURCE_DIR} ${Python3_EXECUTABLE})

@@ -143,6 +143,7 @@ add_library(mmbench_core SHARED
   src/robot_import/link_geoms.cc
   src/robot_import/nominal_urdf.cc
   src/robot_import/task_layout.cc
+  src/robot_import/hand_reach.cc
   src/robot_import/import.cc
   src/robot_import/visuals_onto.cc
   controllers/joint_pd_hold.cc

@@ -103,6 +103,18 @@ void SetupImportUrdfCommand(CLI::App& app) {
     const std::string out = a->options.out;
     std::cout << "mmbench import-urdf: " << s.robot << ", " << s.moving_joints << " moving joints, "
               << s.mesh_files << " mesh files; wrote " << out << '\n';
+    if (!s.fingers.empty()) {
+      std::cout << "hand: " << s.fingers.size() << " finger joints (";
+      for (size_t i = 0; i < s.fingers.size(); ++i) std::cout << (i ? ", " : "") << s.fingers[i];
+      std::cout << ") lumped at their default positions"
+                << (s.hand_found ? ", its link " + s.tool +
+                                       " the tool link (found: --tool-link to "
+                                       "choose another)"
+                                 : "")
+                << "; its collision geometry meets the wall, mmbench's tool held "
+                << FormatDouble(std::round(s.tool_offset * 1e4) / 1e4)
+                << " m along the tool link's z, past it\n";
+    }
     if (!s.lumped.empty()) {
       std::cout << "lumped onto the tool link " << s.tool << " (mass and inertia at the default "
                 << "joint positions, visuals): ";

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <set>
 
@@ -16,6 +17,7 @@
 #include "model/nominal_model.h"
 #include "record/output_dir.h"
 #include "record/write_file.h"
+#include "robot_import/hand_reach.h"
 #include "robot_import/link_geoms.h"
 #include "robot_import/mjcf_writer.h"
 #include "robot_import/nominal_urdf.h"
@@ -192,8 +194,8 @@ void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& la
   WriteFileAtomic(path, std::string(y.c_str()) + "\n");
 }
 
-// The geoms of the folded links moved onto the bodies that carry them; the lumped links'
-// collisions left out (mmbench's tool makes the contact there).
+// The geoms of the folded links moved onto the bodies that carry them (a hand's collisions meet
+// the wall as every link's do).
 ArmGeometry PlaceGeoms(const ArmTree& arm, ArmGeometry by_link) {
   ArmGeometry by_body;
   for (auto& [link, geoms] : by_link) {
@@ -206,9 +208,7 @@ ArmGeometry PlaceGeoms(const ArmTree& arm, ArmGeometry by_link) {
     }
     const FoldedLink& f = folded->second;
     LinkGeoms& body = by_body[f.onto];
-    const bool lumped = f.onto == arm.tool;
     for (auto* list : {&geoms.visual, &geoms.collision}) {
-      if (lumped && list == &geoms.collision) continue;
       for (ImportedGeom& g : *list) {
         g.origin = ToUrdf(f.pose * FromUrdf(g.origin));
         (list == &geoms.visual ? body.visual : body.collision).push_back(g);
@@ -221,7 +221,7 @@ ArmGeometry PlaceGeoms(const ArmTree& arm, ArmGeometry by_link) {
 }  // namespace
 
 ImportSummary ImportUrdf(const ImportOptions& o) {
-  const ArmTree arm = ReadArmTree(o.urdf, o.tool_link);
+  ArmTree arm = ReadArmTree(o.urdf, o.tool_link);
   const int n = static_cast<int>(arm.moving_joints.size());
   if (!o.initial_q.empty() && static_cast<int>(o.initial_q.size()) != n) {
     throw InputError({"<command line>", 0, 0}, "--initial-q",
@@ -251,23 +251,39 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
   const ArmGeometry geometry = PlaceGeoms(
       arm,
       ConvertGeoms(pending, (staging / "meshes").string(), summary.mesh_files, o.simplify_visuals));
-  RebaseAssetFiles(world, o.world);  // the world's own files, wherever DIR is
-  ReplaceArm(world, o.world, arm, geometry, o.base_mount, o.armature);
-  SetHeaderComment(world, "\n  Written by mmbench import-urdf from " + o.urdf + ": the world of " +
-                              o.world + "\n  (see its comments) with its arm replaced by " +
-                              summary.robot +
-                              ". Links are bodies, the URDF's\n  visuals geoms of "
-                              "class arm_visual, its collisions geoms of class arm_collision.\n");
-  SaveXml(world, out.File("scene.xml"));
-  WriteNominalUrdf(arm, tool, out.File("robot.urdf"));
-
-  char error[1024] = "";
-  mjModel* m = mj_loadXML(out.File("scene.xml").c_str(), nullptr, error, sizeof(error));
-  if (!m) {
-    throw InputError({o.urdf, 0, 0}, "",
-                     std::string("the imported arm does not load in MuJoCo: ") + error);
+  // the world with this arm, loaded by MuJoCo
+  const auto write_scene = [&] {
+    tinyxml2::XMLDocument scene;
+    LoadXml(scene, o.world);
+    RebaseAssetFiles(scene, o.world);  // the world's own files, wherever DIR is
+    ReplaceArm(scene, o.world, arm, geometry, o.base_mount, o.armature);
+    SetHeaderComment(scene, "\n  Written by mmbench import-urdf from " + o.urdf +
+                                ": the world of " + o.world +
+                                "\n  (see its comments) with its arm replaced by " + summary.robot +
+                                ". Links are bodies, the URDF's\n  visuals geoms of "
+                                "class arm_visual, its collisions geoms of class arm_collision.\n");
+    SaveXml(scene, out.File("scene.xml"));
+    char error[1024] = "";
+    mjModel* m = mj_loadXML(out.File("scene.xml").c_str(), nullptr, error, sizeof(error));
+    if (!m) {
+      throw InputError({o.urdf, 0, 0}, "",
+                       std::string("the imported arm does not load in MuJoCo: ") + error);
+    }
+    return std::unique_ptr<mjModel, decltype(&mj_deleteModel)>(m, mj_deleteModel);
+  };
+  {
+    const auto m = write_scene();
+    // a hand holds mmbench's tool beyond its collision geometry: the tool meets the wall first
+    if (!arm.fingers.empty()) {
+      arm.tool_offset =
+          ReachAlongZ(m.get(), mj_name2id(m.get(), mjOBJ_BODY, arm.BodyName(arm.tool).c_str()));
+      if (arm.tool_offset > 0.0) write_scene();
+    }
   }
-  mj_deleteModel(m);
+  summary.tool_offset = arm.tool_offset;
+  summary.fingers = arm.fingers;
+  summary.hand_found = arm.hand_found;
+  WriteNominalUrdf(arm, tool, out.File("robot.urdf"));
   std::optional<double> damping, friction;
   summary.dynamics = JointDynamics(arm, damping, friction);
   summary.scenario = n >= SceneIndex::kMinArmDof && !o.task.empty();

@@ -53,12 +53,15 @@ struct ImportSummary {
   bool scenario = false;     // whether DIR/scenario.yaml and hold.yaml were written (6+ joints)
   TaskLayout layout;         // the wiping task's start and wall (when written)
   bool start_given = false;  // the start configuration --initial-q's, not solved
-  std::vector<std::string> lumped;  // the links lumped onto the tool link
-  double lumped_mass = 0.0;         // their mass (kg)
-  std::string tool;                 // the tool link
-  double armature = 0.0;            // on every moving joint (kg m^2; kg)
-  std::vector<double> kp, kd;       // the scenario's hold gains (when it was written)
-  std::string dynamics;             // what became of the URDF's joint <dynamics>, "" if none
+  std::vector<std::string> lumped;   // the links lumped onto the tool link
+  double lumped_mass = 0.0;          // their mass (kg)
+  std::string tool;                  // the tool link
+  bool hand_found = false;           // the tool link found as the link holding a hand's fingers
+  std::vector<std::string> fingers;  // the hand's moving joints, lumped at default positions
+  double tool_offset = 0.0;          // mmbench's tool along the tool link's z (m): past the hand
+  double armature = 0.0;             // on every moving joint (kg m^2; kg)
+  std::vector<double> kp, kd;        // the scenario's hold gains (when it was written)
+  std::string dynamics;              // what became of the URDF's joint <dynamics>, "" if none
 };
 
 // Writes the output directory, which appears only once complete. Throws InputError naming the

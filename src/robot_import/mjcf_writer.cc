@@ -146,7 +146,7 @@ class ArmWriter {
     }
     if (link == arm_.tool) {
       XMLElement* tool = tool_->DeepClone(&doc_)->ToElement();
-      tool->SetAttribute("pos", "0 0 0");
+      tool->SetAttribute("pos", Numbers({0.0, 0.0, arm_.tool_offset}).c_str());
       tool->SetAttribute("quat",
                          Numbers({kToolQuatInToolLink.begin(), kToolQuatInToolLink.end()}).c_str());
       body->InsertEndChild(tool);

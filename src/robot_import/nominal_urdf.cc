@@ -85,7 +85,7 @@ void WriteNominalUrdf(const ArmTree& arm, const ToolSpec& tool, const std::strin
   joint->SetAttribute("type", "fixed");
   Child(doc, joint, "parent")->SetAttribute("link", arm.tool.c_str());
   Child(doc, joint, "child")->SetAttribute("link", "tool_center");
-  SetOrigin(Child(doc, joint, "origin"), q_LT * centre,
+  SetOrigin(Child(doc, joint, "origin"), Eigen::Vector3d(0.0, 0.0, arm.tool_offset) + q_LT * centre,
             q_LT.toRotationMatrix().eulerAngles(2, 1, 0).reverse());
 
   SetHeaderComment(doc,

@@ -1,6 +1,7 @@
 #include "robot_import/urdf_tree.h"
 
 #include <algorithm>
+#include <limits>
 #include <optional>
 
 #include "config/problems.h"
@@ -56,6 +57,50 @@ bool HoldsHand(const urdf::Link& link) {
   return !Moving(*moving[0]->parent_joint) && HoldsHand(*moving[0]);
 }
 
+// whether the branch from `link` (through its moving joint) is a finger (kFingerTravel)
+bool IsFinger(const urdf::Link& link, double& mass) {
+  const urdf::Joint& j = *link.parent_joint;
+  if (Moving(j) && !j.mimic) {
+    const double travel = j.type == urdf::Joint::CONTINUOUS || !j.limits
+                              ? std::numeric_limits<double>::infinity()
+                              : j.limits->upper - j.limits->lower;
+    if (travel > (j.type == urdf::Joint::PRISMATIC ? kFingerTravel : kFingerAngle)) return false;
+  }
+  if (link.inertial) mass += link.inertial->mass;
+  for (const urdf::LinkSharedPtr& child : link.child_links) {
+    if (!IsFinger(*child, mass)) return false;
+  }
+  return mass <= kFingerMass;
+}
+
+// the links below `link` whose joint is the first moving joint on their way down
+void FirstMoving(const urdf::Link& link, std::vector<const urdf::Link*>& out) {
+  for (const urdf::LinkSharedPtr& child : link.child_links) {
+    if (Moving(*child->parent_joint)) {
+      out.push_back(child.get());
+    } else {
+      FirstMoving(*child, out);
+    }
+  }
+}
+
+// whether `link` holds a hand (kFingerTravel): every moving joint below it is a finger's, two or
+// more fingers, and they branch off at it, not below a single fixed child
+bool HoldsFingers(const urdf::Link& link) {
+  std::vector<const urdf::Link*> first;
+  FirstMoving(link, first);
+  if (first.size() < 2) return false;
+  for (const urdf::Link* f : first) {
+    double mass = 0.0;
+    if (!IsFinger(*f, mass)) return false;
+  }
+  std::vector<const urdf::Link*> on;  // the children that lead on to a moving joint
+  for (const urdf::LinkSharedPtr& child : link.child_links) {
+    if (InMovingChain(*child, {})) on.push_back(child.get());
+  }
+  return on.size() > 1 || Moving(*on.front()->parent_joint);
+}
+
 // the root and the links fixed to it, folded onto the root
 void FoldMount(const urdf::Link& link, const Eigen::Isometry3d& X_RL, ArmTree& arm) {
   arm.folded[link.name] = {arm.root, X_RL};
@@ -72,6 +117,7 @@ void FoldBelowTool(const urdf::Link& link, const Eigen::Isometry3d& X_TL, ArmTre
     if (child->name == kToolCenterLink) continue;
     const urdf::Joint& j = *child->parent_joint;
     const Eigen::Isometry3d X_TC = X_TL * JointPose(j, DefaultPosition(*arm.model, j));
+    if (Moving(j)) arm.fingers.push_back(j.name);
     arm.folded[child->name] = {arm.tool, X_TC};
     arm.lumped.push_back(child->name);
     FoldBelowTool(*child, X_TC, arm);
@@ -129,6 +175,10 @@ ArmTree ReadArmTree(const std::string& path, const std::string& tool_link) {
   urdf::LinkConstSharedPtr link = arm.model->getRoot();
   arm.root = link->name;
   for (;;) {
+    if (tool_link.empty() && HoldsFingers(*link)) {  // the hand: its link is the tool link
+      arm.hand_found = true;
+      break;
+    }
     urdf::LinkConstSharedPtr next;
     for (const urdf::LinkSharedPtr& child : link->child_links) {
       if (!InMovingChain(*child, below_tool)) continue;

@@ -27,6 +27,15 @@ struct FoldedLink {
 // left out with its subtree, not lumped, since the scene's tool takes its place.
 inline constexpr const char* kToolCenterLink = "tool_center";
 
+// A finger: a branch below the arm's chain through a moving joint whose moving joints are all a
+// mimic or of small travel (a prismatic joint up to kFingerTravel, a revolute one up to
+// kFingerAngle) and whose links weigh kFingerMass or less in all. A link at which two or more
+// fingers branch off (directly or through fixed links), with no other moving joint below it,
+// holds a hand: without --tool-link it is the tool link.
+inline constexpr double kFingerTravel = 0.1;  // m
+inline constexpr double kFingerAngle = 2.1;   // rad
+inline constexpr double kFingerMass = 0.5;    // kg
+
 struct ArmTree {
   urdf::ModelInterfaceSharedPtr model;
   std::string source;                                    // the URDF file, for messages
@@ -38,6 +47,11 @@ struct ArmTree {
   // the root and the links fixed to it (onto the root), and the lumped links (onto the tool)
   std::map<std::string, FoldedLink> folded;
   std::map<std::string, std::string> renamed;  // link -> its body's name, where not the same
+  std::vector<std::string> fingers;  // the moving joints lumped onto the tool link (a hand's)
+  bool hand_found = false;           // the tool link found as the link that holds the fingers
+  // where mmbench's tool sits along the tool link's z (m): with a hand, beyond its collision
+  // geometry (ImportUrdf measures it), else at the tool link's origin
+  double tool_offset = 0.0;
 
   bool Kept(const urdf::Link& link) const { return !dropped_links.count(link.name); }
   // the MJCF body of a kept link that is not folded: its name, "world" renamed (MuJoCo's own)
@@ -54,7 +68,8 @@ urdf::ModelInterfaceSharedPtr ParseUrdfFile(const std::string& path);
 // Parses the URDF file at `path` (ParseUrdfFile) and checks it as an arm to import: one chain of
 // moving joints (no mimic joint) from the root to the tool link, mass on every moving link, no
 // name that mmbench's scene uses itself. `tool_link` "" picks the child link of the last moving
-// joint; below a given tool link, anything goes (moving and mimic joints: lumped). Throws
+// joint, or the link that holds a hand (kFingerTravel); below a given tool link, anything goes
+// (moving and mimic joints: lumped). Throws
 // InputError naming the file and the offending link or joint.
 ArmTree ReadArmTree(const std::string& path, const std::string& tool_link);
 

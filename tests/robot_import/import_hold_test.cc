@@ -264,11 +264,36 @@ TEST_F(HandImport, ScaledMeshesOfTheHandAreOnIt) {
     EXPECT_LT((lo - e.lo).cwiseAbs().maxCoeff(), 1e-6) << e.mesh << ": " << lo.transpose();
     EXPECT_LT((hi - e.hi).cwiseAbs().maxCoeff(), 1e-6) << e.mesh << ": " << hi.transpose();
   }
-  // the fingers' collision boxes are left out: mmbench's tool makes the contact
+  // the fingers' collision boxes meet the wall as every link's do (contype 1)
   int boxes = 0;
-  for (int g = 0; g < m->ngeom; ++g)
-    boxes += m->geom_bodyid[g] == hand && m->geom_type[g] == mjGEOM_BOX;
-  EXPECT_EQ(boxes, 0);
+  for (int g = 0; g < m->ngeom; ++g) {
+    boxes += m->geom_bodyid[g] == hand && m->geom_type[g] == mjGEOM_BOX && m->geom_contype[g] == 1;
+  }
+  EXPECT_EQ(boxes, 2);
+}
+
+// the fingers' boxes (0.04 m long, centred on the finger frames 0.0584 m out along the hand's z)
+// reach 0.0784 m: mmbench's tool body sits there on the hand, and the nominal tool_center 0.03 m
+// beyond it
+TEST_F(HandImport, TheToolIsHeldPastTheFingers) {
+  constexpr double kReach = 0.0584 + 0.02;
+  const std::unique_ptr<mjModel, ModelDeleter> m(
+      mj_loadXML((*out_ / "scene.xml").c_str(), nullptr, nullptr, 0));
+  ASSERT_TRUE(m);
+  const int tool = mj_name2id(m.get(), mjOBJ_BODY, "tool");
+  ASSERT_GE(tool, 0);
+  EXPECT_EQ(m->body_parentid[tool], mj_name2id(m.get(), mjOBJ_BODY, "hand"));
+  EXPECT_NEAR(m->body_pos[3 * tool], 0.0, 1e-12);
+  EXPECT_NEAR(m->body_pos[3 * tool + 1], 0.0, 1e-12);
+  EXPECT_NEAR(m->body_pos[3 * tool + 2], kReach, 1e-9);
+  const urdf::ModelInterfaceSharedPtr nominal = urdf::parseURDF(ReadFile(*out_ / "robot.urdf"));
+  ASSERT_TRUE(nominal);
+  const urdf::Vector3& p =
+      nominal->getJoint("hand-tool_center")->parent_to_joint_origin_transform.position;
+  EXPECT_NEAR(p.x, 0.0, 1e-9);
+  EXPECT_NEAR(p.y, 0.0, 1e-9);
+  EXPECT_NEAR(p.z, kReach + 0.03, 1e-9);
+  EXPECT_NE(output_.find("mmbench's tool held 0.0784 m"), std::string::npos) << output_;
 }
 
 TEST_F(HandImport, HoldsStill) {
@@ -290,17 +315,42 @@ TEST(ImportHoldTest, MimicJointInTheArmIsRefused) {
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }
 
-TEST(ImportHoldTest, BranchedHandWithoutToolLinkSaysWhatToDo) {
+// without --tool-link, the link at which the fingers branch off is the tool link
+TEST(ImportHoldTest, AHandIsFoundWithoutToolLink) {
   testing::TempDir dir("import_hand_no_tool");
+  std::string output;
+  const fs::path out =
+      Import(dir, testing::WithoutToolCenter(testing::Ur5eUrdfWithVisuals(testing::kTwoFingerHand)),
+             "", &output);
+  EXPECT_NE(output.find("hand: 2 finger joints (left_finger_joint, right_finger_joint)"),
+            std::string::npos)
+      << output;
+  EXPECT_NE(output.find("its link hand the tool link"), std::string::npos) << output;
+  EXPECT_NE(output.find("lumped onto the tool link hand"), std::string::npos) << output;
+  const std::unique_ptr<mjModel, ModelDeleter> m(
+      mj_loadXML((out / "scene.xml").c_str(), nullptr, nullptr, 0));
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->body_parentid[mj_name2id(m.get(), mjOBJ_BODY, "tool")],
+            mj_name2id(m.get(), mjOBJ_BODY, "hand"));
+  for (const char* finger : {"left_finger_joint", "right_finger_joint"}) {  // lumped
+    EXPECT_LT(mj_name2id(m.get(), mjOBJ_JOINT, finger), 0) << finger;
+  }
+}
+
+// fingers of long travel (0.5 m: an axis, not a finger) are no hand: the two chains are refused
+TEST(ImportHoldTest, BranchesThatAreNoFingersSayWhatToDo) {
+  testing::TempDir dir("import_no_fingers");
   const fs::path file = testing::WriteTestRobot(
       dir.path(),
-      testing::WithoutToolCenter(testing::Ur5eUrdfWithVisuals(testing::kTwoFingerHand)));
+      Replace(testing::WithoutToolCenter(testing::Ur5eUrdfWithVisuals(testing::kTwoFingerHand)),
+              "lower=\"0.01\" upper=\"0.04\"", "lower=\"0.01\" upper=\"0.5\""));
   const testing::Outcome r = testing::RunMmbench(
       "import-urdf " + file.string() + " --out " + (dir.path() / "out").string() +
       " --package-path test_description=" + (dir.path() / "robot").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("link 'hand' branches"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("--tool-link"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }
 
 // a link "world" below the root (here the fixed sensor frame of the small arm) is renamed

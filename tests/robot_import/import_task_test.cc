@@ -122,8 +122,7 @@ TEST_P(ImportTaskTest, ThePrintedRunWipesTheWallUnderC1AndC4) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, ImportTaskTest,
-                         ::testing::Values(Case{"Ur5eWorldRootHand", Ur5eWorldRootHand,
-                                                " --tool-link hand", 6},
+                         ::testing::Values(Case{"Ur5eWorldRootHand", Ur5eWorldRootHand, "", 6},
                                            Case{"SevenJointsWorldRootHand",
                                                 SevenJointsWorldRootHand, " --tool-link tool0", 7},
                                            Case{"SevenJoints", SevenJoints, "", 7}),

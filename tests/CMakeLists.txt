@@ -50,6 +50,13 @@ mmbench_test(robot_import_test robot_import/import_test.cc robot_import/import_e
              robot_import/import_inertia_test.cc
              robot_import/import_task_test.cc robot_import/mesh_simplify_test.cc
              robot_import/test_robot.cc)
+# public arm descriptions imported alone and wiped for 65 s under C1 and C4 (label long: two
+# full-length runs per arm)
+add_executable(public_arms_test robot_import/public_arms_test.cc)
+target_link_libraries(public_arms_test PRIVATE mmbench_test_support GTest::gtest_main)
+target_compile_definitions(public_arms_test PRIVATE MMBENCH_BINARY="$<TARGET_FILE:mmbench>")
+gtest_discover_tests(public_arms_test DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
+                     PROPERTIES LABELS long TIMEOUT 300)
 mmbench_test(view_test view/nice_axis_test.cc)
 target_link_libraries(view_test PRIVATE mmbench_view)
 mmbench_test(report_test report/report_test.cc)

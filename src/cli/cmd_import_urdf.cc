@@ -2,6 +2,7 @@
 //   [--package-path NAME=DIR ...] [--initial-q q1,...]: a robot of its own for mmbench run;
 // with --visuals-onto SCENE.xml: the URDF's visuals onto that scene's robot.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -120,6 +121,13 @@ void SetupImportUrdfCommand(CLI::App& app) {
                 << "joint positions, visuals): ";
       for (size_t i = 0; i < s.lumped.size(); ++i) std::cout << (i ? ", " : "") << s.lumped[i];
       std::cout << " (" << FormatDouble(s.lumped_mass) << " kg)\n";
+    }
+    for (const auto& [link, deficit] : s.raised_inertias) {
+      char text[32];
+      std::snprintf(text, sizeof(text), "%.3g", deficit);
+      std::cout << "inertia of link " << link << " made physical: its principal moments broke "
+                << "the triangle inequality by " << text
+                << " kg m^2; the smaller two raised by half that each (plant and nominal model)\n";
     }
     std::cout << "armature " << FormatDouble(s.armature) << " kg m^2 on every moving joint"
               << (s.armature == kDefaultArmature ? " (the default; --armature)" : "") << '\n';

@@ -248,6 +248,11 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
   for (const std::string& l : arm.lumped) {
     summary.lumped_mass += LinkInertia(*arm.model->getLink(l)).mass;
   }
+  for (const auto& [name, link] : arm.model->links_) {
+    double raised = 0.0;
+    LinkInertia(*link, &raised);
+    if (raised > 0.0 && arm.Kept(*link)) summary.raised_inertias.push_back({name, raised});
+  }
   const ArmGeometry geometry = PlaceGeoms(
       arm,
       ConvertGeoms(pending, (staging / "meshes").string(), summary.mesh_files, o.simplify_visuals));

@@ -7,6 +7,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config/data_dir.h"
@@ -62,6 +63,8 @@ struct ImportSummary {
   double armature = 0.0;             // on every moving joint (kg m^2; kg)
   std::vector<double> kp, kd;        // the scenario's hold gains (when it was written)
   std::string dynamics;              // what became of the URDF's joint <dynamics>, "" if none
+  // the links whose inertia was made physical (LinkInertia), with the deficit (kg m^2)
+  std::vector<std::pair<std::string, double>> raised_inertias;
 };
 
 // Writes the output directory, which appears only once complete. Throws InputError naming the

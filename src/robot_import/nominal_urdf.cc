@@ -48,8 +48,13 @@ void WriteNominalUrdf(const ArmTree& arm, const ToolSpec& tool, const std::strin
         (tag == "joint" && child && arm.dropped_links.count(child->Attribute("link")))) {
       robot->DeleteChild(e);
     } else if (tag == "link") {
+      const urdf::LinkConstSharedPtr link = arm.model->getLink(e->Attribute("name"));
       if (!arm.lumped.empty() && e->Attribute("name", arm.tool.c_str())) {
         SetInertial(doc, e, BodyInertia(arm, arm.tool));
+      } else if (link) {
+        double raised = 0.0;
+        const RigidInertia inertia = LinkInertia(*link, &raised);
+        if (raised > 0.0) SetInertial(doc, e, inertia);  // made physical, as in the plant
       }
       for (XMLElement* g = e->FirstChildElement(); g;) {
         XMLElement* g_next = g->NextSiblingElement();

@@ -1,5 +1,7 @@
 #include "robot_import/rigid_body.h"
 
+#include <Eigen/Eigenvalues>
+
 namespace mmbench {
 
 Eigen::Isometry3d FromUrdf(const urdf::Pose& p) {
@@ -29,8 +31,9 @@ Eigen::Isometry3d JointPose(const urdf::Joint& joint, double q) {
   return X;
 }
 
-RigidInertia LinkInertia(const urdf::Link& link) {
+RigidInertia LinkInertia(const urdf::Link& link, double* raised) {
   RigidInertia r;
+  if (raised) *raised = 0.0;
   if (!link.inertial) return r;
   const urdf::Inertial& in = *link.inertial;
   Eigen::Matrix3d I;
@@ -38,6 +41,15 @@ RigidInertia LinkInertia(const urdf::Link& link) {
   const Eigen::Isometry3d X = FromUrdf(in.origin);  // the inertial frame in the link frame
   r.mass = in.mass;
   r.com = X.translation();
+  // the principal moments, ascending, raised to the triangle inequality
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> principal(I);
+  Eigen::Vector3d d = principal.eigenvalues();
+  const double deficit = d(2) - d(0) - d(1);
+  if (deficit > 0.0) {
+    d.head<2>().array() += 0.5 * deficit + 1e-6 * d(2);
+    I = principal.eigenvectors() * d.asDiagonal() * principal.eigenvectors().transpose();
+    if (raised) *raised = deficit;
+  }
   r.inertia = X.linear() * I * X.linear().transpose();
   return r;
 }

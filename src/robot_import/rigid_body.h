@@ -24,8 +24,12 @@ struct RigidInertia {
   Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
 };
 
-// The link's <inertial> in the link frame (zero mass when it has none).
-RigidInertia LinkInertia(const urdf::Link& link);
+// The link's <inertial> in the link frame (zero mass when it has none), made physical where its
+// principal moments break the triangle inequality (the smaller two summing to less than the
+// largest, which MuJoCo refuses and CAD exports sometimes give): the smaller two raised by half
+// the deficit each (plus 1e-6 of the largest), so that they sum to the largest; the deficit
+// (kg m^2, 0 when none) into `raised`.
+RigidInertia LinkInertia(const urdf::Link& link, double* raised = nullptr);
 // `a` given in frame F, expressed in frame G, where X_GF is F's pose in G.
 RigidInertia Moved(const RigidInertia& a, const Eigen::Isometry3d& X_GF);
 // The two bodies as one (both in the same frame): masses added, the centre of mass their

@@ -151,7 +151,16 @@ void CheckUrdfNumbers(const std::string& text, const std::string& path) {
 }
 
 void CheckNotXacro(const std::string& text, const std::string& path) {
-  if (text.find("<xacro:") != std::string::npos || text.find("xmlns:xacro") != std::string::npos) {
+  // outside comments: an expanded file may keep a commented-out macro call
+  std::string bare;
+  for (size_t at = 0; at < text.size();) {
+    const size_t open = text.find("<!--", at);
+    bare.append(text, at, open == std::string::npos ? std::string::npos : open - at);
+    if (open == std::string::npos) break;
+    const size_t close = text.find("-->", open + 4);
+    at = close == std::string::npos ? text.size() : close + 3;
+  }
+  if (bare.find("<xacro:") != std::string::npos || bare.find("xmlns:xacro") != std::string::npos) {
     throw InputError({path, 0, 0}, "",
                      "is xacro, not URDF: expand it first (xacro " + path + " > robot.urdf)");
   }

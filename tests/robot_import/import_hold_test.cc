@@ -353,6 +353,15 @@ TEST(ImportHoldTest, BranchesThatAreNoFingersSayWhatToDo) {
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }
 
+// an expanded description that keeps a commented-out macro call (xArm's do) is URDF
+TEST(ImportHoldTest, ACommentedOutXacroCallIsNoXacro) {
+  testing::TempDir dir("import_xacro_comment");
+  Import(dir,
+         Replace(testing::TestArmUrdf(), "<link name=\"sensor\"/>",
+                 "<link name=\"sensor\"/><!-- <xacro:gazebo_plugin namespace=\"${ns}\"/> -->"),
+         "");
+}
+
 // a link "world" below the root (here the fixed sensor frame of the small arm) is renamed
 TEST(ImportHoldTest, LinkNamedWorldBelowTheRootIsRenamed) {
   testing::TempDir dir("import_world_link");

@@ -241,5 +241,42 @@ TEST_F(ImportInertiaTest, TheArmsInertiaIsMujocosOwnOfTheUrdfAsItIs) {
   mj_deleteData(di);
 }
 
+// a link whose principal moments break the triangle inequality (0.001 + 0.001 < 0.004, as CAD
+// exports sometimes give, and MuJoCo refuses) gets the smaller two raised by half the deficit
+// each (plus 1e-6 of the largest), in the plant and in the nominal model
+TEST(ImportInertiaRaised, AnUnphysicalInertiaIsMadePhysicalInBothModels) {
+  const testing::TempDir dir("import_unphysical");
+  std::string urdf = testing::TestArmUrdf();
+  const std::string from =
+      "ixx=\"0.001\" ixy=\"0\" ixz=\"0\" iyy=\"0.002\" iyz=\"0\" izz=\"0.002\"";
+  urdf.replace(urdf.find(from), from.size(),
+               "ixx=\"0.001\" ixy=\"0\" ixz=\"0\" iyy=\"0.001\" iyz=\"0\" izz=\"0.004\"");
+  const fs::path file = testing::WriteTestRobot(dir.path(), urdf);
+  const fs::path out = dir.path() / "imported";
+  const testing::Outcome r =
+      testing::RunMmbench("import-urdf " + file.string() + " --out " + out.string() +
+                          " --package-path test_description=" + (dir.path() / "robot").string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("inertia of link link2 made physical"), std::string::npos) << r.output;
+  const double small = 0.001 + 0.001 + 1e-6 * 0.004;
+  const std::unique_ptr<mjModel, decltype(&mj_deleteModel)> m(
+      mj_loadXML((out / "scene.xml").c_str(), nullptr, nullptr, 0), mj_deleteModel);
+  ASSERT_TRUE(m);
+  const int b = mj_name2id(m.get(), mjOBJ_BODY, "link2");
+  std::vector<double> moments(m->body_inertia + 3 * b, m->body_inertia + 3 * b + 3);
+  std::sort(moments.begin(), moments.end());
+  EXPECT_NEAR(moments[0], small, 1e-12);
+  EXPECT_NEAR(moments[1], small, 1e-12);
+  EXPECT_NEAR(moments[2], 0.004, 1e-12);
+  const urdf::ModelInterfaceSharedPtr nominal =
+      urdf::parseURDF(testing::ReadFile(out / "robot.urdf"));
+  ASSERT_TRUE(nominal);
+  const urdf::Inertial& in = *nominal->getLink("link2")->inertial;
+  EXPECT_NEAR(in.ixx, small, 1e-12);
+  EXPECT_NEAR(in.iyy, small, 1e-12);
+  EXPECT_NEAR(in.izz, 0.004, 1e-12);
+  EXPECT_NEAR(in.ixy, 0.0, 1e-12);
+}
+
 }  // namespace
 }  // namespace mmbench

@@ -39,8 +39,8 @@ TEST_P(PublicArmTest, ImportsAloneAndWipesUnderC1AndC4) {
   for (const char* controller : {"C1", "C4"}) {
     const fs::path run = dir.path() / controller;
     const testing::Outcome w =
-        testing::RunMmbench("run " + (out / "scenario.yaml").string() + " --out " +
-                            run.string() + " --controller " + controller);
+        testing::RunMmbench("run " + (out / "scenario.yaml").string() + " --out " + run.string() +
+                            " --controller " + controller);
     ASSERT_EQ(w.code, 0) << w.output;
     const nlohmann::json m = nlohmann::json::parse(ReadFile(run / "metrics.json"));
     EXPECT_EQ(m["status"]["state"], "ok") << controller << m.dump(2);
@@ -50,11 +50,10 @@ TEST_P(PublicArmTest, ImportsAloneAndWipesUnderC1AndC4) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Arms, PublicArmTest,
-    ::testing::Values(Arm{"FrankaPandaHand", "franka_panda/panda_hand.urdf",
-                          " --package-path franka_description=@franka_panda"}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(Arms, PublicArmTest,
+                         ::testing::Values(Arm{"FrankaPandaHand", "franka_panda/panda_hand.urdf",
+                                               " --package-path franka_description=@franka_panda"}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 }  // namespace
 }  // namespace mmbench

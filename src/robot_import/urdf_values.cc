@@ -151,7 +151,8 @@ void CheckUrdfNumbers(const std::string& text, const std::string& path) {
 }
 
 void CheckNotXacro(const std::string& text, const std::string& path) {
-  // outside comments: an expanded file may keep a commented-out macro call
+  // a macro element outside comments: an expanded file may keep a commented-out macro call, and
+  // xacro's output keeps the namespace declaration (ROS's generated UR10)
   std::string bare;
   for (size_t at = 0; at < text.size();) {
     const size_t open = text.find("<!--", at);
@@ -160,7 +161,7 @@ void CheckNotXacro(const std::string& text, const std::string& path) {
     const size_t close = text.find("-->", open + 4);
     at = close == std::string::npos ? text.size() : close + 3;
   }
-  if (bare.find("<xacro:") != std::string::npos || bare.find("xmlns:xacro") != std::string::npos) {
+  if (bare.find("<xacro:") != std::string::npos) {
     throw InputError({path, 0, 0}, "",
                      "is xacro, not URDF: expand it first (xacro " + path + " > robot.urdf)");
   }

@@ -353,12 +353,15 @@ TEST(ImportHoldTest, BranchesThatAreNoFingersSayWhatToDo) {
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }
 
-// an expanded description that keeps a commented-out macro call (xArm's do) is URDF
+// an expanded description that keeps a commented-out macro call (xArm's) and xacro's namespace
+// declaration (ROS's generated UR10) is URDF
 TEST(ImportHoldTest, ACommentedOutXacroCallIsNoXacro) {
   testing::TempDir dir("import_xacro_comment");
   Import(dir,
-         Replace(testing::TestArmUrdf(), "<link name=\"sensor\"/>",
-                 "<link name=\"sensor\"/><!-- <xacro:gazebo_plugin namespace=\"${ns}\"/> -->"),
+         Replace(Replace(testing::TestArmUrdf(), "<link name=\"sensor\"/>",
+                         "<link name=\"sensor\"/><!-- <xacro:plugin namespace=\"${ns}\"/> -->"),
+                 "<robot name=\"test_arm\">",
+                 "<robot name=\"test_arm\" xmlns:xacro=\"http://www.ros.org/wiki/xacro\">"),
          "");
 }
 

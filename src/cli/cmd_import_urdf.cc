@@ -122,6 +122,20 @@ void SetupImportUrdfCommand(CLI::App& app) {
       for (size_t i = 0; i < s.lumped.size(); ++i) std::cout << (i ? ", " : "") << s.lumped[i];
       std::cout << " (" << FormatDouble(s.lumped_mass) << " kg)\n";
     }
+    const auto joints = [](const std::vector<std::string>& names) {
+      std::string text;
+      for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+      return text;
+    };
+    if (!s.no_effort.empty()) {
+      std::cout << "no effort limit (missing or 0) on joint(s) " << joints(s.no_effort)
+                << ": torque limit 1000 N m taken, not the arm's (robot.torque_limits)\n";
+    }
+    if (!s.no_velocity.empty()) {
+      std::cout << "no velocity limit (missing or 0) on joint(s) " << joints(s.no_velocity) << ": "
+                << FormatDouble(MetricsConfig().joint_speed_limits.front())
+                << " rad/s taken, not the arm's (metrics.joint_speed_limits)\n";
+    }
     for (const auto& [link, deficit] : s.raised_inertias) {
       char text[32];
       std::snprintf(text, sizeof(text), "%.3g", deficit);

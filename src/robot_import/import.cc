@@ -248,6 +248,10 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
   for (const std::string& l : arm.lumped) {
     summary.lumped_mass += LinkInertia(*arm.model->getLink(l)).mass;
   }
+  for (const urdf::JointConstSharedPtr& j : arm.moving_joints) {
+    if (!j->limits || !(j->limits->effort > 0.0)) summary.no_effort.push_back(j->name);
+    if (!j->limits || !(j->limits->velocity > 0.0)) summary.no_velocity.push_back(j->name);
+  }
   for (const auto& [name, link] : arm.model->links_) {
     double raised = 0.0;
     LinkInertia(*link, &raised);

@@ -63,6 +63,9 @@ struct ImportSummary {
   double armature = 0.0;             // on every moving joint (kg m^2; kg)
   std::vector<double> kp, kd;        // the scenario's hold gains (when it was written)
   std::string dynamics;              // what became of the URDF's joint <dynamics>, "" if none
+  // the moving joints whose URDF gives no effort limit (or 0: taken as 1000 N m, the largest a
+  // scenario takes) or no velocity limit (or 0: taken as the scenario's default), for the report
+  std::vector<std::string> no_effort, no_velocity;
   // the links whose inertia was made physical (LinkInertia), with the deficit (kg m^2)
   std::vector<std::pair<std::string, double>> raised_inertias;
 };

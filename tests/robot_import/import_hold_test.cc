@@ -365,6 +365,22 @@ TEST(ImportHoldTest, ACommentedOutXacroCallIsNoXacro) {
          "");
 }
 
+// limits of 0 are reported with what was taken in their place, not taken as the arm's silently
+TEST(ImportHoldTest, LimitsOfZeroAreReported) {
+  testing::TempDir dir("import_zero_limits");
+  std::string output;
+  Import(dir,
+         Replace(testing::TestArmUrdf(), "effort=\"100\" velocity=\"1\"",
+                 "effort=\"0\" velocity=\"0\""),
+         "", &output);
+  EXPECT_NE(output.find("no effort limit (missing or 0) on joint(s) j2: torque limit 1000 N m"),
+            std::string::npos)
+      << output;
+  EXPECT_NE(output.find("no velocity limit (missing or 0) on joint(s) j2: 3.14"), std::string::npos)
+      << output;
+  EXPECT_EQ(output.find("joint(s) j1"), std::string::npos) << output;
+}
+
 // a link "world" below the root (here the fixed sensor frame of the small arm) is renamed
 TEST(ImportHoldTest, LinkNamedWorldBelowTheRootIsRenamed) {
   testing::TempDir dir("import_world_link");

@@ -115,9 +115,11 @@ class Solver {
   }
 
   // a configuration near `seed` at which the tool is at `X_AT` within the limits; its tool
-  // Jacobian's smallest singular value into `sigma`
+  // Jacobian's smallest singular value into `sigma`; when there is none, what stopped it into
+  // why() (the pose out of reach by so much, or a joint beyond its limit)
   bool Solve(const Eigen::VectorXd& seed, const Eigen::Isometry3d& X_AT, Eigen::VectorXd& q,
              double& sigma) {
+    why_.clear();
     KDL::JntArray in(seed.size()), out(seed.size());
     in.data = seed;
     KDL::Frame goal;
@@ -127,29 +129,49 @@ class Solver {
     }
     ik_.CartToJnt(in, goal, out);
     q = out.data;
-    if (!q.allFinite() || !bounds_.Hold(q)) return false;
+    if (!q.allFinite()) {
+      why_ = "the solver found no configuration";
+      return false;
+    }
     dynamics_.Compute(q, Eigen::VectorXd::Zero(q.size()), terms_);
     const double position = (terms_.X_AT.translation() - X_AT.translation()).norm();
     const double angle =
         Eigen::AngleAxisd(terms_.X_AT.linear() * X_AT.linear().transpose()).angle();
-    if (position > kPositionTolerance || angle > kOrientationTolerance) return false;
+    if (position > kPositionTolerance || angle > kOrientationTolerance) {
+      why_ = "out of reach (the nearest the solver got: " + Rounded(position) + " m and " +
+             Rounded(angle) + " rad off)";
+      return false;
+    }
+    for (int i = 0; i < q.size(); ++i) {
+      if (q(i) < bounds_.lower(i) || q(i) > bounds_.upper(i)) {
+        why_ = "reached with joint " + std::to_string(i + 1) + " at " + Rounded(q(i)) +
+               ", beyond its limits [" + Rounded(bounds_.lower(i)) + ", " +
+               Rounded(bounds_.upper(i)) + "]";
+        return false;
+      }
+    }
     sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(terms_.J).singularValues().minCoeff();
     return true;
   }
 
   const Bounds& bounds() const { return bounds_; }
+  const std::string& why() const { return why_; }
 
  private:
+  static std::string Rounded(double x) { return FormatDouble(std::round(x * 1e3) / 1e3); }
+
   KDL::ChainIkSolverPos_LMA ik_;
   NominalDynamics dynamics_;
   NominalTerms terms_;
   Bounds bounds_;
+  std::string why_;
 };
 
 // A tool pose of the task in {I}, with the mount at its start, and where the wall is then.
 struct PathPose {
   Eigen::Isometry3d X_IT;
   double face_y;
+  std::string name;  // for messages
 };
 
 // The start; half way to the wall; at the wall (its face, the contact depth) at the wipe's
@@ -157,17 +179,20 @@ struct PathPose {
 // amplitude towards and away from the wall (tool and wall move together relative to the mount).
 std::vector<PathPose> PathPoses(const Scenario& s, const Eigen::Isometry3d& X_IT0, double face_y,
                                 double tool_radius) {
-  std::vector<PathPose> poses{{X_IT0, face_y}};
+  std::vector<PathPose> poses{{X_IT0, face_y, "the start"}};
   const double y_contact = face_y - tool_radius + s.task.contact_depth;
   Eigen::Isometry3d at = X_IT0;
   at.translation().y() = 0.5 * (X_IT0.translation().y() + y_contact);
-  poses.push_back({at, face_y});
+  poses.push_back({at, face_y, "half way to the wall"});
   const double sway = std::abs(s.base.motion.lateral_amplitude);
   for (double z : {s.task.wipe_center - s.task.wipe_amplitude, s.task.wipe_center,
                    s.task.wipe_center + s.task.wipe_amplitude}) {
     for (double dy : {0.0, sway, -sway}) {
       at.translation() << X_IT0.translation().x(), y_contact + dy, z;
-      poses.push_back({at, face_y + dy});
+      poses.push_back({at, face_y + dy,
+                       "at the wall at z " + FormatDouble(z) +
+                           (dy == 0.0 ? std::string(" m")
+                                      : " m with the base swayed " + FormatDouble(dy) + " m")});
     }
   }
   return poses;
@@ -198,6 +223,9 @@ TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario
   }
 
   std::string reached_start;  // what the best failure reached, for the message
+  std::string best_failure;   // the farthest any start configuration got, and what stopped it
+  double best_failure_shift = 0.0;
+  int best_reached = 0;
   for (double shift = 0.0; task_scenario.wall.face_y - shift >= kMinFaceY - 1e-12;
        shift += kShiftStep) {
     Eigen::Isometry3d X_IT0 = ur5e.X_IT;
@@ -214,11 +242,15 @@ TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario
       return a_clear != b_clear ? a_clear : a.min_singular > b.min_singular;
     };
     int most_reached = 0;
+    std::string first_why;  // why the start pose failed, from zeros
     for (const Eigen::VectorXd& seed : seeds) {
       Eigen::VectorXd q0, q;
       TaskLayout candidate;
       double sigma = 0.0;
-      if (!solver.Solve(seed, start.X_IA.inverse() * poses[0].X_IT, q0, sigma)) continue;
+      if (!solver.Solve(seed, start.X_IA.inverse() * poses[0].X_IT, q0, sigma)) {
+        if (first_why.empty()) first_why = solver.why();
+        continue;
+      }
       candidate.min_singular = sigma;
       candidate.clearance = clearance.At(q0, poses[0].face_y);
       int reached = 1;
@@ -227,6 +259,13 @@ TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario
         if (!solver.Solve(q0, start.X_IA.inverse() * poses[p].X_IT, q, sigma)) break;
         candidate.min_singular = std::min(candidate.min_singular, sigma);
         candidate.clearance = std::min(candidate.clearance, clearance.At(q, poses[p].face_y));
+      }
+      if (reached > best_reached && reached < static_cast<int>(poses.size())) {
+        best_reached = reached;
+        best_failure = "the best start configuration reaches " + std::to_string(reached - 1) +
+                       " of the " + std::to_string(poses.size() - 1) + " wiping poses; the next, " +
+                       poses[reached].name + ", is " + solver.why();
+        best_failure_shift = shift;
       }
       most_reached = std::max(most_reached, reached);
       if (reached == static_cast<int>(poses.size()) &&
@@ -240,6 +279,10 @@ TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario
       best.shift = shift;
       best.path_points = static_cast<int>(poses.size());
       return best;
+    }
+    if (most_reached == 0 && best_failure.empty()) {
+      best_failure = "the start pose is " + first_why + " (from zeros)";
+      best_failure_shift = shift;
     }
     if (shift == 0.0) {
       reached_start = most_reached == 0 ? "it cannot put the tool at the start pose"
@@ -259,7 +302,8 @@ TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario
           mm(task_scenario.task.wipe_center + task_scenario.task.wipe_amplitude) + " m) " +
           reached_start + ", nor with the wall and the start moved up to " +
           mm(task_scenario.wall.face_y - kMinFaceY) +
-          " m towards it; try --base-mount (docs/robot_import.md#the-task)");
+          " m towards it. Best found, with the task moved " + mm(best_failure_shift) +
+          " m: " + best_failure + ". Try --base-mount (docs/robot_import.md#the-task)");
 }
 
 }  // namespace mmbench

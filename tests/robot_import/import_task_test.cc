@@ -143,6 +143,10 @@ TEST(ImportTaskRefusal, AnArmThatCannotReachTheWallIsRefusedWithTheReason) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(file.string() + ": the arm cannot do the wiping task"), std::string::npos)
       << r.output;
+  // the best it found and what stopped it: arms of 0.1 m cannot reach the start 0.45 m up
+  EXPECT_NE(r.output.find("Best found, with the task moved "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("out of reach (the nearest the solver got: "), std::string::npos)
+      << r.output;
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }
 

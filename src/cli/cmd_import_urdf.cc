@@ -2,6 +2,7 @@
 //   [--package-path NAME=DIR ...] [--initial-q q1,...]: a robot of its own for mmbench run;
 // with --visuals-onto SCENE.xml: the URDF's visuals onto that scene's robot.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -103,11 +104,44 @@ void SetupImportUrdfCommand(CLI::App& app) {
     const std::string out = a->options.out;
     std::cout << "mmbench import-urdf: " << s.robot << ", " << s.moving_joints << " moving joints, "
               << s.mesh_files << " mesh files; wrote " << out << '\n';
+    if (!s.fingers.empty()) {
+      std::cout << "hand: " << s.fingers.size() << " finger joints (";
+      for (size_t i = 0; i < s.fingers.size(); ++i) std::cout << (i ? ", " : "") << s.fingers[i];
+      std::cout << ") lumped at their default positions"
+                << (s.hand_found ? ", its link " + s.tool +
+                                       " the tool link (found: --tool-link to "
+                                       "choose another)"
+                                 : "")
+                << "; its collision geometry meets the wall, mmbench's tool held "
+                << FormatDouble(std::round(s.tool_offset * 1e4) / 1e4)
+                << " m along the tool link's z, past it\n";
+    }
     if (!s.lumped.empty()) {
       std::cout << "lumped onto the tool link " << s.tool << " (mass and inertia at the default "
                 << "joint positions, visuals): ";
       for (size_t i = 0; i < s.lumped.size(); ++i) std::cout << (i ? ", " : "") << s.lumped[i];
       std::cout << " (" << FormatDouble(s.lumped_mass) << " kg)\n";
+    }
+    const auto joints = [](const std::vector<std::string>& names) {
+      std::string text;
+      for (const std::string& n : names) text += (text.empty() ? "" : ", ") + n;
+      return text;
+    };
+    if (!s.no_effort.empty()) {
+      std::cout << "no effort limit (missing or 0) on joint(s) " << joints(s.no_effort)
+                << ": torque limit 1000 N m taken, not the arm's (robot.torque_limits)\n";
+    }
+    if (!s.no_velocity.empty()) {
+      std::cout << "no velocity limit (missing or 0) on joint(s) " << joints(s.no_velocity) << ": "
+                << FormatDouble(MetricsConfig().joint_speed_limits.front())
+                << " rad/s taken, not the arm's (metrics.joint_speed_limits)\n";
+    }
+    for (const auto& [link, deficit] : s.raised_inertias) {
+      char text[32];
+      std::snprintf(text, sizeof(text), "%.3g", deficit);
+      std::cout << "inertia of link " << link << " made physical: its principal moments broke "
+                << "the triangle inequality by " << text
+                << " kg m^2; the smaller two raised by half that each (plant and nominal model)\n";
     }
     std::cout << "armature " << FormatDouble(s.armature) << " kg m^2 on every moving joint"
               << (s.armature == kDefaultArmature ? " (the default; --armature)" : "") << '\n';

@@ -7,6 +7,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config/data_dir.h"
@@ -53,12 +54,20 @@ struct ImportSummary {
   bool scenario = false;     // whether DIR/scenario.yaml and hold.yaml were written (6+ joints)
   TaskLayout layout;         // the wiping task's start and wall (when written)
   bool start_given = false;  // the start configuration --initial-q's, not solved
-  std::vector<std::string> lumped;  // the links lumped onto the tool link
-  double lumped_mass = 0.0;         // their mass (kg)
-  std::string tool;                 // the tool link
-  double armature = 0.0;            // on every moving joint (kg m^2; kg)
-  std::vector<double> kp, kd;       // the scenario's hold gains (when it was written)
-  std::string dynamics;             // what became of the URDF's joint <dynamics>, "" if none
+  std::vector<std::string> lumped;   // the links lumped onto the tool link
+  double lumped_mass = 0.0;          // their mass (kg)
+  std::string tool;                  // the tool link
+  bool hand_found = false;           // the tool link found as the link holding a hand's fingers
+  std::vector<std::string> fingers;  // the hand's moving joints, lumped at default positions
+  double tool_offset = 0.0;          // mmbench's tool along the tool link's z (m): past the hand
+  double armature = 0.0;             // on every moving joint (kg m^2; kg)
+  std::vector<double> kp, kd;        // the scenario's hold gains (when it was written)
+  std::string dynamics;              // what became of the URDF's joint <dynamics>, "" if none
+  // the moving joints whose URDF gives no effort limit (or 0: taken as 1000 N m, the largest a
+  // scenario takes) or no velocity limit (or 0: taken as the scenario's default), for the report
+  std::vector<std::string> no_effort, no_velocity;
+  // the links whose inertia was made physical (LinkInertia), with the deficit (kg m^2)
+  std::vector<std::pair<std::string, double>> raised_inertias;
 };
 
 // Writes the output directory, which appears only once complete. Throws InputError naming the

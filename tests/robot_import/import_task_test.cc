@@ -122,8 +122,7 @@ TEST_P(ImportTaskTest, ThePrintedRunWipesTheWallUnderC1AndC4) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Fixtures, ImportTaskTest,
-                         ::testing::Values(Case{"Ur5eWorldRootHand", Ur5eWorldRootHand,
-                                                " --tool-link hand", 6},
+                         ::testing::Values(Case{"Ur5eWorldRootHand", Ur5eWorldRootHand, "", 6},
                                            Case{"SevenJointsWorldRootHand",
                                                 SevenJointsWorldRootHand, " --tool-link tool0", 7},
                                            Case{"SevenJoints", SevenJoints, "", 7}),
@@ -143,6 +142,10 @@ TEST(ImportTaskRefusal, AnArmThatCannotReachTheWallIsRefusedWithTheReason) {
       " --package-path test_description=" + (dir.path() / "robot").string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(file.string() + ": the arm cannot do the wiping task"), std::string::npos)
+      << r.output;
+  // the best it found and what stopped it: arms of 0.1 m cannot reach the start 0.45 m up
+  EXPECT_NE(r.output.find("Best found, with the task moved "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("out of reach (the nearest the solver got: "), std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }

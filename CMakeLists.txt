@@ -148,6 +148,9 @@ add_library(mmbench_core SHARED
   controllers/joint_pd_hold.cc
   controllers/registry.cc
   controllers/task_impedance.cc
+  controllers/task_space.cc
+  controllers/admittance.cc
+  controllers/parallel_force_position.cc
   controllers/task_control_params.cc
   controllers/filters.cc
 )

@@ -10,8 +10,12 @@
 #include <utility>
 
 #include "config/safe_name.h"
+#include "controllers/admittance.h"
+#include "controllers/admittance_params.h"
 #include "controllers/joint_pd_hold.h"
 #include "controllers/joint_pd_params.h"
+#include "controllers/parallel_force_position.h"
+#include "controllers/parallel_force_position_params.h"
 #include "controllers/plugin.h"
 #include "controllers/task_control_params.h"
 #include "controllers/task_impedance.h"
@@ -82,6 +86,31 @@ void AddTask(ControllerRegistrar& r, const std::string& id, const std::string& h
       TaskTuning(variant));
 }
 
+// what tune searches of the admittance: its translational and rotational spring and mass,
+// the damping ratio of the free axes and the damping of the force-controlled ones
+const TuningSpace kAdmittanceTuning{
+    {"admittance.stiffness", {0, 1, 2}, 20.0, 2000.0, true, "translational spring (N/m)"},
+    {"admittance.mass", {0, 1, 2}, 0.8, 80.0, true, "translational mass (kg)"},
+    {"admittance.stiffness", {3, 4, 5}, 2.0, 200.0, true, "rotational spring (N m/rad)"},
+    {"admittance.mass", {3, 4, 5}, 0.08, 8.0, true, "rotational mass (kg m^2)"},
+    {"admittance.damping_ratio", {0, 1, 2, 3, 4, 5}, 0.25, 4.0, true, "damping ratio (-)"},
+    {"admittance.force_damping",
+     {0, 1, 2},
+     18.0,
+     1800.0,
+     true,
+     "damping on the force-controlled axes (N s/m)"}};
+
+// what tune searches of parallel_fp: the position PD, translational and rotational, and the
+// force PI's two gains
+const TuningSpace kParallelFpTuning{
+    {"parallel_fp.K_P", {0, 1, 2}, 20.0, 2000.0, true, "translational stiffness (N/m)"},
+    {"parallel_fp.D", {0, 1, 2}, 8.0, 800.0, true, "translational damping (N s/m)"},
+    {"parallel_fp.K_P", {3, 4, 5}, 2.0, 200.0, true, "rotational stiffness (N m/rad)"},
+    {"parallel_fp.D", {3, 4, 5}, 0.2, 20.0, true, "rotational damping (N m s/rad)"},
+    {"parallel_fp.K_F", {}, 0.5, 50.0, true, "proportional force gain (-)"},
+    {"parallel_fp.K_I", {}, 1.3, 130.0, true, "integral force gain (1/s)"}};
+
 void RegisterBuiltIns(ControllerRegistrar& r) {
   r.AddSection<JointPdConfig>(kJointPdSection, "joint PD hold (controller joint_pd)");
   r.AddSection<TaskControlConfig>(kTaskControlSection, "the task-space controllers C1-C4");
@@ -92,6 +121,24 @@ void RegisterBuiltIns(ControllerRegistrar& r) {
   AddTask(r, "C4", "impedance control", {false, false, false});
   // beyond the paper: C1 feeding the net coupling forward (docs/controllers.md)
   AddTask(r, "C1_full", "C1 with the net coupling fed forward", {true, true, true, true});
+  // the field's standard motion/force controllers (docs/controllers.md)
+  r.AddSection<AdmittanceConfig>(kAdmittanceSection, "admittance control (controller admittance)");
+  r.AddSection<ParallelFpConfig>(kParallelFpSection,
+                                 "parallel force/position control (controller parallel_fp)");
+  r.AddController(
+      "admittance", "admittance control (ros2_controllers' admittance_controller)",
+      [](const ParamSections& p) {
+        return std::make_unique<AdmittanceController>(p.Get<AdmittanceConfig>(kAdmittanceSection),
+                                                      p.Get<JointPdConfig>(kJointPdSection));
+      },
+      kAdmittanceTuning);
+  r.AddController(
+      "parallel_fp", "parallel force/position control (Chiaverini and Sciavicco 1993)",
+      [](const ParamSections& p) {
+        return std::make_unique<ParallelForcePositionController>(
+            p.Get<ParallelFpConfig>(kParallelFpSection), p.Get<JointPdConfig>(kJointPdSection));
+      },
+      kParallelFpTuning);
   r.AddController("joint_pd", "joint PD hold of the start configuration",
                   [](const ParamSections& p) {
                     return std::make_unique<JointPdHold>(p.Get<JointPdConfig>(kJointPdSection));

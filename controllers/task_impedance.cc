@@ -1,23 +1,11 @@
 #include "controllers/task_impedance.h"
 
-#include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <Eigen/SVD>
 #include <stdexcept>
 #include <type_traits>
 
 namespace mmbench {
 namespace {
-
-constexpr double kGravity = 9.81;  // m/s^2, along -z of {I}
-
-Matrix6 BlockRotation(const Eigen::Matrix3d& R) {
-  Matrix6 B = Matrix6::Zero();
-  B.topLeftCorner<3, 3>() = R;
-  B.bottomRightCorner<3, 3>() = R;
-  return B;
-}
 
 Eigen::Matrix3d Skew(const Eigen::Vector3d& w) {
   Eigen::Matrix3d S;
@@ -44,22 +32,6 @@ FilterBank6 Bank(const std::array<TransferFunctionConfig, 6>& config, double sca
   }
 }
 
-// J_bar = Mq^-1 J^T Lambda, Lambda = (J Mq^-1 J^T)^-1 damped as Invert() damps J: its
-// eigenvalues are the squared singular values of J Mq^-1/2
-template <int N>
-Eigen::Matrix<double, N, 6> ConsistentInverse(const Eigen::Matrix<double, 6, N>& J,
-                                              const Eigen::Matrix<double, N, N>& M_q, double eps,
-                                              double damping) {
-  const Eigen::Matrix<double, N, 6> M_inv_Jt = M_q.ldlt().solve(J.transpose());
-  const Eigen::SelfAdjointEigenSolver<Matrix6> eigen(J * M_inv_Jt);
-  const Vector6 sigma2 = eigen.eigenvalues().cwiseMax(0.0);
-  const double sigma_min2 = sigma2(0);
-  const double lambda2 =
-      sigma_min2 >= eps * eps ? 0.0 : (1.0 - sigma_min2 / (eps * eps)) * damping * damping;
-  const Vector6 inv = (sigma2.array() + lambda2).inverse().matrix();
-  return M_inv_Jt * (eigen.eigenvectors() * inv.asDiagonal() * eigen.eigenvectors().transpose());
-}
-
 }  // namespace
 
 TaskImpedanceController::TaskImpedanceController(const TaskControlConfig& config,
@@ -69,16 +41,7 @@ TaskImpedanceController::TaskImpedanceController(const TaskControlConfig& config
 
 void TaskImpedanceController::Configure(const ControllerContext& context) {
   const int n = context.model->dof();
-  if (n < 6) {
-    throw std::invalid_argument(
-        "the task-space controllers need an arm of 6 or more joints, the model has " +
-        std::to_string(n));
-  }
-  if (n > 6 && static_cast<int>(null_space_.kp.size()) != n) {
-    throw std::invalid_argument("joint_pd: the null-space gains have " +
-                                std::to_string(null_space_.kp.size()) +
-                                " entries but the robot has " + std::to_string(n) + " joints");
-  }
+  CheckTaskArm(n, null_space_, n > 6, "the task-space controllers", "null-space");
   context_ = context;
   K_d_ = Eigen::Map<const Vector6>(config_.K_d.data());
   D_d_ = Eigen::Map<const Vector6>(config_.D_d.data());
@@ -130,44 +93,19 @@ const Vector6& TaskImpedanceController::coupling_estimate() const {
   return std::visit([](const auto& t) -> const Vector6& { return t.mu_c_hat; }, last_);
 }
 
-Matrix6 TaskImpedanceController::Invert(const Matrix6& J) const {
-  const Eigen::JacobiSVD<Matrix6> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Vector6 sigma = svd.singularValues();
-  const double eps = config_.dls_threshold;
-  const double sigma_min = sigma(5);
-  const double lambda2 = sigma_min >= eps ? 0.0
-                                          : (1.0 - (sigma_min / eps) * (sigma_min / eps)) *
-                                                config_.dls_damping * config_.dls_damping;
-  const Vector6 inv = sigma.cwiseQuotient((sigma.cwiseAbs2().array() + lambda2).matrix());
-  Matrix6 jinv;
-  jinv.noalias() = svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
-  return jinv;
-}
-
 void TaskImpedanceController::Update(const MeasuredState& state, const TaskReference& ref,
                                      Eigen::VectorXd& tau) noexcept {
-  switch (last_.index()) {
-    case 0:
-      return UpdateOf(state, ref, tau, std::get<0>(last_));
-    case 1:
-      return UpdateOf(state, ref, tau, std::get<1>(last_));
-    default:
-      return UpdateOf(state, ref, tau, std::get<2>(last_));
-  }
+  std::visit([&](auto& t) { UpdateOf(state, ref, tau, t); }, last_);
 }
 
 template <int N>
 void TaskImpedanceController::UpdateOf(const MeasuredState& state, const TaskReference& ref,
                                        Eigen::VectorXd& tau, TaskTermsOf<N>& t) noexcept {
-  using MatrixN = Eigen::Matrix<double, N, N>;
   using VectorN = Eigen::Matrix<double, N, 1>;
   dynamics_->Compute(state.q, state.qd, terms_);
   const Eigen::Isometry3d X_IA = state.base.X_IB * context_.X_BA;
-  // fixed-size copies: products of fixed-size matrices never touch the heap
-  const VectorN qd = state.qd;
-  const MatrixN M_q = terms_.M, C_q = terms_.C;
-  const Eigen::Matrix<double, 6, N> J_A = terms_.J, J_A_dot = terms_.Jdot;
-  const VectorN G_q = terms_.G;
+  const FixedNominalTerms<N> fixed(terms_, state.qd);
+  const auto& [qd, G_q, M_q, C_q, J_A, J_A_dot] = fixed;
 
   // the controller's frame F: {I} with the coupling model, else the arm's mount {A}
   Eigen::Matrix3d R_FI, R_FT;
@@ -194,12 +132,8 @@ void TaskImpedanceController::UpdateOf(const MeasuredState& state, const TaskRef
   const Matrix6 B_FI = BlockRotation(R_FI);
 
   // nominal task-space model, eq. (dynamics2.5)
-  Eigen::Matrix<double, N, 6> jinv;
-  if constexpr (N == 6) {
-    jinv = Invert(t.J);
-  } else {
-    jinv = ConsistentInverse<N>(t.J, M_q, config_.dls_threshold, config_.dls_damping);
-  }
+  const Eigen::Matrix<double, N, 6> jinv =
+      TaskInverse<N>(t.J, M_q, config_.dls_threshold, config_.dls_damping);
   t.M0 = jinv.transpose() * M_q * jinv;
   t.C0 = jinv.transpose() * (C_q - M_q * jinv * t.J_dot) * jinv;
   t.G0 = jinv.transpose() * G_q;
@@ -209,17 +143,10 @@ void TaskImpedanceController::UpdateOf(const MeasuredState& state, const TaskRef
   Eigen::Vector3d p_d = ref.p;
   Vector6 xd_d = ref.V, xdd_d = ref.A;
   if (!variant_.coupling_model) {
-    const Eigen::Vector3d w = state.base.V_IB.tail<3>();
-    const Eigen::Vector3d rho = X_IA.translation() - state.base.X_IB.translation();
-    const Eigen::Vector3d r = ref.p - X_IA.translation();  // the reference from the mount
-    // the reference's velocity and acceleration less the mount's, in {I}
-    const Eigen::Vector3d v_rel = ref.V.head<3>() - state.base.V_IB.head<3>() - w.cross(rho);
-    const Eigen::Vector3d a_rel = ref.A.head<3>() - w.cross(w.cross(rho));
-    p_d = r;
-    xd_d.head<3>() = v_rel - w.cross(r);
-    xd_d.tail<3>() = ref.V.tail<3>() - w;
-    xdd_d.head<3>() = a_rel - 2.0 * w.cross(v_rel) + w.cross(w.cross(r));
-    xdd_d.tail<3>() = ref.A.tail<3>() - w.cross(ref.V.tail<3>());
+    const RelativeReference relative = RelativeToMount(ref, state.base, X_IA);
+    p_d = relative.p;
+    xd_d = relative.V;
+    xdd_d = relative.A;
   }
   p_d = R_FI * p_d;
   xd_d = B_FI * xd_d;
@@ -234,12 +161,7 @@ void TaskImpedanceController::UpdateOf(const MeasuredState& state, const TaskRef
 
   // the environment's wrench on the tool, about the tool point, from the flange sensor: the
   // flange wrench on the tool plus the tool's weight, balanced by the contact
-  const Eigen::Vector3d f_flange = R_FT * state.F_S.head<3>();
-  const Eigen::Vector3d t_flange =
-      R_FT * state.F_S.tail<3>() + (R_FT * context_.p_TS).cross(f_flange);
-  const Eigen::Vector3d weight = context_.tool_mass * (R_FI * Eigen::Vector3d(0.0, 0.0, -kGravity));
-  t.f_e.template head<3>() = -(f_flange + weight);
-  t.f_e.template tail<3>() = -t_flange;
+  t.f_e = EnvironmentWrench(state.F_S, R_FT, R_FI, context_.tool_mass, context_.p_TS);
   const Vector6 f_e_d = -(B_FI * ref.f);
   const Matrix6 K_f = B_FI * ref.K_f.asDiagonal() * B_FI.transpose();
 
@@ -281,13 +203,10 @@ void TaskImpedanceController::UpdateOf(const MeasuredState& state, const TaskRef
   if constexpr (N == 6) {
     tau = (t.J.transpose() * t.f).cwiseMax(-context_.torque_limit).cwiseMin(context_.torque_limit);
   } else {
-    // the self-motion: a joint PD towards the start configuration, its Coriolis and gravity
-    // torques, projected into the null space of the task (J_bar^T of it is zero)
-    const int n = static_cast<int>(qd.size());
-    const MatrixN null = MatrixN::Identity(n, n) - t.J.transpose() * jinv.transpose();
-    const VectorN tau_0 = C_q * qd + G_q + kp_null_.cwiseProduct(context_.q_initial - state.q) -
-                          kd_null_.cwiseProduct(qd);
-    const VectorN tau_task = t.J.transpose() * t.f + null * tau_0;
+    // the self-motion: a joint PD towards the start configuration in the task's null space
+    const VectorN tau_task =
+        t.J.transpose() * t.f + NullSpaceTorque<N>(t.J, jinv, C_q, G_q, qd, state.q,
+                                                   context_.q_initial, kp_null_, kd_null_);
     tau = tau_task.cwiseMax(-context_.torque_limit).cwiseMin(context_.torque_limit);
   }
   t.f_fb = jinv.transpose() * tau - t.f_ff;

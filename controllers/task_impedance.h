@@ -31,11 +31,10 @@
 #include "controllers/filters.h"
 #include "controllers/joint_pd_params.h"
 #include "controllers/task_control_params.h"
+#include "controllers/task_space.h"
 #include "model/base_reaction.h"
 
 namespace mmbench {
-
-using Matrix6 = Eigen::Matrix<double, 6, 6>;
 
 // Which of the paper's ingredients a controller has.
 struct TaskControllerVariant {
@@ -91,8 +90,6 @@ class TaskImpedanceController final : public Controller {
   template <int N>
   void UpdateOf(const MeasuredState& state, const TaskReference& reference, Eigen::VectorXd& tau,
                 TaskTermsOf<N>& t) noexcept;
-  // damped least-squares inverse of a square J
-  Matrix6 Invert(const Matrix6& J) const;
 
   TaskControlConfig config_;
   TaskControllerVariant variant_;

@@ -1,16 +1,19 @@
 // The task-space controllers on arms of more than six joints (docs/controllers.md#arms-of-more-
-// than-six-joints): the null-space term exerts nothing at the tool (its torque gives the tool
-// no acceleration: J Mq^-1 dtau = 0), for 7 joints (fixed sizes) and 8 (dynamic), and the 7-joint
-// update allocates nothing.
+// than-six-joints): the null-space term of C1-C4, admittance and parallel_fp exerts nothing at
+// the tool (its torque gives the tool no acceleration: J Mq^-1 dtau = 0), for 7 joints (fixed
+// sizes) and 8 (dynamic), and the 7-joint update allocates nothing.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/rigidbodyinertia.hpp>
+#include <memory>
 #include <random>
 #include <string>
 
+#include "controllers/admittance.h"
+#include "controllers/parallel_force_position.h"
 #include "controllers/task_impedance.h"
 #include "model/nominal_model.h"
 #include "support/allocation_counter.h"
@@ -119,23 +122,68 @@ TEST_P(RedundantTest, TheNullSpaceTermGivesTheToolNoAcceleration) {
   }
 }
 
+// admittance and parallel_fp hold the posture q_0 as C1-C4 do: moving q_0 changes their torque
+// by a term that gives the tool no acceleration (admittance's inner loop uses the joint PD's
+// gains too, so the posture's target is what varies)
+std::unique_ptr<Controller> Contender(const std::string& id, int n) {
+  if (id == "admittance") return std::make_unique<AdmittanceController>(AdmittanceConfig{}, Gains(n, 300.0, 20.0));
+  return std::make_unique<ParallelForcePositionController>(ParallelFpConfig{}, Gains(n, 300.0, 20.0));
+}
+
+TEST_P(RedundantTest, TheContendersPostureGivesTheToolNoAcceleration) {
+  const int n = GetParam();
+  std::mt19937_64 rng(7);
+  for (const char* id : {"admittance", "parallel_fp"}) {
+    for (int trial = 0; trial < 5; ++trial) {
+      Arm arm(n);
+      MeasuredState state;
+      TaskReference reference;
+      RandomState(arm, rng, state, reference);
+      Eigen::VectorXd tau[2];
+      for (int k = 0; k < 2; ++k) {
+        if (k == 1) arm.context.q_initial.array() += 0.2;
+        const std::unique_ptr<Controller> c = Contender(id, n);
+        c->Configure(arm.context);
+        c->Reset(state);
+        tau[k].setZero(n);
+        c->Update(state, reference, tau[k]);
+      }
+      const Eigen::VectorXd dtau = tau[1] - tau[0];
+      NominalDynamics dynamics(arm.model);
+      NominalTerms terms;
+      terms.Resize(n);
+      dynamics.Compute(state.q, state.qd, terms);
+      const Eigen::VectorXd qdd = terms.M.ldlt().solve(dtau);
+      ASSERT_GT(qdd.norm(), 1e-3) << id << ": the posture changed nothing";
+      EXPECT_LT((terms.J * qdd).norm(), 1e-9 * qdd.norm()) << id << ", trial " << trial;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Joints, RedundantTest, ::testing::Values(7, 8),
                          [](const auto& info) { return std::to_string(info.param) + "Joints"; });
 
 TEST(RedundantUpdateTest, SevenJointsAllocateNothing) {
   const Arm arm(7);
-  TaskImpedanceController c(TaskControlConfig{}, {true, true, true, true}, Gains(7, 300.0, 20.0));
-  c.Configure(arm.context);
-  std::mt19937_64 rng(6);
-  MeasuredState state;
-  TaskReference reference;
-  RandomState(arm, rng, state, reference);
-  c.Reset(state);
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(7);
-  const long before = testing::HeapAllocations();
-  for (int k = 0; k < 100; ++k) c.Update(state, reference, tau);
-  EXPECT_EQ(testing::HeapAllocations() - before, 0);
-  EXPECT_TRUE(tau.allFinite());
+  std::unique_ptr<Controller> controllers[] = {
+      std::make_unique<TaskImpedanceController>(TaskControlConfig{},
+                                                TaskControllerVariant{true, true, true, true},
+                                                Gains(7, 300.0, 20.0)),
+      Contender("admittance", 7), Contender("parallel_fp", 7)};
+  for (const std::unique_ptr<Controller>& c : controllers) {
+    c->Configure(arm.context);
+    std::mt19937_64 rng(6);
+    MeasuredState state;
+    TaskReference reference;
+    RandomState(arm, rng, state, reference);
+    c->Reset(state);
+    Eigen::VectorXd tau = Eigen::VectorXd::Zero(7);
+    const long before = testing::HeapAllocations();
+    for (int k = 0; k < 100; ++k) c->Update(state, reference, tau);
+    EXPECT_EQ(testing::HeapAllocations() - before, 0);
+    EXPECT_TRUE(tau.allFinite());
+    EXPECT_GT(tau.norm(), 0.0);
+  }
 }
 
 }  // namespace

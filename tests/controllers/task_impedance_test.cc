@@ -18,6 +18,7 @@
 #include "sim/episode.h"
 #include "sim/plant_io.h"
 #include "sim/run_scenario.h"
+#include "support/press.h"
 #include "support/twin.h"
 
 namespace mmbench {
@@ -170,34 +171,6 @@ TEST(TaskImpedanceTest, UdeRemovesAnUnknownTorqueAndC4SettlesAtItsImpedance) {
   }
 }
 
-// from the start pose to `target` in `time` by a quintic (at rest at both ends), pressing with
-// `force` along +y (into the wall) under the force gain `K_f` on y throughout
-class Press final : public ReferenceSource {
- public:
-  Press(const Eigen::Isometry3d& X0, const Eigen::Vector3d& target, double time, double force,
-        double K_f)
-      : X0_(X0), target_(target), time_(time), force_(force), K_f_(K_f) {}
-  void At(double t, TaskReference& out) const override {
-    const double r = std::min(t / time_, 1.0);
-    const double s = r * r * r * (10.0 - 15.0 * r + 6.0 * r * r);
-    const double ds = 30.0 * r * r * (1.0 - r) * (1.0 - r) / time_;
-    const double dds = 60.0 * r * (1.0 - r) * (1.0 - 2.0 * r) / (time_ * time_);
-    const Eigen::Vector3d delta = target_ - X0_.translation();
-    out = TaskReference();
-    out.R = X0_.linear();
-    out.p = X0_.translation() + s * delta;
-    out.V.head<3>() = ds * delta;
-    out.A.head<3>() = dds * delta;
-    out.f(1) = force_;
-    out.K_f(1) = K_f_;
-  }
-
- private:
-  Eigen::Isometry3d X0_;
-  Eigen::Vector3d target_;
-  double time_, force_, K_f_;
-};
-
 TEST(TaskImpedanceTest, EveryControllerPressesTheWallToItsImpedanceEquilibrium) {
   // the reference puts the tool's surface on the wall face and asks for f_d; at rest the
   // impedance u = 0 holds along the normal, K_d e = K_f (f_d - k e), so the wall carries
@@ -212,32 +185,19 @@ TEST(TaskImpedanceTest, EveryControllerPressesTheWallToItsImpedanceEquilibrium) 
   const Eigen::Vector3d on_wall(X0.translation().x(), s.wall.face_y - scene.ToolRadius(),
                                 X0.translation().z());
   ASSERT_GT(on_wall.y() - X0.translation().y(), 0.02) << "the tool starts off the wall";
-  const Press press(X0, on_wall, 3.0, f_d, K_f);
+  const testing::Press press(X0, on_wall, 3.0, f_d, K_f);
   const double K_d = TaskControlOf(s.controller_sections).K_d[1];
   const double expected = f_d * K_f * k / (K_d + K_f * k);
   ASSERT_LT(expected, 0.8 * f_d);  // the equilibrium is not the desired force
 
-  // the wall's normal force on the tool over the last 4 s: mean, and smallest sample
-  struct WallForce final : EpisodeObserver {
-    int body = -1;
-    double sum = 0.0, least = 1e9;
-    long n = 0;
-    void OnStep(const mjData* d, const TaskReference&) override {
-      if (d->time < 10.0) return;
-      const double normal = -d->xfrc_applied[6 * body + 1];  // the wall pushes along -y
-      sum += normal;
-      least = std::min(least, normal);
-      ++n;
-    }
-  };
   for (const auto& [id, variant] : kVariants) {
     TaskImpedanceController controller(TaskControlOf(s.controller_sections), variant);
-    WallForce wall;
-    wall.body = scene.index().body_tool;
+    // the wall's normal force on the tool over the last 4 s
+    testing::WallForce wall(scene.index().body_tool, 10.0);
     const EpisodeResult result = RunEpisode(scene, twin, s, controller, nullptr, &wall, &press);
     ASSERT_TRUE(result.status.ok()) << id;
     EXPECT_GT(wall.least, 0.0) << id << ": the tool left the wall";
-    EXPECT_NEAR(wall.sum / wall.n, expected, 0.02 * expected) << id;
+    EXPECT_NEAR(wall.Mean(), expected, 0.02 * expected) << id;
   }
 }
 

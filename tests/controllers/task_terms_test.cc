@@ -1,10 +1,10 @@
-// C1-C4's every intermediate term at one measured state (the base translating and yawing, the arm
-// moving, the flange sensor loaded), against the same terms formed here from MuJoCo alone: the
-// arm block of mj_fullM, mj_rne (C by polarisation of the velocity product), the tool site's
-// Jacobian and velocity, J_dot by central differences along the motion, C3/C4's reference as the
-// moving mount sees it by differences too, and the filters' first output from rest, G(2/T) for
-// Tustin. The controllers get the plant's exact parameters (a URDF twin), so the two must agree
-// to rounding.
+// C1-C4's, admittance's and parallel_fp's every intermediate term at one measured state (the
+// base translating and yawing, the arm moving, the flange sensor loaded), against the same terms
+// formed here from MuJoCo alone: the arm block of mj_fullM, mj_rne (C by polarisation of the
+// velocity product), the tool site's Jacobian and velocity, J_dot by central differences along
+// the motion, the reference as the moving mount sees it by differences too, and the filters'
+// first output from rest, G(2/T) for Tustin. The controllers get the plant's exact parameters (a
+// URDF twin), so the two must agree to rounding.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -15,6 +15,8 @@
 #include <functional>
 #include <vector>
 
+#include "controllers/admittance.h"
+#include "controllers/parallel_force_position.h"
 #include "controllers/task_impedance.h"
 #include "scene/scene.h"
 #include "sim/episode.h"
@@ -445,6 +447,123 @@ TEST_F(TaskTermsTest, C1FullReadsTheBaseImuInTheRightFrames) {
   PlantState odometry = x_;
   odometry.base_rate(2) += 0.05;
   Check("C1_full", kVariants.back().second, ref_, false, odometry, measured, &truth);
+}
+
+// parallel_fp's every term against MuJoCo's: C4's terms at its stiffness and damping, with its
+// proportional force gain on the force-controlled axes, plus the force integral after one
+// period, T e_f, e_f = f_d + f_e in {I}, through K_I
+TEST_F(TaskTermsTest, ParallelFpIsC4AtItsGainsPlusTheForceIntegral) {
+  const ParallelFpConfig c = s_.controller_sections.Get<ParallelFpConfig>(kParallelFpSection);
+  Scenario s = s_;
+  TaskControlConfig& as_c4 = TaskControlOf(s.controller_sections);
+  as_c4.K_d = c.K_P;
+  as_c4.D_d = c.D;
+  TaskReference ref = ref_;
+  for (int i = 0; i < 6; ++i) ref.K_f(i) = ref_.K_f(i) != 0.0 ? c.K_F : 0.0;
+  Vector6 tau_expected, unused;
+  const TaskTerms e = Expected(scene_, s, kVariants[3].second, x_, measured_, ref, &tau_expected,
+                               &unused);
+  ParallelForcePositionController controller(c);
+  controller.Configure(MakeControllerContext(scene_, twin_, s_));
+  controller.Reset(measured_);
+  Eigen::VectorXd tau(kN);
+  controller.Update(measured_, ref_, tau);
+  const ParallelFpTerms& a = controller.terms();
+
+  mjData* d = mj_makeData(scene_.model());
+  Put(scene_, x_, d);
+  const Matrix6 B_IA = BlockDiagonal(BodyPose(d, scene_.index().body_arm_base).linear());
+  mj_deleteData(d);
+  Vector6 e_f = ref_.f + B_IA * e.f_e;
+  for (int i = 0; i < 6; ++i) e_f(i) = ref_.K_f(i) != 0.0 ? e_f(i) : 0.0;
+  const Vector6 z = s_.control.period * e_f;
+  const Vector6 f = e.f + B_IA.transpose() * (c.K_I * z);
+  Vector6 tau_f;
+  for (int k = 0; k < kN; ++k) {
+    const mjtNum* range = scene_.model()->actuator_ctrlrange + 2 * scene_.index().arm_actuator[k];
+    tau_f(k) = std::clamp((e.J.transpose() * f)(k), range[0], range[1]);
+  }
+  const double tight = 1e-9, diff = 1e-6;
+  ExpectClose(a.M0, e.M0, tight, "M0");
+  ExpectClose(a.C0, e.C0, diff, "C0");
+  ExpectClose(a.G0, e.G0, tight, "G0");
+  ExpectClose(a.e, e.e, tight, "e");
+  ExpectClose(a.e_dot, e.e_dot, diff, "e_dot");
+  ExpectClose(a.f_e, e.f_e, tight, "f_e");
+  ExpectClose(a.e_f, e_f, tight, "e_f");
+  ExpectClose(a.z, z, tight, "z");
+  ExpectClose(a.f, f, diff, "f");
+  ExpectClose(Vector6(tau), tau_f, diff, "tau");
+  EXPECT_GT((f - e.f).norm(), 1e3 * diff * f.norm());  // the integral is there
+}
+
+// the admittance's every term against MuJoCo's: its first step from rest (the filter's
+// a f_e, the mass's F / M), the compliant reference as the moving mount sees it (differences
+// of the displaced reference along the base's motion), and the inner loop's torque from
+// mj_fullM, mj_rne (the arm on a still base), the site Jacobian in {A} and its rate
+TEST_F(TaskTermsTest, AdmittanceTermsEqualThoseFormedFromMujoco) {
+  const AdmittanceConfig c = s_.controller_sections.Get<AdmittanceConfig>(kAdmittanceSection);
+  const JointPdConfig& pd = JointPdOf(s_.controller_sections);
+  AdmittanceController controller(c, pd);
+  controller.Configure(MakeControllerContext(scene_, twin_, s_));
+  controller.Reset(measured_);
+  Eigen::VectorXd tau(kN);
+  controller.Update(measured_, ref_, tau);
+  const AdmittanceTermsOf<6>& a = controller.terms();
+
+  Vector6 tau_c4, unused;
+  const TaskTerms c4 =
+      Expected(scene_, s_, kVariants[3].second, x_, measured_, ref_, &tau_c4, &unused);
+  const mjModel* m = scene_.model();
+  const SceneIndex& i = scene_.index();
+  mjData* d = mj_makeData(m);
+  Put(scene_, x_, d);
+  const Eigen::Isometry3d X_IA = BodyPose(d, i.body_arm_base), X_IT = SitePose(d, i.site_tool);
+  const Eigen::Matrix3d R_AI = X_IA.linear().transpose();
+  const Vector6 f_e = BlockDiagonal(X_IA.linear()) * c4.f_e;  // in {I}
+  const Vector6 w = c.ft_filter_coefficient * f_e;
+  Vector6 F, xdd;
+  for (int k = 0; k < 6; ++k) {
+    F(k) = ref_.K_f(k) != 0.0 ? w(k) + ref_.f(k) : c.selected_axes[k] * w(k);
+    xdd(k) = F(k) / c.mass[k];
+  }
+  const double T = s_.control.period;
+  const Vector6 xd = T * xdd, x = T * xd;
+  TaskReference compliant = ref_;
+  compliant.p += x.head<3>();
+  compliant.R = Eigen::AngleAxisd(x.tail<3>().norm(), x.tail<3>().normalized()) * ref_.R;
+  compliant.V += xd;
+  compliant.A += xdd;
+  const MountReference mount = InMount(scene_, x_, compliant);
+  Vector6 e;
+  e.head<3>() = R_AI * (X_IT.translation() - X_IA.translation()) - mount.p;
+  e.tail<3>() = Log(R_AI * X_IT.linear() * (R_AI * compliant.R).transpose());
+  const Matrix6 J_inv = c4.J.inverse();
+  const Vector6 qdd_c = J_inv * (mount.A - c4.J_dot * x_.qd);
+  const Vector6 kp = Eigen::Map<const Vector6>(pd.kp.data());
+  const Vector6 kd = Eigen::Map<const Vector6>(pd.kd.data());
+  const Vector6 theta = testing::ArmMassMatrix(scene_, d) * qdd_c + ArmBias(scene_, x_, x_.qd) -
+                        kp.cwiseProduct(J_inv * e) -
+                        kd.cwiseProduct(J_inv * (c4.J * x_.qd - mount.V));
+  Vector6 tau_expected;
+  for (int k = 0; k < kN; ++k) {
+    const mjtNum* range = m->actuator_ctrlrange + 2 * i.arm_actuator[k];
+    tau_expected(k) = std::clamp(theta(k), range[0], range[1]);
+  }
+  mj_deleteData(d);
+  const double tight = 1e-9, diff = 1e-6;
+  ExpectClose(a.f_e, f_e, tight, "f_e");
+  ExpectClose(a.w, w, tight, "w");
+  ExpectClose(a.F, F, tight, "F");
+  ExpectClose(a.xdd, xdd, tight, "xdd");
+  ExpectClose(a.xd, xd, tight, "xd");
+  ExpectClose(a.x, x, tight, "x");
+  ExpectClose(a.xd_c, mount.V, diff, "xd_c");
+  ExpectClose(a.xdd_c, mount.A, diff, "xdd_c");
+  ExpectClose(a.e, e, diff, "e");
+  ExpectClose(Vector6(a.qdd_c), qdd_c, diff, "qdd_c");
+  ExpectClose(Vector6(a.theta), theta, diff, "theta");
+  ExpectClose(Vector6(tau), tau_expected, diff, "tau");
 }
 
 TEST_F(TaskTermsTest, TheYawingBaseShowsInTheWorldFrameJacobianRate) {

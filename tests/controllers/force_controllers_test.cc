@@ -26,7 +26,9 @@ namespace {
 // the tool; period `T`, the reference in force mode on y asking for `f_d`.
 struct Step {
   Step(const AdmittanceConfig& config, double T, const Eigen::Vector3d& f_e, double f_d)
-      : s(testing::DefaultScenario()), scene(s), nominal(MakeNominalModel(s)),
+      : s(testing::DefaultScenario()),
+        scene(s),
+        nominal(MakeNominalModel(s)),
         controller(config, JointPdOf(s.controller_sections)) {
     ControllerContext context = MakeControllerContext(scene, nominal, s);
     context.period = T;
@@ -80,9 +82,9 @@ TEST(AdmittanceTest, TheMassSpringDamperAnswersAStepAsItsAnalyticSolution) {
     const double time = k * T;
     const double x = f_e.x() / K * (1.0 - (1.0 + w * time) * std::exp(-w * time));
     const double z = f_e.z() / K *
-                     (1.0 - std::exp(-zeta * w * time) * (std::cos(w_d * time) +
-                                                          zeta / std::sqrt(1.0 - zeta * zeta) *
-                                                              std::sin(w_d * time)));
+                     (1.0 - std::exp(-zeta * w * time) *
+                                (std::cos(w_d * time) +
+                                 zeta / std::sqrt(1.0 - zeta * zeta) * std::sin(w_d * time)));
     const double F_y = f_e.y() + f_d;
     const double y = F_y / D_f * (time - M / D_f * (1.0 - std::exp(-D_f / M * time)));
     worst[0] = std::max(worst[0], std::abs(t.x(0) - x) / (f_e.x() / K));
@@ -134,15 +136,16 @@ TEST(ForceControllersTest, BothPressTheWallWithTheDesiredForce) {
                                 X0.translation().z());
   const testing::Press press(X0, on_wall, 3.0, f_d, 1.0, 3.0);
   std::unique_ptr<Controller> controllers[] = {
-      std::make_unique<AdmittanceController>(s.controller_sections.Get<AdmittanceConfig>(
-                                                 kAdmittanceSection),
-                                             JointPdOf(s.controller_sections)),
+      std::make_unique<AdmittanceController>(
+          s.controller_sections.Get<AdmittanceConfig>(kAdmittanceSection),
+          JointPdOf(s.controller_sections)),
       std::make_unique<ParallelForcePositionController>(
           s.controller_sections.Get<ParallelFpConfig>(kParallelFpSection))};
   const char* ids[] = {"admittance", "parallel_fp"};
   for (int c = 0; c < 2; ++c) {
     testing::WallForce wall(scene.index().body_tool, 10.0);
-    const EpisodeResult result = RunEpisode(scene, twin, s, *controllers[c], nullptr, &wall, &press);
+    const EpisodeResult result =
+        RunEpisode(scene, twin, s, *controllers[c], nullptr, &wall, &press);
     ASSERT_TRUE(result.status.ok()) << ids[c];
     EXPECT_GT(wall.least, 0.0) << ids[c] << ": the tool left the wall";
     EXPECT_NEAR(wall.Mean(), f_d, 0.01 * f_d) << ids[c];

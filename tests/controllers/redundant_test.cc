@@ -126,8 +126,10 @@ TEST_P(RedundantTest, TheNullSpaceTermGivesTheToolNoAcceleration) {
 // by a term that gives the tool no acceleration (admittance's inner loop uses the joint PD's
 // gains too, so the posture's target is what varies)
 std::unique_ptr<Controller> Contender(const std::string& id, int n) {
-  if (id == "admittance") return std::make_unique<AdmittanceController>(AdmittanceConfig{}, Gains(n, 300.0, 20.0));
-  return std::make_unique<ParallelForcePositionController>(ParallelFpConfig{}, Gains(n, 300.0, 20.0));
+  if (id == "admittance")
+    return std::make_unique<AdmittanceController>(AdmittanceConfig{}, Gains(n, 300.0, 20.0));
+  return std::make_unique<ParallelForcePositionController>(ParallelFpConfig{},
+                                                           Gains(n, 300.0, 20.0));
 }
 
 TEST_P(RedundantTest, TheContendersPostureGivesTheToolNoAcceleration) {

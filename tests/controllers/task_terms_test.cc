@@ -148,6 +148,16 @@ struct BaseTruth {
   Eigen::Vector2d a_I = Eigen::Vector2d::Zero();
 };
 
+// the joint torques `tau` clipped to the arm actuators' control ranges
+Vector6 Clipped(const Scene& scene, const Vector6& tau) {
+  Vector6 out;
+  for (int k = 0; k < kN; ++k) {
+    const mjtNum* range = scene.model()->actuator_ctrlrange + 2 * scene.index().arm_actuator[k];
+    out(k) = std::clamp(tau(k), range[0], range[1]);
+  }
+  return out;
+}
+
 // The terms C1-C4 should form, from MuJoCo, in the order of the controller's equations; with
 // `imu`, C1_full's base yaw rate and acceleration are those, not the odometry's.
 TaskTerms Expected(const Scene& scene, const Scenario& s, TaskControllerVariant v,
@@ -275,10 +285,7 @@ TaskTerms Expected(const Scene& scene, const Scenario& s, TaskControllerVariant 
   }
   t.f = t.f_ff + t.u;  // the UDE estimate applied at the first update is zero
 
-  for (int k = 0; k < kN; ++k) {
-    const mjtNum* range = m->actuator_ctrlrange + 2 * i.arm_actuator[k];
-    (*tau)(k) = std::clamp((t.J.transpose() * t.f)(k), range[0], range[1]);
-  }
+  *tau = Clipped(scene, t.J.transpose() * t.f);
   t.f_fb = J_inv.transpose() * *tau - t.f_ff;
   *s_hat_next = Vector6::Zero();
   if (v.ude) {
@@ -461,8 +468,8 @@ TEST_F(TaskTermsTest, ParallelFpIsC4AtItsGainsPlusTheForceIntegral) {
   TaskReference ref = ref_;
   for (int i = 0; i < 6; ++i) ref.K_f(i) = ref_.K_f(i) != 0.0 ? c.K_F : 0.0;
   Vector6 tau_expected, unused;
-  const TaskTerms e = Expected(scene_, s, kVariants[3].second, x_, measured_, ref, &tau_expected,
-                               &unused);
+  const TaskTerms e =
+      Expected(scene_, s, kVariants[3].second, x_, measured_, ref, &tau_expected, &unused);
   ParallelForcePositionController controller(c);
   controller.Configure(MakeControllerContext(scene_, twin_, s_));
   controller.Reset(measured_);
@@ -478,11 +485,7 @@ TEST_F(TaskTermsTest, ParallelFpIsC4AtItsGainsPlusTheForceIntegral) {
   for (int i = 0; i < 6; ++i) e_f(i) = ref_.K_f(i) != 0.0 ? e_f(i) : 0.0;
   const Vector6 z = s_.control.period * e_f;
   const Vector6 f = e.f + B_IA.transpose() * (c.K_I * z);
-  Vector6 tau_f;
-  for (int k = 0; k < kN; ++k) {
-    const mjtNum* range = scene_.model()->actuator_ctrlrange + 2 * scene_.index().arm_actuator[k];
-    tau_f(k) = std::clamp((e.J.transpose() * f)(k), range[0], range[1]);
-  }
+  const Vector6 tau_f = Clipped(scene_, e.J.transpose() * f);
   const double tight = 1e-9, diff = 1e-6;
   ExpectClose(a.M0, e.M0, tight, "M0");
   ExpectClose(a.C0, e.C0, diff, "C0");
@@ -545,11 +548,7 @@ TEST_F(TaskTermsTest, AdmittanceTermsEqualThoseFormedFromMujoco) {
   const Vector6 theta = testing::ArmMassMatrix(scene_, d) * qdd_c + ArmBias(scene_, x_, x_.qd) -
                         kp.cwiseProduct(J_inv * e) -
                         kd.cwiseProduct(J_inv * (c4.J * x_.qd - mount.V));
-  Vector6 tau_expected;
-  for (int k = 0; k < kN; ++k) {
-    const mjtNum* range = m->actuator_ctrlrange + 2 * i.arm_actuator[k];
-    tau_expected(k) = std::clamp(theta(k), range[0], range[1]);
-  }
+  const Vector6 tau_expected = Clipped(scene_, theta);
   mj_deleteData(d);
   const double tight = 1e-9, diff = 1e-6;
   ExpectClose(a.f_e, f_e, tight, "f_e");

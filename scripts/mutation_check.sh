@@ -29,12 +29,12 @@ controllers/task_impedance.cc|K_f * (t.f_e - f_e_d)|(-K_f) * (t.f_e - f_e_d)|Tas
 src/sim/wall_contact.cc|wall_.damping * rate|0.5 * wall_.damping * rate|WallLawTest. Links/LinkWallTest.|wall damping halved
 src/metrics/metrics.cc|w.force = Over({{task.contact_start, task.release_start}});|w.force = Over({{task.contact_start, 1e300}});|MetricsTest.KnownErrorsInEachWindowWithItsEdges|the wipe/force window never closes
 src/metrics/metrics.cc|if (t >= a && t < b) return true;|if (t >= a && t <= b) return true;|MetricsTest.KnownErrorsInEachWindowWithItsEdges|every window takes one extra sample, at its end
-controllers/task_impedance.cc|const VectorN qd = state.qd;|const Eigen::VectorXd qd = state.qd;|ControllerUpdateTest.NoRegisteredControllerAllocates|a heap Eigen::VectorXd in Update
+controllers/task_space.h|  Eigen::Matrix<double, N, 1> qd, G_q;|  Eigen::VectorXd qd, G_q;|ControllerUpdateTest.NoRegisteredControllerAllocates|a heap Eigen::VectorXd in Update
 controllers/task_impedance.cc|t.J_dot = B_dot * J_A + B * J_A_dot;|t.J_dot = B * J_A_dot;|TaskTermsTest.|the B_dot J_A term of C1/C2's J_dot dropped
 controllers/task_impedance.cc|t.mu_c_hat = config_.G_f1_factor * s_gf1_.Step(t.M0 * v) + gf1_.Step(t.C0 * v);|t.mu_c_hat = 2.0 * (config_.G_f1_factor * s_gf1_.Step(t.M0 * v) + gf1_.Step(t.C0 * v));|TaskTermsTest.|C1's coupling feedforward doubled
 controllers/task_impedance.cc|t.f_fb = jinv.transpose() * tau - t.f_ff;|t.f_fb = t.f - t.f_ff;|TaskTermsTest.TheUdeSeesTheWrenchThatTheLimitedTorquesApply|the UDE fed the wrench before the torque limits (wind-up)
-controllers/task_impedance.cc|t.f_e.template head<3>() = -(f_flange + weight);|t.f_e.template head<3>() = -(f_flange - weight);|TaskTermsTest.|the tool's weight added with the wrong sign
-controllers/task_impedance.cc|(R_FT * context_.p_TS).cross(f_flange)|f_flange.cross(R_FT * context_.p_TS)|TaskTermsTest.|the sensor's lever arm crossed the wrong way
+controllers/task_space.cc|f_e.head<3>() = -(f_flange + weight);|f_e.head<3>() = -(f_flange - weight);|TaskTermsTest.|the tool's weight added with the wrong sign
+controllers/task_space.cc|(R_FT * p_TS).cross(f_flange)|f_flange.cross(R_FT * p_TS)|TaskTermsTest.|the sensor's lever arm crossed the wrong way
 controllers/filters.cc|const double c = 2.0 / period;|const double c = 1.0 / period;|DiscreteFilterTest.|Tustin with 1/T for 2/T
 controllers/filters.cc|divisor *= scale;|divisor /= scale;|FrequencyScaledTest.MovesEveryPoleAndZeroByTheScale|a bandwidth scale that divides the bandwidth
 src/model/coupling.cc|out.d.head<3>() = w_IB.cross(out.p_BT_I);|out.d.head<3>() = out.p_BT_I.cross(w_IB);|CouplingTest.ToolTwistEqualsMujocoWhileTheBaseMoves|the base rotation's term d = w x P with its sign flipped
@@ -49,7 +49,7 @@ src/batch/table.cc|/ std::abs(baseline);|/ std::abs(value);|TableTest.MeansImpro
 src/batch/claims.cc|gain > 80.0|gain > 70.0|ClaimsTest.TheEightyPercentThresholdOfClaimB|claim (b) at 70 % in place of 80 %
 src/batch/sweep.cc|r.seed = DeriveSeed(s.seed, s.axes, r.values, r.seed_index);|r.seed = DeriveSeed(s.seed, s.axes, r.values, 1);|SweepFile.RunListAndSeedsAreDeterministicAndIndependent|every seed of a sweep point the same
 src/robot_import/mjcf_writer.cc|Numbers({j.axis.x, j.axis.y, j.axis.z})|Numbers({-j.axis.x, -j.axis.y, -j.axis.z})|SmallRobotImport.KinematicsAndInertiaEqualTheUrdfs|imported joint axes reversed
-controllers/task_impedance.cc|ref.V.head<3>() - state.base.V_IB.head<3>() - w.cross(rho)|ref.V.head<3>() - w.cross(rho)|TaskImpedanceTest.TheFixedBaseControllersTrackAReferenceMovingWithTheBaseWithoutBias TaskTermsTest.|C3/C4's reference twist blind to the base's velocity
+controllers/task_space.cc|ref.V.head<3>() - base.V_IB.head<3>() - w.cross(rho)|ref.V.head<3>() - w.cross(rho)|TaskImpedanceTest.TheFixedBaseControllersTrackAReferenceMovingWithTheBaseWithoutBias TaskTermsTest.|C3/C4's reference twist blind to the base's velocity
 src/model/base_reaction.cc|tau_c = s.moving.data.tail(n) - s.still.data.tail(n);|tau_c = s.moving.data.tail(n);|BaseReactionTest.TheReactionTorqueIsMujocosArmBaseInertiaAndVelocityProducts|the arm's own velocity products left in the base's reaction
 src/model/base_reaction.cc|s.qdd.data.head<3>() = base.A_IB.head<3>() - tilt_gravity;|s.qdd.data.head<3>() = Eigen::Vector3d(base.A_IB(0), 0.0, base.A_IB(2)) - tilt_gravity;|BaseReactionTest.TheReactionTorqueIsMujocosArmBaseInertiaAndVelocityProducts|the base's lateral acceleration left out of its reaction
 controllers/task_impedance.cc|base.A_IB.head<2>() = (state.base.X_IB.linear() * state.imu_accel).head<2>();|base.A_IB.head<2>() = (state.base.X_IB.linear().transpose() * state.imu_accel).head<2>();|TaskTermsTest.C1FullReadsTheBaseImuInTheRightFrames|C1_full's IMU acceleration turned by the base's rotation transposed

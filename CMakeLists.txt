@@ -147,6 +147,7 @@ add_library(mmbench_core SHARED
   src/robot_import/visuals_onto.cc
   controllers/joint_pd_hold.cc
   controllers/registry.cc
+  controllers/osc_hybrid.cc
   controllers/task_impedance.cc
   controllers/task_control_params.cc
   controllers/filters.cc

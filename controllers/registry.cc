@@ -12,6 +12,7 @@
 #include "config/safe_name.h"
 #include "controllers/joint_pd_hold.h"
 #include "controllers/joint_pd_params.h"
+#include "controllers/osc_hybrid.h"
 #include "controllers/plugin.h"
 #include "controllers/task_control_params.h"
 #include "controllers/task_impedance.h"
@@ -92,6 +93,20 @@ void RegisterBuiltIns(ControllerRegistrar& r) {
   AddTask(r, "C4", "impedance control", {false, false, false});
   // beyond the paper: C1 feeding the net coupling forward (docs/controllers.md)
   AddTask(r, "C1_full", "C1 with the net coupling fed forward", {true, true, true, true});
+  // Khatib's operational-space hybrid force/motion control; tune searches its motion stiffness
+  // (translational, rotational) and damping ratio, and its force PI and force-axis damping
+  r.AddSection<OscHybridConfig>(kOscHybridSection, "operational-space hybrid control (osc_hybrid)");
+  r.AddController(
+      "osc_hybrid", "operational-space hybrid force/motion control (Khatib 1987)",
+      [](const ParamSections& p) {
+        return std::make_unique<OscHybridController>(p.Get<OscHybridConfig>(kOscHybridSection));
+      },
+      {{"osc_hybrid.motion_stiffness_task", {0, 1, 2}, 10.0, 1000.0, true, "translational (1/s^2)"},
+       {"osc_hybrid.motion_stiffness_task", {3, 4, 5}, 10.0, 3000.0, true, "rotational (1/s^2)"},
+       {"osc_hybrid.motion_damping_ratio_task", {0, 1, 2, 3, 4, 5}, 0.3, 3.0, true, "ratio (-)"},
+       {"osc_hybrid.contact_wrench_stiffness_task", {}, 0.2, 30.0, true, "force kp (-)"},
+       {"osc_hybrid.contact_wrench_integral_task", {}, 0.5, 200.0, true, "force ki (1/s)"},
+       {"osc_hybrid.contact_damping_task", {}, 1.0, 200.0, true, "force axes' damping (1/s)"}});
   r.AddController("joint_pd", "joint PD hold of the start configuration",
                   [](const ParamSections& p) {
                     return std::make_unique<JointPdHold>(p.Get<JointPdConfig>(kJointPdSection));

@@ -1,11 +1,12 @@
 #include "controllers/task_impedance.h"
 
 #include <Eigen/Cholesky>
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <Eigen/SVD>
 #include <stdexcept>
 #include <type_traits>
+
+#include "controllers/task_inertia.h"
 
 namespace mmbench {
 namespace {
@@ -44,20 +45,13 @@ FilterBank6 Bank(const std::array<TransferFunctionConfig, 6>& config, double sca
   }
 }
 
-// J_bar = Mq^-1 J^T Lambda, Lambda = (J Mq^-1 J^T)^-1 damped as Invert() damps J: its
-// eigenvalues are the squared singular values of J Mq^-1/2
+// J_bar = Mq^-1 J^T Lambda, Lambda = (J Mq^-1 J^T)^-1 damped as Invert() damps J
 template <int N>
 Eigen::Matrix<double, N, 6> ConsistentInverse(const Eigen::Matrix<double, 6, N>& J,
                                               const Eigen::Matrix<double, N, N>& M_q, double eps,
                                               double damping) {
   const Eigen::Matrix<double, N, 6> M_inv_Jt = M_q.ldlt().solve(J.transpose());
-  const Eigen::SelfAdjointEigenSolver<Matrix6> eigen(J * M_inv_Jt);
-  const Vector6 sigma2 = eigen.eigenvalues().cwiseMax(0.0);
-  const double sigma_min2 = sigma2(0);
-  const double lambda2 =
-      sigma_min2 >= eps * eps ? 0.0 : (1.0 - sigma_min2 / (eps * eps)) * damping * damping;
-  const Vector6 inv = (sigma2.array() + lambda2).inverse().matrix();
-  return M_inv_Jt * (eigen.eigenvectors() * inv.asDiagonal() * eigen.eigenvectors().transpose());
+  return M_inv_Jt * DampedTaskInertia<N>(J, M_inv_Jt, eps, damping);
 }
 
 }  // namespace

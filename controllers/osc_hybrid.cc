@@ -73,8 +73,7 @@ void OscHybridController::UpdateOf(const MeasuredState& state, const TaskReferen
   ComputeCoupling(context_.X_BA, state.base, terms_, state.qd, coupling_);
   // fixed-size copies: products of fixed-size matrices never touch the heap
   const VectorN qd = state.qd;
-  const int n = static_cast<int>(qd.size());
-  const MatrixN M_q = terms_.M + config_.armature * MatrixN::Identity(n, n), C_q = terms_.C;
+  const MatrixN M_q = terms_.M, C_q = terms_.C;
   const Eigen::Matrix<double, 6, N> J_A_dot = terms_.Jdot;
   const VectorN G_q = terms_.G;
   const VectorN bias = C_q * qd + G_q;
@@ -135,6 +134,7 @@ void OscHybridController::UpdateOf(const MeasuredState& state, const TaskReferen
   // the posture control projected into the null space of the task (J_bar^T of it is zero)
   VectorN tau_task = t.J.transpose() * t.F + bias;
   if constexpr (N != 6) {
+    const int n = static_cast<int>(qd.size());
     const Eigen::Matrix<double, 6, N> J_bar_t = t.Lambda * M_inv_Jt.transpose();
     const MatrixN null = MatrixN::Identity(n, n) - t.J.transpose() * J_bar_t;
     const double K_n = config_.nullspace_stiffness;

@@ -12,8 +12,7 @@
 //   tau     = J^T F + Cq q_dot + Gq [+ N^T Mq (K_n (q_0 - q) - D_n q_dot), n > 6]
 //   N^T     = I - J^T J_bar^T,  J_bar = Mq^-1 J^T Lambda (the dynamically consistent inverse)
 //
-// clipped to the actuator limits; Mq is the nominal model's with the section's rotor inertia
-// (armature) added to its diagonal. docs/controllers.md gives every term and the defaults' rule.
+// clipped to the actuator limits. docs/controllers.md gives every term and the defaults' rule.
 #pragma once
 
 #include <Eigen/Core>

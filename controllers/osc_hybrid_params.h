@@ -29,11 +29,6 @@ struct OscHybridConfig {
   // joint-space mass (Isaac Lab's defaults 10 s^-2, zeta 1); an arm of six joints has none
   double nullspace_stiffness = 10.0;
   double nullspace_damping_ratio = 1.0;
-  // rotor inertia reflected through each joint's gearbox, added to the nominal model's Mq
-  // (which has none unless the scenario's nominal.armature gives it): without it the wrist's
-  // task-space mass is its links' alone, a few hundredths of the robot's, and every command in
-  // acceleration units is as weak on the wrist; 0.1 kg m^2 is the UR5e's as models/scene.xml has it
-  double armature = 0.1;
   // damping of Lambda near a singularity, as task_control's dls_* damp J: the eigenvalues s^2
   // of J Mq^-1 J^T below dls_threshold^2 get l^2 = (1 - s^2 / eps^2) dls_damping^2 added
   double dls_threshold = 0.01;
@@ -60,9 +55,6 @@ struct OscHybridConfig {
             Check::Range(0.0, 1e5));
     v.Field("nullspace_damping_ratio", nullspace_damping_ratio,
             "damping ratio of the null-space posture control (-)", Check::Range(0.0, 100.0));
-    v.Field("armature", armature,
-            "rotor inertia added to every joint's diagonal of the nominal Mq (kg m^2)",
-            Check::Range(0.0, 100.0));
     v.Field("dls_threshold", dls_threshold,
             "singular value of J Mq^-1/2 below which Lambda is damped (-)", Check::Range(0.0, 1.0));
     v.Field("dls_damping", dls_damping, "damping of Lambda at a singularity (-)",

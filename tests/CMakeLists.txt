@@ -56,7 +56,7 @@ mmbench_test(report_test report/report_test.cc)
 target_link_libraries(report_test PRIVATE mmbench_report)
 mmbench_test(controllers_test controllers/filters_test.cc controllers/task_impedance_test.cc
              controllers/task_terms_test.cc controllers/update_allocation_test.cc
-             controllers/redundant_test.cc
+             controllers/redundant_test.cc controllers/osc_hybrid_test.cc
              support/allocation_counter.cc)
 
 # controller plug-ins: the example of examples/cpp_controller built in the tree, and ones that

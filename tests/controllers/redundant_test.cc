@@ -1,16 +1,18 @@
 // The task-space controllers on arms of more than six joints (docs/controllers.md#arms-of-more-
 // than-six-joints): the null-space term exerts nothing at the tool (its torque gives the tool
-// no acceleration: J Mq^-1 dtau = 0), for 7 joints (fixed sizes) and 8 (dynamic), and the 7-joint
-// update allocates nothing.
+// no acceleration: J Mq^-1 dtau = 0), for C1-C4 and osc_hybrid, for 7 joints (fixed sizes) and 8
+// (dynamic), and the 7-joint updates allocate nothing.
 #include <gtest/gtest.h>
 
 #include <Eigen/Cholesky>
+#include <initializer_list>
 #include <kdl/chain.hpp>
 #include <kdl/frames.hpp>
 #include <kdl/rigidbodyinertia.hpp>
 #include <random>
 #include <string>
 
+#include "controllers/osc_hybrid.h"
 #include "controllers/task_impedance.h"
 #include "model/nominal_model.h"
 #include "support/allocation_counter.h"
@@ -119,23 +121,68 @@ TEST_P(RedundantTest, TheNullSpaceTermGivesTheToolNoAcceleration) {
   }
 }
 
+// osc_hybrid's posture control acts in the null space of the task, and its Lambda is the
+// inverse of J Mq^-1 J^T
+TEST_P(RedundantTest, OscHybridsNullSpaceTermGivesTheToolNoAcceleration) {
+  const int n = GetParam();
+  const Arm arm(n);
+  std::mt19937_64 rng(7);
+  for (int trial = 0; trial < 5; ++trial) {
+    MeasuredState state;
+    TaskReference reference;
+    RandomState(arm, rng, state, reference);
+    Eigen::VectorXd tau[2];
+    Matrix6 Lambda;
+    for (int k = 0; k < 2; ++k) {
+      OscHybridConfig config;
+      config.nullspace_stiffness = k == 0 ? 0.0 : 30.0;
+      OscHybridController c(config);
+      c.Configure(arm.context);
+      c.Reset(state);
+      tau[k].setZero(n);
+      c.Update(state, reference, tau[k]);
+      Lambda = n == 7 ? c.terms<7>().Lambda : c.terms<Eigen::Dynamic>().Lambda;
+    }
+    const Eigen::VectorXd dtau = tau[1] - tau[0];
+    NominalDynamics dynamics(arm.model);
+    NominalTerms terms;
+    terms.Resize(n);
+    dynamics.Compute(state.q, state.qd, terms);
+    const Eigen::MatrixXd& M = terms.M;
+    const Eigen::VectorXd qdd = M.ldlt().solve(dtau);
+    ASSERT_GT(qdd.norm(), 1e-3) << "the posture control changed nothing";
+    EXPECT_LT((terms.J * qdd).norm(), 1e-9 * qdd.norm()) << "trial " << trial;
+    // Lambda in {I}: the rotation to {A} leaves J Mq^-1 J^T's inverse a rotation of it
+    const Eigen::Matrix3d R_IA = (state.base.X_IB * arm.context.X_BA).linear();
+    Matrix6 B = Matrix6::Zero();
+    B.topLeftCorner<3, 3>() = B.bottomRightCorner<3, 3>() = R_IA;
+    const Matrix6 A = B * terms.J * M.ldlt().solve(terms.J.transpose()) * B.transpose();
+    EXPECT_LT((Lambda * A - Matrix6::Identity()).norm(), 1e-9) << "trial " << trial;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Joints, RedundantTest, ::testing::Values(7, 8),
                          [](const auto& info) { return std::to_string(info.param) + "Joints"; });
 
 TEST(RedundantUpdateTest, SevenJointsAllocateNothing) {
   const Arm arm(7);
-  TaskImpedanceController c(TaskControlConfig{}, {true, true, true, true}, Gains(7, 300.0, 20.0));
-  c.Configure(arm.context);
-  std::mt19937_64 rng(6);
-  MeasuredState state;
-  TaskReference reference;
-  RandomState(arm, rng, state, reference);
-  c.Reset(state);
-  Eigen::VectorXd tau = Eigen::VectorXd::Zero(7);
-  const long before = testing::HeapAllocations();
-  for (int k = 0; k < 100; ++k) c.Update(state, reference, tau);
-  EXPECT_EQ(testing::HeapAllocations() - before, 0);
-  EXPECT_TRUE(tau.allFinite());
+  TaskImpedanceController c1_full(TaskControlConfig{}, {true, true, true, true},
+                                  Gains(7, 300.0, 20.0));
+  OscHybridController osc(OscHybridConfig{});
+  for (Controller* c : std::initializer_list<Controller*>{&c1_full, &osc}) {
+    c->Configure(arm.context);
+    std::mt19937_64 rng(6);
+    MeasuredState state;
+    TaskReference reference;
+    RandomState(arm, rng, state, reference);
+    c->Reset(state);
+    Eigen::VectorXd tau = Eigen::VectorXd::Zero(7);
+    const long before = testing::HeapAllocations();
+    for (int k = 0; k < 100; ++k) c->Update(state, reference, tau);
+    EXPECT_EQ(testing::HeapAllocations() - before, 0);
+    EXPECT_TRUE(tau.allFinite());
+    EXPECT_GT(tau.norm(), 0.0);
+  }
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include "sim/episode.h"
 #include "sim/plant_io.h"
 #include "sim/run_scenario.h"
+#include "support/plant_terms.h"
 #include "support/twin.h"
 
 namespace mmbench {
@@ -217,27 +218,13 @@ TEST(TaskImpedanceTest, EveryControllerPressesTheWallToItsImpedanceEquilibrium) 
   const double expected = f_d * K_f * k / (K_d + K_f * k);
   ASSERT_LT(expected, 0.8 * f_d);  // the equilibrium is not the desired force
 
-  // the wall's normal force on the tool over the last 4 s: mean, and smallest sample
-  struct WallForce final : EpisodeObserver {
-    int body = -1;
-    double sum = 0.0, least = 1e9;
-    long n = 0;
-    void OnStep(const mjData* d, const TaskReference&) override {
-      if (d->time < 10.0) return;
-      const double normal = -d->xfrc_applied[6 * body + 1];  // the wall pushes along -y
-      sum += normal;
-      least = std::min(least, normal);
-      ++n;
-    }
-  };
   for (const auto& [id, variant] : kVariants) {
     TaskImpedanceController controller(TaskControlOf(s.controller_sections), variant);
-    WallForce wall;
-    wall.body = scene.index().body_tool;
+    testing::WallForce wall(scene.index().body_tool, 10.0);  // the last 4 s
     const EpisodeResult result = RunEpisode(scene, twin, s, controller, nullptr, &wall, &press);
     ASSERT_TRUE(result.status.ok()) << id;
     EXPECT_GT(wall.least, 0.0) << id << ": the tool left the wall";
-    EXPECT_NEAR(wall.sum / wall.n, expected, 0.02 * expected) << id;
+    EXPECT_NEAR(wall.Mean(), expected, 0.02 * expected) << id;
   }
 }
 

@@ -25,7 +25,11 @@
 namespace mmbench {
 namespace {
 
+using testing::ArmBias;
 using testing::BlockDiagonal;
+using testing::Derivative;
+using testing::ExpectClose;
+using testing::Log;
 using testing::PlantState;
 using testing::Put;
 using testing::SiteTwist;
@@ -39,14 +43,6 @@ const std::vector<std::pair<const char*, TaskControllerVariant>> kVariants = {
     {"C3", {true, false, false}},
     {"C4", {false, false, false}},
     {"C1_full", {true, true, true, true}}};
-
-// the rotation vector of R by the matrix logarithm (rotations below pi)
-Eigen::Vector3d Log(const Eigen::Matrix3d& R) {
-  const double angle = std::acos(std::clamp((R.trace() - 1.0) / 2.0, -1.0, 1.0));
-  const Eigen::Vector3d vee(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
-  return angle < 1e-12 ? Eigen::Vector3d(vee / 2.0)
-                       : Eigen::Vector3d(vee * angle / (2.0 * std::sin(angle)));
-}
 
 // G(s) at a real s, coefficients in descending powers
 double Evaluate(const std::vector<double>& c, double s) {
@@ -65,39 +61,6 @@ Vector6 FirstOutput(const std::array<TransferFunctionConfig, 6>& g, double scale
     out(i) = Evaluate(g[i].num, s0 / scale) / Evaluate(g[i].den, s0 / scale) * (times_s ? s0 : 1.0);
   }
   return out;
-}
-
-// d/dt of f along the state's motion, by central differences of its positions
-Matrix6 Derivative(const Scene& scene, const PlantState& x,
-                   const std::function<Matrix6(const mjData*)>& f) {
-  const double h = 1e-6;
-  mjData* d = mj_makeData(scene.model());
-  PlantState ahead = x, behind = x;
-  ahead.base += h * x.base_rate;
-  behind.base -= h * x.base_rate;
-  ahead.q += h * x.qd;
-  behind.q -= h * x.qd;
-  Put(scene, ahead, d);
-  const Matrix6 plus = f(d);
-  Put(scene, behind, d);
-  const Matrix6 minus = f(d);
-  mj_deleteData(d);
-  return (plus - minus) / (2.0 * h);
-}
-
-// the arm rows of mj_rne with the arm at q moving at `qd_arm`, the base still
-Vector6 ArmBias(const Scene& scene, const PlantState& x, const Vector6& qd_arm) {
-  PlantState still = x;
-  still.base_rate.setZero();
-  still.qd = qd_arm;
-  mjData* d = mj_makeData(scene.model());
-  Put(scene, still, d);
-  std::vector<mjtNum> bias(scene.model()->nv);
-  mj_rne(scene.model(), d, 0, bias.data());
-  Vector6 b;
-  for (int k = 0; k < kN; ++k) b(k) = bias[scene.index().arm_dof[k]];
-  mj_deleteData(d);
-  return b;
 }
 
 // The reference as the moving mount {A} sees it, by differences along the base's motion at the
@@ -289,15 +252,6 @@ TaskTerms Expected(const Scene& scene, const Scenario& s, TaskControllerVariant 
   return t;
 }
 
-// |a - b| within `tol` of |b|, on every element's scale
-template <class A>
-void ExpectClose(const A& actual, const A& expected, double tol, const std::string& what) {
-  const double scale = std::max(expected.cwiseAbs().maxCoeff(), 1e-9);
-  EXPECT_LT((actual - expected).cwiseAbs().maxCoeff(), tol * scale) << what << "\nactual\n"
-                                                                    << actual << "\nexpected\n"
-                                                                    << expected;
-}
-
 class TaskTermsTest : public ::testing::Test {
  protected:
   TaskTermsTest() : s_(testing::DefaultScenario()), scene_(s_), twin_(testing::TwinModel(scene_)) {
@@ -309,10 +263,7 @@ class TaskTermsTest : public ::testing::Test {
     x_.qd << 0.4, -0.3, 0.5, -0.6, 0.7, -0.8;
     mjData* d = mj_makeData(scene_.model());
     Put(scene_, x_, d);
-    measured_.Resize(kN);
-    measured_.q = x_.q;
-    measured_.qd = x_.qd;
-    measured_.base = TrueBaseState(scene_, d);
+    measured_ = testing::Measured(scene_, x_, d);
     measured_.F_S << 3.0, -12.0, 5.0, 0.4, -0.3, 0.2;
     // the reference a little off the tool's pose, moving, a force and gains on three axes
     const Eigen::Isometry3d X_IT = SitePose(d, scene_.index().site_tool);

@@ -2,9 +2,9 @@
 // "world" with a two-finger hand, mimic finger and scaled meshes; a 7-joint arm with the panda's
 // kinematics, with that hand and without) import, their start configuration is solved by
 // inverse kinematics to the UR5e scenarios' tool pose, the hold holds it, and the printed run
-// command, run as printed, wipes the wall under C1 and C4 on the paper's high-dynamic timeline
-// with the tool on the wall through the force segments, status ok. An arm too short for the task
-// is refused with the reason.
+// command, run as printed, wipes the wall under C1, C4 and osc_hybrid on the paper's high-dynamic
+// timeline with the tool on the wall through the force segments, status ok. An arm too short for
+// the task is refused with the reason.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -110,8 +110,8 @@ TEST_P(ImportTaskTest, HoldsItsStartStill) {
   EXPECT_LT(m["health"]["speed_ratio"].get<double>(), 1e-4) << m.dump(2);
 }
 
-TEST_P(ImportTaskTest, ThePrintedRunWipesTheWallUnderC1AndC4) {
-  for (const char* controller : {"", " --controller C4"}) {
+TEST_P(ImportTaskTest, ThePrintedRunWipesTheWallUnderC1C4AndOscHybrid) {
+  for (const char* controller : {"", " --controller C4", " --controller osc_hybrid"}) {
     const nlohmann::json m = Run(Printed("run it:") + controller);
     EXPECT_EQ(m["status"]["state"], "ok") << controller << m.dump(2);
     EXPECT_EQ(m["health"]["contact_loss_time"].get<double>(), 0.0) << controller;

@@ -1,5 +1,7 @@
 #include "support/plant_terms.h"
 
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "sim/plant_io.h"
@@ -72,6 +74,15 @@ void Put(const Scene& scene, const PlantState& x, mjData* d) {
   mj_forward(scene.model(), d);
 }
 
+MeasuredState Measured(const Scene& scene, const PlantState& x, const mjData* d) {
+  MeasuredState m;
+  m.Resize(kN);
+  m.q = x.q;
+  m.qd = x.qd;
+  m.base = TrueBaseState(scene, d);
+  return m;
+}
+
 Matrix6 WorldJacobian(const Scene& scene, const mjData* d) {
   const mjModel* m = scene.model();
   std::vector<mjtNum> jp(3 * m->nv), jr(3 * m->nv);
@@ -92,6 +103,44 @@ Vector6 SiteTwist(const Scene& scene, const mjData* d) {
   Vector6 V;
   V << w[3], w[4], w[5], w[0], w[1], w[2];
   return V;
+}
+
+Matrix6 Derivative(const Scene& scene, const PlantState& x,
+                   const std::function<Matrix6(const mjData*)>& f) {
+  const double h = 1e-6;
+  mjData* d = mj_makeData(scene.model());
+  PlantState ahead = x, behind = x;
+  ahead.base += h * x.base_rate;
+  behind.base -= h * x.base_rate;
+  ahead.q += h * x.qd;
+  behind.q -= h * x.qd;
+  Put(scene, ahead, d);
+  const Matrix6 plus = f(d);
+  Put(scene, behind, d);
+  const Matrix6 minus = f(d);
+  mj_deleteData(d);
+  return (plus - minus) / (2.0 * h);
+}
+
+Vector6 ArmBias(const Scene& scene, const PlantState& x, const Vector6& qd_arm) {
+  PlantState still = x;
+  still.base_rate.setZero();
+  still.qd = qd_arm;
+  mjData* d = mj_makeData(scene.model());
+  Put(scene, still, d);
+  std::vector<mjtNum> bias(scene.model()->nv);
+  mj_rne(scene.model(), d, 0, bias.data());
+  Vector6 b;
+  for (int k = 0; k < kN; ++k) b(k) = bias[scene.index().arm_dof[k]];
+  mj_deleteData(d);
+  return b;
+}
+
+Eigen::Vector3d Log(const Eigen::Matrix3d& R) {
+  const double angle = std::acos(std::clamp((R.trace() - 1.0) / 2.0, -1.0, 1.0));
+  const Eigen::Vector3d vee(R(2, 1) - R(1, 2), R(0, 2) - R(2, 0), R(1, 0) - R(0, 1));
+  return angle < 1e-12 ? Eigen::Vector3d(vee / 2.0)
+                       : Eigen::Vector3d(vee * angle / (2.0 * std::sin(angle)));
 }
 
 }  // namespace mmbench::testing

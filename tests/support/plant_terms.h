@@ -2,12 +2,18 @@
 // against KDL: a random arm state, the arm block of mj_fullM, the tool Jacobian in {A}.
 #pragma once
 
+#include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Core>
+#include <algorithm>
+#include <functional>
 #include <random>
+#include <string>
 
+#include "controllers/controller.h"
 #include "scene/scene.h"
+#include "sim/episode.h"
 
 namespace mmbench::testing {
 
@@ -37,10 +43,50 @@ struct PlantState {
 // Puts `x` into `d` (reset first) and runs mj_forward.
 void Put(const Scene& scene, const PlantState& x, mjData* d);
 
+// What the encoders and an exact odometry measure of `x`, put into `d`; no wrench.
+MeasuredState Measured(const Scene& scene, const PlantState& x, const mjData* d);
+
+// The wall's normal force on the tool's body `body` from time `from` on: mean and least sample.
+struct WallForce final : EpisodeObserver {
+  WallForce(int body, double from) : body(body), from(from) {}
+  void OnStep(const mjData* d, const TaskReference&) override {
+    if (d->time < from) return;
+    const double normal = -d->xfrc_applied[6 * body + 1];  // the wall pushes along -y
+    sum += normal;
+    least = std::min(least, normal);
+    ++n;
+  }
+  double Mean() const { return sum / n; }
+
+  int body;
+  double from, sum = 0.0, least = 1e9;
+  long n = 0;
+};
+
 // The tool site's Jacobian, rows [v; w] in {I}, arm columns.
 Matrix6 WorldJacobian(const Scene& scene, const mjData* d);
 
 // The tool site's twist [v; w] in {I}.
 Vector6 SiteTwist(const Scene& scene, const mjData* d);
+
+// d/dt of f along the state's motion, by central differences of its positions.
+Matrix6 Derivative(const Scene& scene, const PlantState& x,
+                   const std::function<Matrix6(const mjData*)>& f);
+
+// The arm rows of mj_rne with the arm at x.q moving at `qd_arm`, the base still: the Coriolis
+// and gravity torques C(q, qd_arm) qd_arm + G(q).
+Vector6 ArmBias(const Scene& scene, const PlantState& x, const Vector6& qd_arm);
+
+// The rotation vector of R by the matrix logarithm (rotations below pi).
+Eigen::Vector3d Log(const Eigen::Matrix3d& R);
+
+// Expects |a - b| within `tol` of |b|, on every element's scale.
+template <class A>
+void ExpectClose(const A& actual, const A& expected, double tol, const std::string& what) {
+  const double scale = std::max(expected.cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT((actual - expected).cwiseAbs().maxCoeff(), tol * scale) << what << "\nactual\n"
+                                                                    << actual << "\nexpected\n"
+                                                                    << expected;
+}
 
 }  // namespace mmbench::testing

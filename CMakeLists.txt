@@ -284,7 +284,7 @@ foreach(header config/fields.h config/param_visitor.h config/param_sections.h
   get_filename_component(folder ${header} DIRECTORY)
   install(FILES src/${header} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mmbench/${folder})
 endforeach()
-install(FILES controllers/controller.h controllers/plugin.h
+install(FILES controllers/controller.h controllers/plugin.h controllers/tuning_space.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/mmbench/controllers)
 install(DIRECTORY models scenarios DESTINATION ${MMBENCH_INSTALL_DATADIR})
 # the Python package: PREFIX/lib/python3/dist-packages/mmbench (Debian's path for /usr/bin/python3)

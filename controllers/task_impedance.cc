@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "controllers/task_inertia.h"
+
 namespace mmbench {
 namespace {
 

@@ -5,12 +5,12 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <string>
 
 #include "controllers/controller.h"
 #include "controllers/joint_pd_params.h"
+#include "controllers/task_inertia.h"
 
 namespace mmbench {
 
@@ -58,20 +58,13 @@ Vector6 EnvironmentWrench(const Vector6& F_S, const Eigen::Matrix3d& R_FT,
 Matrix6 DampedInverse(const Matrix6& J, double eps, double damping);
 
 // The dynamically consistent inverse J_bar = Mq^-1 J^T Lambda, Lambda = (J Mq^-1 J^T)^-1,
-// damped as DampedInverse damps J: Lambda's eigenvalues are the squared singular values of
-// J Mq^-1/2.
+// damped as DampedInverse damps J (controllers/task_inertia.h).
 template <int N>
 Eigen::Matrix<double, N, 6> ConsistentInverse(const Eigen::Matrix<double, 6, N>& J,
                                               const Eigen::Matrix<double, N, N>& M_q, double eps,
                                               double damping) {
   const Eigen::Matrix<double, N, 6> M_inv_Jt = M_q.ldlt().solve(J.transpose());
-  const Eigen::SelfAdjointEigenSolver<Matrix6> eigen(J * M_inv_Jt);
-  const Vector6 sigma2 = eigen.eigenvalues().cwiseMax(0.0);
-  const double sigma_min2 = sigma2(0);
-  const double lambda2 =
-      sigma_min2 >= eps * eps ? 0.0 : (1.0 - sigma_min2 / (eps * eps)) * damping * damping;
-  const Vector6 inv = (sigma2.array() + lambda2).inverse().matrix();
-  return M_inv_Jt * (eigen.eigenvectors() * inv.asDiagonal() * eigen.eigenvectors().transpose());
+  return M_inv_Jt * DampedTaskInertia<N>(J, M_inv_Jt, eps, damping);
 }
 
 // The tool Jacobian's inverse for an arm of N joints: the damped inverse for six, the

@@ -18,6 +18,7 @@
 #include "sim/episode.h"
 #include "sim/plant_io.h"
 #include "sim/run_scenario.h"
+#include "support/plant_terms.h"
 #include "support/press.h"
 #include "support/twin.h"
 

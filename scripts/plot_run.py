@@ -28,8 +28,9 @@ hatched; the reasons of a degraded run (or a diverged one's health) are printed 
 figure with its provenance. A column missing from timeseries.csv leaves its panel empty, naming
 the column, and is named on stderr. FILE defaults to DIR/run.png, written as PNG and SVG
 (DIR/run.svg); a FILE alone is written in the format of its suffix; with --format, FILE with its
-suffix replaced by each format. PNGs are written with 256 colours (through Pillow, which
-matplotlib needs): a third of the size. Exit codes: 0 success, 1 internal failure (for example
+suffix replaced by each format. PNGs are for print, 7.5 x 11.5 in at 300 dpi (2250 x 3450
+pixels), with no text under 7.5 pt, written with 256 colours (through Pillow, which matplotlib
+needs): a third of the size. Exit codes: 0 success, 1 internal failure (for example
 an unwritable FILE), 2 bad input (DIR is not a run: no or malformed metrics.json,
 timeseries.csv or resolved scenario; an unknown format).
 """
@@ -57,7 +58,8 @@ from plot_ablation import InputError as FormatError  # noqa: E402
 from plot_ablation import apply_paper_style, parse_formats  # noqa: E402
 
 PROGRAM = "plot_run"
-FIGURE_SIZE = (7.5, 11.5)  # in
+FIGURE_SIZE = (7.5, 11.5)  # in: a page's width
+PRINT_DPI = 300  # dots per inch of the PNG: 2250 x 3450 pixels, for print
 # height of each panel, top to bottom (windows, force, error, base twist, base pose, torque,
 # speed)
 HEIGHT_RATIOS = [2.0, 2.2, 1.8, 1.3, 1.3, 1.8, 1.3]
@@ -72,7 +74,7 @@ LIMIT_COLOUR = "#B2182B"
 DIVERGED_COLOUR, DEGRADED_COLOUR = "#B2182B", "#B35806"
 FORCE_TOP_QUANTILE = 99.5  # the force axis leaves out the highest 0.5 % of samples (impacts)
 AXIS_CAP = 300.0  # % of a limit: the joint axes end here at most, the cut said in the legend
-SMALL = 6.5  # pt, text inside the axes
+SMALL = 7.5  # pt, text inside the axes
 
 # The metrics that each window of metrics.json scores (docs/metrics.md): the window's path, then
 # (metric path, label, unit, scale). A window not listed here is drawn without values.
@@ -375,7 +377,7 @@ def legend_above(ax, ncol=None, title=None):
     if handles:
         legend = ax.legend(loc="lower left", bbox_to_anchor=(0.0, 1.0), ncol=ncol or len(handles),
                            frameon=False, borderaxespad=0.1, handlelength=1.6, columnspacing=1.2,
-                           fontsize=7, title=title, title_fontsize=7, alignment="left")
+                           fontsize=7.5, title=title, title_fontsize=7.5, alignment="left")
         legend.get_title().set_color("0.25")
 
 
@@ -613,8 +615,8 @@ def plot_run(directory, metrics, scenario, scenario_path, s, missing):
     axes[-1].set_xlabel("time $t$ (s)")
     title = title_lines(metrics, scenario, scenario_path, directory)
     colour = {"ok": "black", "degraded": DEGRADED_COLOUR}.get(status["state"], DIVERGED_COLOUR)
-    fig.suptitle("\n".join(title), fontsize=10, color=colour)
-    fig.supxlabel("\n".join(footer_lines(directory, metrics)), fontsize=6.5, color="0.3",
+    fig.suptitle("\n".join(title), fontsize=11, color=colour)
+    fig.supxlabel("\n".join(footer_lines(directory, metrics)), fontsize=7.5, color="0.3",
                   ha="left", x=0.01)
     fig.canvas.draw()  # the layout, which sets the width the labels of the windows can take
     for text, start, y, style in labels:
@@ -695,6 +697,7 @@ def main(argv):
                    for panel, cs in columns.items()}
         paths = output_paths(args.directory, args.out, args.format)
         apply_paper_style()
+        plt.rcParams["savefig.dpi"] = PRINT_DPI
         fig = plot_run(args.directory, metrics, scenario, scenario_path, s, missing)
         for path in paths:
             path.parent.mkdir(parents=True, exist_ok=True)

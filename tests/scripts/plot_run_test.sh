@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Smoke test of scripts/plot_run.py on a short run (high_dynamic, C1, up to 4 s into contact):
-# the figure is written as a PNG with a drawing in it (and an SVG by default); a run cut short
+# the figure is written as a PNG with a drawing in it at print resolution (300 dpi; and an SVG
+# by default); a run cut short
 # (as a diverged one is) and one whose time series lacks a column are drawn, the column named;
 # an ablation's run is read with the ablation's resolved scenario; a folder that is not a run,
 # and a run without its time series, exit 2 naming the file.
@@ -41,6 +42,15 @@ PY
 "$python" "$script" "$tmp/run" >/dev/null || fail "plot_run.py failed"
 is_png "$tmp/run/run.png"
 drawn "$tmp/run/run.png"
+# at print resolution: 7.5 x 11.5 in at 300 dpi
+"$python" - "$tmp/run/run.png" <<'PY' || fail "run.png is not at print resolution"
+import sys
+import matplotlib.pyplot as plt
+
+height, width = plt.imread(sys.argv[1]).shape[:2]
+if (width, height) != (2250, 3450):
+    sys.exit(f"{sys.argv[1]}: {width} x {height} pixels, not 2250 x 3450")
+PY
 grep -q "<svg" "$tmp/run/run.svg" || fail "run.svg is not an SVG"
 
 # --out FILE alone: that file, in its suffix's format

@@ -177,6 +177,7 @@ add_library(mmbench_report
   src/report/markdown.cc
   src/report/folder.cc
   src/report/parts.cc
+  src/report/figure_order.cc
   src/report/report.cc
 )
 target_link_libraries(mmbench_report PUBLIC mmbench_core)

@@ -84,16 +84,21 @@ std::string TableFolderHtml(const fs::path& root, const fs::path& folder) {
 
 std::string FigureId(const std::string& name) { return "figure-" + name; }
 
-std::string FiguresHtml(const std::vector<fs::path>& pngs, const fs::path& dir) {
+std::string FiguresHtml(const std::vector<Figure>& figures, const fs::path& dir) {
   std::string html;
-  for (const fs::path& png : pngs) {
+  int number = 0;
+  for (const Figure& figure : figures) {
+    const fs::path& png = figure.png;
     const std::string name = EscapeHtml(Relative(png, dir));
     std::string why;
     const std::optional<std::string> bytes = ReadEmbeddable(dir, png, &why);
+    const std::string caption =
+        figure.caption.empty() ? name : EscapeHtml(figure.caption) + " (" + name + ")";
     html += "<figure id=\"" + EscapeHtml(FigureId(Relative(png, dir))) + "\">" +
             (bytes ? "<img alt=\"" + name + "\" src=\"" + DataUri("image/png", *bytes) + "\">"
                    : "<p class=\"empty\">not embedded: " + EscapeHtml(why) + "</p>") +
-            "<figcaption>" + name + "</figcaption></figure>\n";
+            "<figcaption>Figure " + std::to_string(++number) + ". " + caption +
+            "</figcaption></figure>\n";
   }
   return html;
 }

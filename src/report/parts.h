@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "batch/claims.h"
+#include "report/figure_order.h"
 
 namespace mmbench::report {
 
@@ -31,9 +32,10 @@ std::string TablesHtml(const fs::path& root, const fs::path& dir,
 std::string TableFolderHtml(const fs::path& root, const fs::path& folder);
 // The id of the figure of `name` (a path relative to the report's folder) in the page.
 std::string FigureId(const std::string& name);
-// The PNGs, embedded, each captioned with its path relative to `dir` (the report's folder) and
-// with FigureId of it; one that is no PNG or too large is named, not embedded.
-std::string FiguresHtml(const std::vector<fs::path>& pngs, const fs::path& dir);
+// The figures' PNGs, embedded, numbered, each captioned with its caption and its path relative
+// to `dir` (the report's folder), and with FigureId of that path; one that is no PNG or too
+// large is named, not embedded.
+std::string FiguresHtml(const std::vector<Figure>& figures, const fs::path& dir);
 // The videos (.mp4, .webm), embedded, each captioned with its path relative to `dir` (the
 // report's folder); one that is not what its name says or too large is named, not embedded.
 std::string VideosHtml(const std::vector<fs::path>& videos, const fs::path& dir);

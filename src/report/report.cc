@@ -109,7 +109,9 @@ void AblationSections(const fs::path& dir, std::vector<Section>& sections) {
          ClaimsHtml(CheckClaims(a), "checked on summary.json, as check-claims does")});
   }
   sections.push_back({"tables", "Tables", TablesHtml(dir, dir, {"table", "paired"})});
-  sections.push_back({"figures", "Figures", FiguresHtml(FilesIn(dir / "figures", {".png"}), dir)});
+  sections.push_back(
+      {"figures", "Figures",
+       FiguresHtml(AblationFigures(FilesIn(dir / "figures", {".png"}), a.scenarios), dir)});
 
   const json summary = ReadJson(dir, dir / "summary.json");
   Rows rows;
@@ -154,7 +156,8 @@ void SweepSections(const fs::path& dir, std::vector<Section>& sections) {
   }
   sections.push_back({"summary", "Sweep", KeyValueTable(rows)});
   sections.push_back({"tables", "Tables", TableFolderHtml(dir, dir / "tables")});
-  sections.push_back({"figures", "Plots", FiguresHtml(FilesIn(dir / "plots", {".png"}), dir)});
+  sections.push_back(
+      {"figures", "Plots", FiguresHtml(Uncaptioned(FilesIn(dir / "plots", {".png"})), dir)});
 
   Rows provenance;
   if (file.contains("provenance")) provenance = ProvenanceRows(file["provenance"]);
@@ -226,6 +229,7 @@ void RunSections(const fs::path& dir, std::vector<Section>& sections) {
   }
   if (frames > 0) rows.push_back({"frames", std::to_string(frames) + " in frames/ (not embedded)"});
   sections.push_back({"summary", "Run", KeyValueTable(rows)});
+  sections.push_back({"figures", "Figures", FiguresHtml(RunFigures(FilesIn(dir, {".png"})), dir)});
 
   const json provenance = metrics.value("provenance", json::object());
   metrics.erase("provenance");
@@ -233,14 +237,13 @@ void RunSections(const fs::path& dir, std::vector<Section>& sections) {
   Rows values;
   Flatten(metrics, "", values);
   sections.push_back({"tables", "Metrics (metrics.json)", KeyValueTable(values)});
-  sections.push_back({"figures", "Figures", FiguresHtml(FilesIn(dir, {".png"}), dir)});
   sections.push_back(ProvenanceSection(dir, ProvenanceRows(provenance)));
 }
 
 void CouplingSections(const fs::path& dir, std::vector<Section>& sections) {
   const json coupling = ReadJson(dir, dir / "coupling.json");
   sections.push_back({"tables", "Coupling-model validation", TablesHtml(dir, dir, {"coupling"})});
-  sections.push_back({"figures", "Figures", FiguresHtml(FilesIn(dir, {".png"}), dir)});
+  sections.push_back({"figures", "Figures", FiguresHtml(Uncaptioned(FilesIn(dir, {".png"})), dir)});
   sections.push_back(ProvenanceSection(
       dir, ProvenanceRows(coupling.is_object() ? coupling.value("provenance", json::object())
                                                : json::object())));

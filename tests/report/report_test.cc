@@ -119,7 +119,11 @@ TEST(Report, Ablation) {
   EXPECT_TRUE(Has(html, "1 pass, 1 fail, 1 not evaluable"));
   // the figure, embedded
   EXPECT_TRUE(Has(html, "src=\"" + DataUri("image/png", kPng) + "\""));
-  EXPECT_TRUE(Has(html, "<figcaption>figures/force_low_dynamic.png</figcaption>"));
+  EXPECT_TRUE(Has(html,
+                  "<figcaption>Figure 1. Force tracking in low_dynamic: the measured "
+                  "normal force on the wall of every controller (seed 1) against the desired "
+                  "force, over the motion/force phase. (figures/force_low_dynamic.png)"
+                  "</figcaption>"));
   // the README's images: a link to the figure above, one embedded, the others as their text
   EXPECT_TRUE(Has(html, "<figure id=\"figure-figures/force_low_dynamic.png\">"));
   EXPECT_TRUE(Has(html,
@@ -221,7 +225,11 @@ TEST(Report, RunWithVideo) {
             R"({"status": {"state": "degraded", "reasons": ["joint 3 <fast>"]},
                 "force": {"rmse": 1.5, "mae": null, "window": {"intervals": [[20.0, 50.0]]}},
                 "provenance": {"git": "abc123", "scenario_hash": "fedcba9876543210"}})");
-  const std::string mp4 = std::string("\0\0\0\x18" "ftypisom", 12) + "the rest of a video";
+  const std::string mp4 = std::string(
+                              "\0\0\0\x18"
+                              "ftypisom",
+                              12) +
+                          "the rest of a video";
   WriteFile(temp.path() / "video.mp4", mp4);  // an MP4 by its first bytes: embedded
   WriteFile(temp.path() / "fake.webm", "not really a video");  // named, not embedded
   EXPECT_EQ(DetectFolderKind(temp.path().string()), FolderKind::kRun);
@@ -262,6 +270,55 @@ TEST(Report, ARunOpensWithItsHeadline) {
     // the headline before the dump of metrics.json
     EXPECT_LT(html.find("force RMSE"), html.find("force.rmse"));
   }
+}
+
+TEST(Report, AnAblationsFiguresComeInReadingOrderWithCaptions) {
+  // plot_ablation.py's figures, and one of another name; the ablation's scenarios are
+  // low_dynamic, high_dynamic
+  const TempDir temp("report_figures");
+  WriteAblation(temp.path());
+  for (const char* name : {"base_low_dynamic", "degradation", "extra", "force_high_dynamic",
+                           "motion_low_dynamic", "paired", "rmse_by_seed"}) {
+    WriteFile(temp.path() / "figures" / (std::string(name) + ".png"), kPng + name);
+  }
+  const std::string html = BuildReport(temp.path().string());
+  // force tracking first, scenario by scenario, the base's motion last but for the unknown one
+  size_t at = 0;
+  int number = 0;
+  for (const auto& [name, caption] :
+       {std::pair{"force_low_dynamic", "Force tracking in low_dynamic: "},
+        std::pair{"force_high_dynamic", "Force tracking in high_dynamic: "},
+        std::pair{"motion_low_dynamic", "Motion tracking in low_dynamic: "},
+        std::pair{"degradation", "Force RMSE of every controller in low_dynamic and high_dynamic"},
+        std::pair{"rmse_by_seed", "Force RMSE of every seed, per controller and scenario"},
+        std::pair{"paired", "Paired differences: "},
+        std::pair{"base_low_dynamic", "The mobile base&#39;s motion in low_dynamic: "},
+        std::pair{"extra", ""}}) {
+    const std::string figure = "<figure id=\"figure-figures/" + std::string(name) + ".png\">";
+    const size_t found = html.find(figure);
+    ASSERT_NE(found, std::string::npos) << name;
+    EXPECT_GT(found, at) << name << " out of order";
+    at = found;
+    const std::string opening = "<figcaption>Figure " + std::to_string(++number) + ". " + caption;
+    EXPECT_EQ(html.find(opening, found), html.find("<figcaption>", found)) << name;
+  }
+  EXPECT_TRUE(Has(html, "<figcaption>Figure 8. figures/extra.png</figcaption>"));
+}
+
+TEST(Report, ARunsFiguresFollowItsHeadline) {
+  // plot_run.py's figure before the composite, both before the dump of metrics.json
+  const TempDir temp("report_run_figures");
+  WriteFile(temp.path() / "metrics.json", R"({"status": {"state": "ok"}, "force": {"rmse": 1}})");
+  WriteFile(temp.path() / "composite.png", kPng + "c");
+  WriteFile(temp.path() / "run.png", kPng + "r");
+  const std::string html = BuildReport(temp.path().string());
+  const size_t run = html.find("<figcaption>Figure 1. The run over time (scripts/plot_run.py)");
+  const size_t composite =
+      html.find("<figcaption>Figure 2. The robot at the composite&#39;s instants");
+  ASSERT_NE(run, std::string::npos) << html;
+  ASSERT_NE(composite, std::string::npos) << html;
+  EXPECT_LT(html.find("<th>force RMSE</th>"), run);
+  EXPECT_LT(composite, html.find("<th>force.rmse</th>"));
 }
 
 TEST(Report, Sweep) {

@@ -192,6 +192,9 @@ add_library(mmbench_render
   src/render/png_reader.cc
   src/render/frame_grid.cc
   src/render/overlay.cc
+  src/render/nice_axis.cc
+  src/render/force_plot.cc
+  src/render/task_arrows.cc
   src/render/frame_capture.cc
   src/render/composite.cc
   src/render/video.cc
@@ -209,8 +212,6 @@ add_library(mmbench_view
   src/view/window.cc
   src/view/window_scene.cc
   src/view/controls.cc
-  src/view/force_plot.cc
-  src/view/nice_axis.cc
   src/view/live_playback.cc
   src/view/replay_playback.cc
   src/view/viewer.cc

@@ -43,15 +43,16 @@ target_compile_definitions(output_dir_test PRIVATE FULL_DISK_SHIM="$<TARGET_FILE
 add_dependencies(output_dir_test full_disk)
 mmbench_test(coupling_test studies/coupling_validation_test.cc)
 mmbench_test(render_test render/render_test.cc render/render_cli_test.cc
-             render/frame_grid_test.cc render/ablation_render_test.cc)
+             render/frame_grid_test.cc render/ablation_render_test.cc
+             render/picture_parts_test.cc)
 target_link_libraries(render_test PRIVATE mmbench_render PkgConfig::LIBPNG)
 mmbench_test(robot_import_test robot_import/import_test.cc robot_import/import_errors_test.cc
              robot_import/import_names_test.cc robot_import/import_hold_test.cc
              robot_import/import_inertia_test.cc
              robot_import/import_task_test.cc robot_import/mesh_simplify_test.cc
              robot_import/test_robot.cc)
-mmbench_test(view_test view/nice_axis_test.cc)
-target_link_libraries(view_test PRIVATE mmbench_view)
+mmbench_test(picture_layout_test render/nice_axis_test.cc render/composite_instants_test.cc)
+target_link_libraries(picture_layout_test PRIVATE mmbench_render)
 mmbench_test(report_test report/report_test.cc)
 target_link_libraries(report_test PRIVATE mmbench_report)
 mmbench_test(controllers_test controllers/filters_test.cc controllers/task_impedance_test.cc

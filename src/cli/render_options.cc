@@ -139,12 +139,9 @@ RenderSettings ResolveRenderOptions(const RenderOptions& o, const Scene& scene, 
   }
   settings.composite = o.composite;
   if (o.composite.empty() && o.default_composite > 0 && problems.empty()) {
-    // from the first frame to the last state that the frames reach
-    const double end = std::min(schedule.to, last);
-    for (int i = 0; i < o.default_composite; ++i) {
-      const double share = o.default_composite > 1 ? i / (o.default_composite - 1.0) : 1.0;
-      settings.composite.push_back(schedule.from + share * (end - schedule.from));
-    }
+    // round instants from the first frame to the last state that the frames reach
+    settings.composite =
+        CompositeInstants(schedule.from, std::min(schedule.to, last), o.default_composite);
   }
 
   if (!problems.empty()) throw InputError(problems);

@@ -24,7 +24,8 @@ struct RenderOptions {
   std::optional<double> from;     // time of the first frame (s); default 0
   std::optional<double> to;       // end of the frames (s); default the scenario's duration
   std::vector<double> composite;  // instants of composite.png (s)
-  // without --composite, this many instants spread evenly over the frames (0: no composite)
+  // without --composite, this many round instants evenly spaced over the frames
+  // (CompositeInstants; 0: no composite)
   int default_composite = 0;
 };
 

@@ -8,6 +8,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "render/nice_axis.h"
+
 namespace mmbench {
 namespace {
 
@@ -19,6 +21,20 @@ std::string Seconds(double t) {
 }
 
 }  // namespace
+
+std::vector<double> CompositeInstants(double from, double to, int count) {
+  if (count <= 1 || !(to > from)) return {to};
+  // whole multiples of the round step q: the first n0, then every k
+  constexpr double kSlack = 1e-9;
+  const double even = (to - from) / (count - 1);
+  const double q = NiceStep(even / 10.0);
+  const double n0 = std::ceil(from / q - kSlack);
+  double k = std::floor(even / q + kSlack);
+  if ((n0 + (count - 1) * k) * q > to + kSlack * q) k -= 1.0;  // the first rounded up by < q
+  std::vector<double> instants;
+  for (int i = 0; i < count; ++i) instants.push_back((n0 + i * k) * q);
+  return instants;
+}
 
 CompositeCapture::CompositeCapture(const mjModel* m, const SceneIndex& index, PictureModel& picture,
                                    std::vector<double> times)

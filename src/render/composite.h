@@ -16,6 +16,13 @@
 
 namespace mmbench {
 
+// `count` (>= 1) instants of a composite from `from` to `to` (s, from < to): evenly spaced,
+// each a multiple of a round step (1, 2 or 5 times a power of ten, at least a tenth of the even
+// spacing), the first at or after `from`, the last at or before `to`, the spacing a multiple of
+// that step at most two steps short of the even one: 28, 28.6, 29.2, 29.8 over 28 to 29.999 s. One
+// instant, or an empty span, gives `to` alone.
+std::vector<double> CompositeInstants(double from, double to, int count);
+
 // An episode observer that keeps the plant at chosen instants, then draws them in one picture.
 class CompositeCapture : public EpisodeObserver {
  public:

@@ -7,6 +7,7 @@
 
 #include "render/overlay.h"
 #include "render/png_writer.h"
+#include "render/task_arrows.h"
 
 namespace mmbench {
 
@@ -25,6 +26,7 @@ FrameCapture::FrameCapture(const mjModel* m, const SceneIndex& index, PictureMod
       picture_(picture),
       settings_(std::move(settings)),
       renderer_(picture.model(), settings_.width, settings_.height),
+      plot_(settings_.controller),
       count_(settings_.schedule.Count()),
       tolerance_(1e-6 * m->opt.timestep) {
   renderer_.SetView(settings_.view);
@@ -32,15 +34,21 @@ FrameCapture::FrameCapture(const mjModel* m, const SceneIndex& index, PictureMod
 }
 
 void FrameCapture::OnStep(const mjData* d, const TaskReference& reference) {
-  // the first step at or after the next frame's time
+  // the forces of every step up to the last frame, for the plot
   const FrameSchedule& schedule = settings_.schedule;
-  if (next_ >= count_ || d->time < schedule.Time(next_) - tolerance_) return;
+  if (next_ >= count_) return;
+  const double measured = MeasuredNormalForce(model_, index_, d);
+  plot_.Add(d->time, reference.f(1), measured);
+
+  // the first step at or after the next frame's time
+  if (d->time < schedule.Time(next_) - tolerance_) return;
   const auto start = std::chrono::steady_clock::now();
 
-  // draw the state with its overlay
+  // draw the state with its overlay, arrows and plot
   const OverlayText text = FrameOverlay(model_, index_, d, reference, settings_.controller);
   renderer_.SetState(picture_.Sync(d));
-  renderer_.Draw(text.labels, text.values, image_);
+  for (const Arrow& arrow : TaskArrows(model_, index_, d, measured)) renderer_.AddArrow(arrow);
+  renderer_.Draw(text.labels, text.values, image_, &plot_);
 
   // one file for every frame whose time this step reached
   char name[32];

@@ -38,8 +38,9 @@ struct FrameCaptureSettings {
   std::string directory;   // where the frames go (created)
 };
 
-// Takes frame k at the first physics step with d->time >= its time. Only reads the plant: each
-// state is copied into the picture model, which is drawn.
+// Takes frame k at the first physics step with d->time >= its time, with the overlay, the arrows
+// (render/task_arrows.h) and the plot of the normal force over the last 10 s, which names the
+// controller. Only reads the plant: each state is copied into the picture model, which is drawn.
 class FrameCapture : public EpisodeObserver {
  public:
   // Frames of model `m` (its named elements in `index`), drawn with `picture` (of `m`); all
@@ -62,6 +63,7 @@ class FrameCapture : public EpisodeObserver {
   PictureModel& picture_;
   FrameCaptureSettings settings_;
   FrameRenderer renderer_;
+  ForcePlot plot_;  // the forces of the last seconds, on every frame
   Image image_;
   int count_;
   int next_ = 0;      // the next frame to take

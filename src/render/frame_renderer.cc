@@ -1,5 +1,8 @@
 #include "render/frame_renderer.h"
 
+#include <GL/gl.h>
+
+#include <cmath>
 #include <mutex>
 #include <stdexcept>
 
@@ -52,6 +55,7 @@ FrameRenderer::~FrameRenderer() {
 void FrameRenderer::SetView(const CameraView& view) { SetCamera(model_, view, camera_); }
 
 void FrameRenderer::SetState(const mjData* d) {
+  labels_.clear();
   mj_copyData(scratch_.get(), model_, d);
   mjv_updateScene(visual_.get(), scratch_.get(), &option_, nullptr, &camera_, mjCAT_ALL, &scene_);
 }
@@ -81,16 +85,89 @@ void FrameRenderer::AddGhost(const mjData* d, int root_body, float alpha) {
   scene_.ngeom = kept;
 }
 
-void FrameRenderer::AddLabel(const std::array<double, 3>& p_I, const std::string& label) {
-  mmbench::AddLabel(scene_, p_I, label);
+void FrameRenderer::AddArrow(const Arrow& arrow) {
+  mmbench::AddArrow(scene_, arrow.from, arrow.to, arrow.width, arrow.rgba);
 }
 
-void FrameRenderer::Draw(const std::string& labels, const std::string& values, Image& out) {
+void FrameRenderer::AddLabel(const std::array<double, 3>& p_I, const std::string& label) {
+  labels_.push_back({p_I, label});
+}
+
+void FrameRenderer::PlaceLabels() {
+  // the camera's frame and frustum, as mjr_render projects
+  const mjvGLCamera cam = mjv_averageCamera(scene_.camera, scene_.camera + 1);
+  const float* f = cam.forward;
+  const float* u = cam.up;
+  const float right[3] = {f[1] * u[2] - f[2] * u[1], f[2] * u[0] - f[0] * u[2],
+                          f[0] * u[1] - f[1] * u[0]};
+  const double height = cam.frustum_top - cam.frustum_bottom;
+  const double half_width = 0.5 * height * width_ / height_;
+
+  // each label centred over its point, raised a line at a time while it overlaps one before (a
+  // line: its box with margins, and a gap)
+  const int line = gl_.charHeight + 2 * (gl_.charHeight / 4) + 2;
+  label_corners_.clear();
+  label_widths_.clear();
+  std::vector<std::array<int, 3>> boxes;  // left, right, bottom of the labels placed
+  for (const Label& label : labels_) {
+    double v[3], ahead = 0.0, across = 0.0, above = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      v[i] = label.p_I[i] - cam.pos[i];
+      ahead += v[i] * f[i];
+      across += v[i] * right[i];
+      above += v[i] * u[i];
+    }
+    int text_width = 0;
+    for (const unsigned char c : label.text) text_width += gl_.charWidth[c];
+    const double x = (cam.frustum_near * across / ahead - cam.frustum_center + half_width) /
+                     (2.0 * half_width) * width_;
+    const double y = (cam.frustum_near * above / ahead - cam.frustum_bottom) / height * height_;
+    const int left = static_cast<int>(std::lround(x - 0.5 * text_width));
+    int bottom = static_cast<int>(std::lround(y));
+    for (bool moved = true; moved;) {
+      moved = false;
+      for (const auto& b : boxes) {
+        if (left < b[1] && b[0] < left + text_width && bottom < b[2] + line &&
+            b[2] < bottom + line) {
+          bottom = b[2] + line;
+          moved = true;
+        }
+      }
+    }
+    boxes.push_back({left, left + text_width, bottom});
+    label_corners_.push_back({left, bottom});
+    label_widths_.push_back(text_width);
+  }
+}
+
+void FrameRenderer::Draw(const std::string& labels, const std::string& values, Image& out,
+                         ForcePlot* plot) {
   context_.MakeCurrent();
   const mjrRect viewport{0, 0, width_, height_};
   mjr_render(viewport, &scene_, &gl_);
+  PlaceLabels();
+  // each label as the overlay's text: white on a dark box (MuJoCo's shadow font, which its
+  // labels in the scene use, draws a black box per glyph here); the boxes first, each setting
+  // the viewport to itself, then the text in the whole picture
+  const int margin = gl_.charHeight / 4;  // as PlaceLabels' line
+  for (size_t i = 0; i < labels_.size(); ++i) {
+    const auto& [left, bottom] = label_corners_[i];
+    mjr_rectangle({left - margin, bottom - margin, label_widths_[i] + 2 * margin,
+                   gl_.charHeight + 2 * margin},
+                  0.2f, 0.2f, 0.2f, 0.7f);
+  }
+  glViewport(0, 0, width_, height_);
+  for (size_t i = 0; i < labels_.size(); ++i) {
+    const auto& [left, bottom] = label_corners_[i];
+    mjr_text(mjFONT_NORMAL, labels_[i].text.c_str(), &gl_, static_cast<float>(left) / width_,
+             static_cast<float>(bottom) / height_, 1.0f, 1.0f, 1.0f);
+  }
   if (!labels.empty() || !values.empty()) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, labels.c_str(), values.c_str(), &gl_);
+  }
+  const mjrRect corner = ForcePlotViewport(width_, height_, true);
+  if (plot && corner.width >= kMinPlotWidth && corner.height >= kMinPlotHeight) {
+    plot->Draw(corner, gl_);
   }
   out.Resize(width_, height_);
   mjr_readPixels(out.rgb.data(), nullptr, viewport, &gl_);

@@ -6,10 +6,13 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "render/force_plot.h"
 #include "render/image.h"
 #include "render/offscreen_context.h"
 #include "render/scene_setup.h"
+#include "render/task_arrows.h"
 
 namespace mmbench {
 
@@ -34,11 +37,24 @@ class FrameRenderer {
   // Adds the geoms of the tree of `root_body` (a child of the world body) at state `d`, drawn
   // with opacity `alpha` (0 to 1): a ghost of that tree at another instant.
   void AddGhost(const mjData* d, int root_body, float alpha);
-  // Adds the text `label` at `p_I` (m, world frame) of the picture.
+  // Adds `arrow` to the picture.
+  void AddArrow(const Arrow& arrow);
+  // Adds the text `label` centred over `p_I` (m, world frame) of the picture, drawn after the
+  // scene as the overlay is (MuJoCo's own labels in the scene come out as a black box per
+  // glyph off screen); a label that would overlap one added before is raised a line above it.
   void AddLabel(const std::array<double, 3>& p_I, const std::string& label);
   // Draws the picture into `out`, with the lines of `labels` and of `values` as two columns in
-  // its top-left corner (none when both are empty). std::runtime_error on an OpenGL error.
-  void Draw(const std::string& labels, const std::string& values, Image& out);
+  // its top-left corner (none when both are empty), and `plot` in its top-right corner when
+  // given (ForcePlotViewport) and the corner has room for it (kMinPlotWidth x kMinPlotHeight).
+  // std::runtime_error on an OpenGL error.
+  void Draw(const std::string& labels, const std::string& values, Image& out,
+            ForcePlot* plot = nullptr);
+  // Where the labels are drawn: each one's lower-left corner in pixels of the picture, as the
+  // last Draw placed them.
+  const std::vector<std::array<int, 2>>& label_corners() const { return label_corners_; }
+
+  // the smallest corner a plot is drawn in (pixels): a smaller one garbles its text
+  static constexpr int kMinPlotWidth = 240, kMinPlotHeight = 100;
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -47,6 +63,8 @@ class FrameRenderer {
   struct DataDeleter {
     void operator()(mjData* d) const { mj_deleteData(d); }
   };
+  // sets label_corners_ for the labels and the camera of the scene
+  void PlaceLabels();
 
   const mjModel* model_;
   int width_;
@@ -58,6 +76,13 @@ class FrameRenderer {
   mjvOption option_;
   mjvCamera camera_;
   mjrContext gl_;
+  struct Label {
+    std::array<double, 3> p_I;
+    std::string text;
+  };
+  std::vector<Label> labels_;                      // the picture's, since SetState
+  std::vector<std::array<int, 2>> label_corners_;  // where the last Draw put them (pixels)
+  std::vector<int> label_widths_;                  // their text's widths (pixels)
 };
 
 }  // namespace mmbench

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "render/task_arrows.h"
+
 namespace mmbench {
 
 double MeasuredNormalForce(const mjModel* m, const SceneIndex& index, const mjData* d) {
@@ -22,7 +24,10 @@ OverlayText FrameOverlay(const mjModel* m, const SceneIndex& index, const mjData
   char values[256];
   std::snprintf(values, sizeof(values), "%.3f s\n%s\n%.2f N\n%.2f N", d->time, controller.c_str(),
                 shown(reference.f(1)), shown(MeasuredNormalForce(m, index, d)));
-  return {"time\ncontroller\ndesired normal force\nmeasured normal force", values};
+  const ArrowLegend legend = TaskArrowLegend();
+  return {std::string("time\ncontroller\ndesired normal force\nmeasured normal force\n") +
+              legend.labels,
+          std::string(values) + "\n" + legend.values};
 }
 
 }  // namespace mmbench

@@ -1,4 +1,5 @@
-// The text on each frame: simulated time, controller, desired and measured normal force.
+// The text on each frame: simulated time, controller, desired and measured normal force, and
+// the legend of the arrows (render/task_arrows.h).
 #pragma once
 
 #include <mujoco/mujoco.h>

@@ -54,15 +54,6 @@ mjvGeom& NextGeom(mjvScene& scene) {
   return scene.geoms[scene.ngeom++];
 }
 
-void AddLabel(mjvScene& scene, const std::array<double, 3>& p_I, const std::string& label) {
-  const mjtNum size[3] = {0.05, 0.05, 0.05};
-  const float white[4] = {1.0f, 1.0f, 1.0f, 1.0f};
-  mjvGeom& g = NextGeom(scene);
-  mjv_initGeom(&g, mjGEOM_LABEL, size, p_I.data(), nullptr, white);
-  g.category = mjCAT_DECOR;
-  std::snprintf(g.label, sizeof(g.label), "%s", label.c_str());
-}
-
 void AddArrow(mjvScene& scene, const std::array<double, 3>& from, const std::array<double, 3>& to,
               double width, const std::array<float, 4>& rgba) {
   const double length = std::hypot(to[0] - from[0], to[1] - from[1], to[2] - from[2]);

@@ -1,6 +1,6 @@
 // What every picture of the scene shares, off screen (FrameRenderer) and in the viewer's window:
 // the model's copy with the renderer's visual settings, the abstract scene without the costly
-// effects, the camera of a CameraView, the font scale, and geoms added to a scene.
+// effects, the camera of a CameraView, the font scale, and arrows added to a scene.
 #pragma once
 
 #include <mujoco/mujoco.h>
@@ -47,9 +47,6 @@ int FontScale(int height);
 
 // Room for one more geom in `scene`; std::runtime_error when it is full.
 mjvGeom& NextGeom(mjvScene& scene);
-
-// Adds the text `label` at `p_I` (m, world frame) to `scene`.
-void AddLabel(mjvScene& scene, const std::array<double, 3>& p_I, const std::string& label);
 
 // Adds an arrow from `from` to `to` (m, world frame), `width` thick (m), coloured `rgba`; none
 // when it is shorter than a millimetre.

@@ -9,10 +9,10 @@
 #include <iostream>
 #include <vector>
 
+#include "render/force_plot.h"
 #include "render/overlay.h"
 #include "render/png_writer.h"
 #include "view/controls.h"
-#include "view/force_plot.h"
 #include "view/window.h"
 #include "view/window_scene.h"
 
@@ -137,7 +137,7 @@ void RunViewer(const Scene& scene, Playback& playback, const ViewerSettings& set
   WindowScene picture(scene, settings.scene_file, settings.height, settings.camera);
   Input input(picture);
   window.SetInput(&input);
-  ForcePlot plot;
+  ForcePlot plot(settings.controller);
   const bool screenshot = !settings.screenshot.empty();
 
   PlayState play;
@@ -205,8 +205,7 @@ void RunViewer(const Scene& scene, Playback& playback, const ViewerSettings& set
     }
     plot.Add(d->time, reference.f(1), MeasuredNormalForce(m, scene.index(), d));
     if (play.plot) {
-      const int w = std::min(width / 2, 640), h = std::min(height / 3, 300);
-      plot.Draw({width - w, 0, w, h}, gl);
+      plot.Draw(ForcePlotViewport(width, height), gl);
     }
 
     ++frames;

@@ -1,5 +1,7 @@
 #include "view/window_scene.h"
 
+#include "render/task_arrows.h"
+
 namespace mmbench {
 
 WindowScene::WindowScene(const Scene& scene, const std::string& scene_path, int height, int camera)
@@ -74,24 +76,15 @@ void WindowScene::MoveCamera(int action, double dx, double dy) {
 }
 
 void WindowScene::SetState(const mjData* d, double wall_force) {
-  const SceneIndex& x = scene_.index();
   mjData* shown = picture_.Sync(d);
   shown_ = shown;
   if (camera_ < 0 && !framed_) UseFree();
   mjv_updateScene(visual_.get(), shown, &option_, nullptr, &view_, mjCAT_ALL, &scene3d_);
 
-  // the wall's force on the tool, from the contact point on the wall face towards the robot
-  const mjtNum* c = d->geom_xpos + 3 * x.geom_tool;
-  const double face_y = d->geom_xpos[3 * x.geom_wall + 1];
-  const std::array<double, 3> contact{c[0], face_y, c[2]};
-  AddArrow(scene3d_, contact, {c[0], face_y - kForceScale * wall_force, c[2]}, 0.012,
-           {1.0f, 0.2f, 0.1f, 1.0f});
-  // the base's velocity, above its top
-  const mjtNum* b = d->xpos + 3 * robot_;
-  const double vx = d->qvel[x.base_dof[0]], vy = d->qvel[x.base_dof[1]];
-  const std::array<double, 3> from{b[0], b[1], 0.45};
-  AddArrow(scene3d_, from, {b[0] + kVelocityScale * vx, b[1] + kVelocityScale * vy, 0.45}, 0.02,
-           {0.2f, 0.85f, 0.3f, 1.0f});
+  // the wall's force on the tool and the base's velocity, beside the bodies
+  for (const Arrow& a : TaskArrows(scene_.model(), scene_.index(), d, wall_force)) {
+    AddArrow(scene3d_, a.from, a.to, a.width, a.rgba);
+  }
 }
 
 void WindowScene::Render(const mjrRect& viewport) { mjr_render(viewport, &scene3d_, &gl_); }

@@ -35,8 +35,8 @@ class WindowScene {
   // by dx, dy (fractions of the window's height).
   void MoveCamera(int action, double dx, double dy);
 
-  // Starts a picture of state `d` with the arrows: the wall's normal force `wall_force` (N) on
-  // the tool at its contact point, and the base's velocity.
+  // Starts a picture of state `d` with the arrows (render/task_arrows.h): the wall's normal
+  // force `wall_force` (N) on the tool, and the base's velocity.
   void SetState(const mjData* d, double wall_force);
   // Renders it into `viewport` of the window.
   void Render(const mjrRect& viewport);
@@ -45,10 +45,6 @@ class WindowScene {
   void ReadPixels(const mjrRect& viewport, Image& out);
 
  private:
-  // arrow scales: length per newton of wall force, per m/s of base velocity (m)
-  static constexpr double kForceScale = 0.02;
-  static constexpr double kVelocityScale = 1.0;
-
   void UseFree();  // the free camera, framing the robot the first time
 
   const Scene& scene_;

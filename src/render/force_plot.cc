@@ -1,14 +1,20 @@
-#include "view/force_plot.h"
+#include "render/force_plot.h"
 
 #include <algorithm>
 #include <cstdio>
 
 namespace mmbench {
 
-ForcePlot::ForcePlot(double window) : window_(window), figure_(std::make_unique<mjvFigure>()) {
+mjrRect ForcePlotViewport(int width, int height, bool top) {
+  const int w = std::min(width / 2, 640), h = std::min(height / 3, 300);
+  return {width - w, top ? height - h : 0, w, h};
+}
+
+ForcePlot::ForcePlot(const std::string& controller, double window)
+    : window_(window), figure_(std::make_unique<mjvFigure>()) {
   mjvFigure& f = *figure_;
   mjv_defaultFigure(&f);
-  std::snprintf(f.title, sizeof(f.title), "normal force (N)");
+  std::snprintf(f.title, sizeof(f.title), "%s: normal force (N)", controller.c_str());
   std::snprintf(f.xlabel, sizeof(f.xlabel), "time (s)");
   std::snprintf(f.linename[0], sizeof(f.linename[0]), "desired");
   std::snprintf(f.linename[1], sizeof(f.linename[1]), "measured");

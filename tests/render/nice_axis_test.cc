@@ -1,5 +1,5 @@
 // Round ticks for the viewer's force plot, against ranges worked by hand.
-#include "view/nice_axis.h"
+#include "render/nice_axis.h"
 
 #include <gtest/gtest.h>
 

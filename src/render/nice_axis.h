@@ -16,4 +16,10 @@ struct NiceAxis {
 // intervals (at least 1); an empty or reversed range is taken as [lo, lo + 1].
 NiceAxis MakeNiceAxis(double lo, double hi, int most);
 
+// The smallest step of 1, 2 or 5 times a power of ten that is at least `at_least` (> 0).
+double NiceStep(double at_least);
+
+// The printf format of a value that is a multiple of `step`: as many decimals as `step` needs.
+std::string NiceFormat(double step);
+
 }  // namespace mmbench

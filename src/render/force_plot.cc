@@ -62,7 +62,7 @@ void ForcePlot::Draw(const mjrRect& viewport, const mjrContext& gl) {
     high = std::max({high, s.desired, s.measured});
   }
   SetAxis(MakeNiceAxis(std::max(0.0, last - window_), std::max(window_, last), 6), 0);
-  SetAxis(MakeNiceAxis(low, high, 5), 1);
+  SetAxis(MakeNiceAxis(low, high, std::clamp(viewport.height / 60, 2, 5)), 1);  // 60 px a tick
   mjr_figure(viewport, &f, &gl);
 }
 

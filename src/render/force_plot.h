@@ -26,7 +26,8 @@ class ForcePlot {
   // Adds the forces at time `t` (s, N); a time before the last one's drops the later samples
   // (a restart or a step back in a replay).
   void Add(double t, double desired, double measured);
-  // Draws into `viewport` of the current GL context.
+  // Draws into `viewport` of the current GL context, with a force tick every 60 pixels of its
+  // height at most (2 to 5 intervals).
   void Draw(const mjrRect& viewport, const mjrContext& gl);
 
  private:

@@ -103,40 +103,49 @@ void FrameRenderer::PlaceLabels() {
   const double height = cam.frustum_top - cam.frustum_bottom;
   const double half_width = 0.5 * height * width_ / height_;
 
-  // each label centred over its point, raised a line at a time while it overlaps one before (a
-  // line: its box with margins, and a gap)
-  const int line = gl_.charHeight + 2 * (gl_.charHeight / 4) + 2;
-  label_corners_.clear();
-  label_widths_.clear();
-  std::vector<std::array<int, 3>> boxes;  // left, right, bottom of the labels placed
-  for (const Label& label : labels_) {
-    double v[3], ahead = 0.0, across = 0.0, above = 0.0;
+  // each label centred over its point
+  const int n = static_cast<int>(labels_.size());
+  label_corners_.assign(n, {0, 0});
+  label_widths_.assign(n, 0);
+  std::vector<double> centre(n);
+  for (int k = 0; k < n; ++k) {
+    double ahead = 0.0, across = 0.0, above = 0.0;
     for (int i = 0; i < 3; ++i) {
-      v[i] = label.p_I[i] - cam.pos[i];
-      ahead += v[i] * f[i];
-      across += v[i] * right[i];
-      above += v[i] * u[i];
+      const double v = labels_[k].p_I[i] - cam.pos[i];
+      ahead += v * f[i];
+      across += v * right[i];
+      above += v * u[i];
     }
-    int text_width = 0;
-    for (const unsigned char c : label.text) text_width += gl_.charWidth[c];
-    const double x = (cam.frustum_near * across / ahead - cam.frustum_center + half_width) /
-                     (2.0 * half_width) * width_;
+    for (const unsigned char c : labels_[k].text) label_widths_[k] += gl_.charWidth[c];
+    centre[k] = (cam.frustum_near * across / ahead - cam.frustum_center + half_width) /
+                (2.0 * half_width) * width_;
     const double y = (cam.frustum_near * above / ahead - cam.frustum_bottom) / height * height_;
-    const int left = static_cast<int>(std::lround(x - 0.5 * text_width));
-    int bottom = static_cast<int>(std::lround(y));
-    for (bool moved = true; moved;) {
-      moved = false;
-      for (const auto& b : boxes) {
-        if (left < b[1] && b[0] < left + text_width && bottom < b[2] + line &&
-            b[2] < bottom + line) {
-          bottom = b[2] + line;
-          moved = true;
-        }
-      }
+    label_corners_[k] = {static_cast<int>(std::lround(centre[k] - 0.5 * label_widths_[k])),
+                         static_cast<int>(std::lround(y))};
+  }
+
+  // left to right, a label that would overlap the one before (their boxes with margins, at
+  // heights less than a line apart) moved right of it; then, from the right, back inside the
+  // picture, each pushing the one before it
+  const int margin = gl_.charHeight / 4, line = gl_.charHeight + 2 * margin;
+  std::vector<int> order(n);
+  for (int k = 0; k < n; ++k) order[k] = k;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return centre[a] < centre[b]; });
+  const auto level = [&](int a, int b) {  // whether a and b are within a line in height
+    return std::abs(label_corners_[a][1] - label_corners_[b][1]) < line + 2;
+  };
+  const auto right_of = [&](int a) { return label_corners_[a][0] + label_widths_[a] + 2 * margin; };
+  for (int i = 1; i < n; ++i) {
+    const int a = order[i - 1], b = order[i];
+    if (level(a, b)) label_corners_[b][0] = std::max(label_corners_[b][0], right_of(a) + 2);
+  }
+  for (int i = n - 1; i >= 0; --i) {
+    const int b = order[i];
+    int limit = width_ - margin - label_widths_[b];
+    if (i + 1 < n && level(b, order[i + 1])) {
+      limit = std::min(limit, label_corners_[order[i + 1]][0] - 2 - 2 * margin - label_widths_[b]);
     }
-    boxes.push_back({left, left + text_width, bottom});
-    label_corners_.push_back({left, bottom});
-    label_widths_.push_back(text_width);
+    label_corners_[b][0] = std::max(margin, std::min(label_corners_[b][0], limit));
   }
 }
 

@@ -41,7 +41,8 @@ class FrameRenderer {
   void AddArrow(const Arrow& arrow);
   // Adds the text `label` centred over `p_I` (m, world frame) of the picture, drawn after the
   // scene as the overlay is (MuJoCo's own labels in the scene come out as a black box per
-  // glyph off screen); a label that would overlap one added before is raised a line above it.
+  // glyph off screen); labels that would overlap are set side by side, left to right as their
+  // points are, all inside the picture.
   void AddLabel(const std::array<double, 3>& p_I, const std::string& label);
   // Draws the picture into `out`, with the lines of `labels` and of `values` as two columns in
   // its top-left corner (none when both are empty), and `plot` in its top-right corner when

@@ -67,8 +67,7 @@ std::vector<Arrow> TaskArrows(const mjModel* m, const SceneIndex& index, const m
 
 ArrowLegend TaskArrowLegend() {
   static_assert(kForceArrowScale == 0.02 && kVelocityArrowScale == 1.0, "the legend's scales");
-  return {"red arrow\ngreen arrow",
-          "wall force on the tool, 2 cm per N\nbase velocity, 1 m per m/s"};
+  return {"wall force arrow (red)\nbase velocity arrow (green)", "2 cm per N\n1 m per m/s"};
 }
 
 }  // namespace mmbench

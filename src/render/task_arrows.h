@@ -31,7 +31,8 @@ struct Arrow {
 std::vector<Arrow> TaskArrows(const mjModel* m, const SceneIndex& index, const mjData* d,
                               double wall_force);
 
-// The legend's lines, two columns as the overlay's: which colour is which arrow, and its scale.
+// The legend's lines, two columns as the overlay's: which arrow is which colour, and its scale
+// (the values short, so that the overlay leaves the picture's right half free for the plot).
 struct ArrowLegend {
   const char* labels;
   const char* values;

@@ -152,14 +152,20 @@ TEST(PicturePartsTest, ALabelIsTextNotABoxPerGlyph) {
   EXPECT_GT(white, 20);
   EXPECT_LT(white, box / 2);
   EXPECT_LT(black, box / 50) << black << " black of " << box << " pixels";
-  EXPECT_EQ(renderer.label_corners().size(), 1u);
+  ASSERT_EQ(renderer.label_corners().size(), 1u);
+  const int margin = renderer.label_corners()[0][0] - x0;  // of the box, left of the text
 
-  // a second label at the same point is raised above the first, clear of it
+  // a second label at the same point is set beside the first, clear of its box, at its height
   Labelled(renderer, start.get(), {"t = 28.6 s", "t = 29.2 s"}, view.lookat);
   const auto& corners = renderer.label_corners();
   ASSERT_EQ(corners.size(), 2u);
-  EXPECT_EQ(corners[0][0], corners[1][0]);
-  EXPECT_GE(corners[1][1] - corners[0][1], y1 - y0 + 1);
+  EXPECT_EQ(corners[0][1], corners[1][1]);
+  EXPECT_GE(corners[1][0] - corners[0][0], x1 - x0 + 1);
+  // labels at the picture's right edge are moved back inside it, side by side
+  Labelled(renderer, start.get(), {"t = 28.6 s", "t = 29.2 s"}, {view.lookat[0] + 1.2, 0.0, 0.8});
+  ASSERT_EQ(renderer.label_corners().size(), 2u);
+  EXPECT_LE(renderer.label_corners()[1][0] - margin + (x1 - x0 + 1), text.width);
+  EXPECT_GE(renderer.label_corners()[1][0] - renderer.label_corners()[0][0], x1 - x0 + 1);
 }
 
 TEST(PicturePartsTest, EveryFrameCarriesTheForcePlot) {

@@ -187,6 +187,7 @@ add_library(mmbench_report
   src/report/markdown.cc
   src/report/folder.cc
   src/report/parts.cc
+  src/report/figure_order.cc
   src/report/report.cc
 )
 target_link_libraries(mmbench_report PUBLIC mmbench_core)
@@ -201,6 +202,9 @@ add_library(mmbench_render
   src/render/png_reader.cc
   src/render/frame_grid.cc
   src/render/overlay.cc
+  src/render/nice_axis.cc
+  src/render/force_plot.cc
+  src/render/task_arrows.cc
   src/render/frame_capture.cc
   src/render/composite.cc
   src/render/video.cc
@@ -218,8 +222,6 @@ add_library(mmbench_view
   src/view/window.cc
   src/view/window_scene.cc
   src/view/controls.cc
-  src/view/force_plot.cc
-  src/view/nice_axis.cc
   src/view/live_playback.cc
   src/view/replay_playback.cc
   src/view/viewer.cc

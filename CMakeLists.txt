@@ -117,6 +117,7 @@ add_library(mmbench_core SHARED
   src/sim/floor_input.cc
   src/sim/episode.cc
   src/sim/stop_request.cc
+  src/sim/time_limit.cc
   src/sim/run_scenario.cc
   src/record/timeseries.cc
   src/record/output_dir.cc
@@ -248,7 +249,8 @@ if(MMBENCH_SANITIZE OR MMBENCH_FUZZ)
 elseif(pybind11_FOUND)
   pybind11_add_module(mmbench_python MODULE NO_EXTRAS
     src/python/module.cc src/python/py_controller.cc src/python/dynamic_section.cc
-    src/python/environment.cc src/python/run_result.cc src/python/interrupt.cc)
+    src/python/environment.cc src/python/run_result.cc src/python/interrupt.cc
+    src/python/controller_watchdog.cc)
   target_link_libraries(mmbench_python PRIVATE mmbench_core)
   set(MMBENCH_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/mmbench)
   set_target_properties(mmbench_python PROPERTIES OUTPUT_NAME _mmbench

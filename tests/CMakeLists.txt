@@ -24,7 +24,8 @@ mmbench_test(model_test model/nominal_model_test.cc model/coupling_test.cc
 mmbench_test(scene_test scene/wall_test.cc scene/wall_law_test.cc scene/link_wall_test.cc
              scene/arm_geometry_test.cc)
 mmbench_test(sim_test sim/hold_test.cc sim/experiment_test.cc sim/task_reference_test.cc
-             sim/base_motion_test.cc sim/sensor_noise_test.cc sim/suspension_test.cc)
+             sim/base_motion_test.cc sim/sensor_noise_test.cc sim/suspension_test.cc
+             sim/time_limit_test.cc)
 mmbench_test(sensors_test sensors/error_channel_test.cc sim/sensor_models_test.cc
              support/allocation_counter.cc)
 mmbench_test(cli_test cli/cli_test.cc cli/input_test.cc cli/exit_codes_test.cc)
@@ -194,7 +195,7 @@ if(TARGET mmbench_python)
              COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/python_route_test.sh
                      ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
     set_tests_properties(python_route PROPERTIES TIMEOUT 900 LABELS long SKIP_RETURN_CODE 77)
-    foreach(name run ablation controller environment)
+    foreach(name run ablation controller environment interrupt)
       add_test(NAME python_${name}
                COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider
                        ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${name}.py)

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <thread>
 
@@ -43,17 +42,6 @@ std::string Identity(const std::vector<RunSpec>& specs, const std::string& times
   if (watch) text += "watch=" + watch->Identity() + "\n";
   for (const RunSpec& spec : specs) text += spec.dir + "\n" + ResolvedYaml(spec.scenario);
   return "ablation " + Hex(Fnv1a64(text));
-}
-
-// the metrics of a run that an interrupted ablation finished, if it did
-std::optional<RunMetrics> FinishedRun(const std::filesystem::path& metrics_json) {
-  std::ifstream in(metrics_json);
-  if (!in) return std::nullopt;
-  try {
-    return MetricsFromJson(nlohmann::json::parse(in));
-  } catch (const nlohmann::json::exception&) {
-    return std::nullopt;
-  }
 }
 
 std::string ProvenanceLine(const std::string& software, const std::vector<std::string>& names,
@@ -148,7 +136,7 @@ Ablation RunAblation(const AblationOptions& o) {
   std::vector<RunSpec> todo_specs;
   for (const size_t i : order) {
     const std::filesystem::path dir = std::filesystem::path(out.staging()) / specs[i].dir;
-    if (const std::optional<RunMetrics> done = FinishedRun(dir / "metrics.json")) {
+    if (const std::optional<RunMetrics> done = FinishedRun((dir / "metrics.json").string())) {
       a.runs[i].metrics = *done;
     } else {
       std::filesystem::remove_all(dir);  // what it left of the run: a time series, a temporary

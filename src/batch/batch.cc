@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -72,6 +73,19 @@ class GuardedWatcher final : public EpisodeObserver {
 };
 
 }  // namespace
+
+std::optional<RunMetrics> FinishedRun(const std::string& metrics_json, const std::string& under) {
+  std::ifstream in(metrics_json);
+  if (!in) return std::nullopt;
+  try {
+    const nlohmann::json j = nlohmann::json::parse(in);
+    RunMetrics m = MetricsFromJson(under.empty() ? j : j.at(under));
+    if (m.status.time_limit > 0.0) return std::nullopt;  // says nothing of the run
+    return m;
+  } catch (const nlohmann::json::exception&) {
+    return std::nullopt;
+  }
+}
 
 void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progress& progress) {
   if (plan.runs == 0) {  // a resumed batch with every run done: say so, build nothing

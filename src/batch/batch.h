@@ -6,6 +6,7 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -77,6 +78,13 @@ void RunBatch(const BatchPlan& plan, int jobs, const RunDone& done, const Progre
 std::vector<RunOutcome> RunBatch(const std::vector<Scenario>& scenarios,
                                  const std::vector<RunSpec>& specs, int jobs, OutputDir& out,
                                  const Progress& progress, const WatchRun& watch = nullptr);
+
+// The metrics of a run that an interrupted batch finished, read from its `metrics_json` (at its
+// root, or under the key `under`): nullopt when it is not there or not whole, or when a
+// wall-clock limit stopped the run (a resumed batch runs it again, under its own limit if any: a
+// limit tells nothing of the run).
+std::optional<RunMetrics> FinishedRun(const std::string& metrics_json,
+                                      const std::string& under = "");
 
 // Progress on stderr with an ETA: on a terminal one line rewritten in place, otherwise a line
 // at every 10 % of the runs or 30 s, and at the end. `already_done` runs (resumed) are added to

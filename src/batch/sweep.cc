@@ -428,7 +428,7 @@ SweepReport RunSweep(const SweepOptions& o) {
   for (size_t i = o.shard - 1; i < total; i += o.shards) {
     ++report.total;
     const std::string run_dir = dir + "/runs/" + SweepRunAt(sweep, i).id;
-    if (fs::exists(run_dir + "/metrics.json")) {
+    if (FinishedRun(run_dir + "/metrics.json", "metrics")) {
       ++report.skipped;
     } else {
       fs::remove_all(run_dir);  // what an interrupted run may have left: a temporary file

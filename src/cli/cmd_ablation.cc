@@ -1,4 +1,5 @@
 // mmbench ablation [SCENARIO...] [--controllers C1,C2,C3,C4] [--seeds N] [--jobs J] [--out DIR]
+//   [--time-limit S]
 //   [--render [--fps 30] [--size 640x360] [--camera NAME] [--from T0] [--to T1] [--composite ...]]
 #include <fstream>
 #include <iostream>
@@ -28,6 +29,7 @@ void SetupAblationCommand(CLI::App& app) {
       ->capture_default_str()
       ->check(WholeIn(1, kMaxAblationRuns));
   cmd->add_option("--jobs", o->jobs, "threads (default: every core)")->check(WholeIn(1, kMaxJobs));
+  AddTimeLimitOption(cmd);
   cmd->add_option("--out", o->out,
                   "output directory (appears when complete; the same command resumes a crash)")
       ->capture_default_str();

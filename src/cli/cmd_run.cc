@@ -1,5 +1,5 @@
 // mmbench run SCENARIO [--out DIR] [--seed N] [--controller ID] [--set key=value ...]
-//   [--render ...]
+//   [--time-limit S] [--render ...]
 #include "cli/cmd_run.h"
 
 #include <iostream>
@@ -83,6 +83,7 @@ void SetupRunCommand(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* cmd = app.add_subcommand("run", "run one scenario and record its time series");
   AddRunOptions(cmd, *o);
+  AddTimeLimitOption(cmd);
   CLI::Option* render = cmd->add_flag("--render", o->render.enabled,
                                       "also render frames, video and composite (see render)");
   AddRenderOptions(cmd, o->render, render);

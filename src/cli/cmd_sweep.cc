@@ -1,4 +1,5 @@
-// mmbench sweep FILE --out DIR [--jobs J] [--shard K/N]; mmbench merge DIR... --out DIR
+// mmbench sweep FILE --out DIR [--jobs J] [--shard K/N] [--time-limit S];
+// mmbench merge DIR... --out DIR
 #include <iostream>
 #include <memory>
 
@@ -17,6 +18,7 @@ void SetupSweepCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "output directory (re-running resumes it)")->required();
   cmd->add_flag("--force", o->force, kForceHelp);
   cmd->add_option("--jobs", o->jobs, "threads (default: every core)")->check(WholeIn(1, kMaxJobs));
+  AddTimeLimitOption(cmd);
   cmd->add_option("--shard", *shard, "run only shard K of N: the runs with index % N == K-1")
       ->capture_default_str();
   cmd->callback([o, shard] {

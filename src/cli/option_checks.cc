@@ -7,6 +7,7 @@
 #include <string>
 
 #include "config/data_dir.h"
+#include "sim/time_limit.h"
 
 namespace mmbench {
 
@@ -40,6 +41,15 @@ CLI::Validator NumberIn(double lo, double hi) {
         return std::string();
       },
       range);
+}
+
+CLI::Option* AddTimeLimitOption(CLI::App* cmd) {
+  return cmd
+      ->add_option_function<double>(
+          "--time-limit", [](double seconds) { SetTimeLimit(seconds); },
+          "stop each run after SECONDS of wall-clock time: it ends failed, naming the limit "
+          "(a resumed ablation or sweep runs it again)")
+      ->check(NumberIn(kMinTimeLimit, kMaxTimeLimit));
 }
 
 CLI::Validator DataFile() {

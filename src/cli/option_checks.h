@@ -17,6 +17,10 @@ CLI::Validator WholeIn(std::uint64_t lo, std::uint64_t hi);
 // A finite number from `lo` to `hi`.
 CLI::Validator NumberIn(double lo, double hi);
 
+// --time-limit SECONDS of the commands that run episodes: each run's wall-clock limit
+// (sim/time_limit.h), set as the option is read.
+CLI::Option* AddTimeLimitOption(CLI::App* cmd);
+
 // A file argument found from the current folder, else under mmbench's own data
 // (FindDataFile: scenarios/... and models/... of an installed mmbench from any folder).
 CLI::Validator DataFile();

@@ -511,6 +511,7 @@ nlohmann::json ToJson(const RunMetrics& m) {
   if (m.status.stopped()) {
     status["time"] = m.status.time;
     status["reason"] = m.status.reason;
+    if (m.status.time_limit > 0.0) status["time_limit"] = m.status.time_limit;
   }
   if (!m.health.reasons.empty()) status["reasons"] = m.health.reasons;
   nlohmann::json events = nlohmann::json::array();
@@ -576,6 +577,7 @@ RunMetrics MetricsFromJson(const nlohmann::json& j) {
   if (m.status.stopped()) {
     m.status.time = status.at("time").get<double>();
     m.status.reason = status.at("reason").get<std::string>();
+    m.status.time_limit = status.value("time_limit", 0.0);
   }
   if (status.contains("reasons")) {
     m.health.reasons = status.at("reasons").get<std::vector<std::string>>();

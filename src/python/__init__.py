@@ -88,12 +88,13 @@ class Run:
         return pandas.DataFrame(self.array, columns=self.columns)
 
 
-def run(scenario, controller=None, seed=None, overrides=None):
-    """Runs a scenario (a Scenario or a path) as `mmbench run` does, without writing files."""
+def run(scenario, controller=None, seed=None, overrides=None, time_limit=None):
+    """Runs a scenario (a Scenario or a path) as `mmbench run` does, without writing files.
+    time_limit: seconds of wall-clock time after which the run ends failed, naming the limit."""
     if not isinstance(scenario, Scenario):
         scenario = Scenario(scenario)
     sets = scenario.overrides + _sets(overrides)
-    raw = _mmbench.run(scenario.path, sets, controller or "", seed)
+    raw = _mmbench.run(scenario.path, sets, controller or "", seed, time_limit)
     _warn_windows(raw)
     return Run(raw)
 
@@ -148,18 +149,21 @@ def read_summary(folder):
 
 
 def ablation(scenarios=(), controllers=("C1", "C2", "C3", "C4"), seeds=10, out="out/ablation",
-             jobs=0, force=False, timeseries="first", overrides=None, baselines=()):
-    """`mmbench ablation` (same folder, same numbers); progress on stderr. Returns the summary."""
+             jobs=0, force=False, timeseries="first", overrides=None, baselines=(),
+             time_limit=None):
+    """`mmbench ablation` (same folder, same numbers); progress on stderr. Returns the summary.
+    time_limit: each run's, as `--time-limit`."""
     out = os.fspath(out)
     _mmbench.ablation([os.fspath(s) for s in scenarios], list(controllers), seeds, jobs, out, force,
-                      timeseries, _sets(overrides), list(baselines))
+                      timeseries, _sets(overrides), list(baselines), time_limit)
     return read_summary(out)
 
 
-def sweep(file, out, jobs=0, shard="1/1", force=False):
-    """`mmbench sweep`; progress on stderr. Returns the run counts and the summary."""
+def sweep(file, out, jobs=0, shard="1/1", force=False, time_limit=None):
+    """`mmbench sweep`; progress on stderr. Returns the run counts and the summary.
+    time_limit: each run's, as `--time-limit`."""
     out = os.fspath(out)
-    report = _mmbench.sweep(os.fspath(file), out, jobs, shard, force)
+    report = _mmbench.sweep(os.fspath(file), out, jobs, shard, force, time_limit)
     report["summary"] = read_summary(out)
     return report
 

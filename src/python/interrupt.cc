@@ -12,6 +12,7 @@ void OnSigint(int) {
     return;
   }
   RequestStop();
+  PyErr_SetInterruptEx(SIGINT);  // async-signal-safe
 }
 
 }  // namespace
@@ -32,6 +33,10 @@ SigintStops::SigintStops() {
 
 SigintStops::~SigintStops() {
   if (installed_) sigaction(SIGINT, &before_, nullptr);
+}
+
+void ThrowPendingSignals() {
+  if (PyErr_CheckSignals() != 0) throw py::error_already_set();
 }
 
 }  // namespace mmbench

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "controllers/plugin.h"
+#include "python/controller_watchdog.h"
 #include "python/dynamic_section.h"
 #include "scenario/load.h"
 
@@ -96,6 +97,7 @@ class PyController final : public Controller {
   PyController(py::handle cls, const DynamicSection& params) {
     py::gil_scoped_acquire gil;
     params_ = ParamsDict(params);
+    const ControllerCall call;
     self_ = cls();
   }
   ~PyController() override {
@@ -151,8 +153,12 @@ class PyController final : public Controller {
     py::gil_scoped_acquire gil;
     try {
       state_.attr("t") = state.t;
-      const auto out = py::array_t<double, py::array::forcecast>::ensure(
-          self_.attr("update")(state_, reference_, model_));
+      py::object torques;
+      {
+        const ControllerCall call;  // only the controller's own code
+        torques = self_.attr("update")(state_, reference_, model_);
+      }
+      const auto out = py::array_t<double, py::array::forcecast>::ensure(torques);
       if (!out || out.ndim() != 1 || out.shape(0) != tau.size()) {
         failure_ = "update must return " + std::to_string(tau.size()) +
                    " joint torques (a sequence of floats)";
@@ -176,6 +182,7 @@ class PyController final : public Controller {
   void Call(const char* method, const py::object& arg) {
     if (!py::hasattr(self_, method)) return;
     try {
+      const ControllerCall call;
       self_.attr(method)(arg);
     } catch (py::error_already_set& e) {
       throw std::runtime_error(std::string("Python controller's ") + method + " failed:\n" +

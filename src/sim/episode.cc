@@ -13,6 +13,7 @@
 #include "sim/plant_io.h"
 #include "sim/stop_request.h"
 #include "sim/task_reference.h"
+#include "sim/time_limit.h"
 #include "sim/wall_contact.h"
 
 namespace mmbench {
@@ -117,6 +118,7 @@ struct Episode::State {
   Controller& controller;
   Timeseries* record;
   EpisodeObserver* observer;
+  EpisodeDeadline deadline;  // from before the controller is configured
   std::unique_ptr<mjData, DataDeleter> data;
   WallContact wall;
   FloorInput floor;
@@ -207,6 +209,14 @@ bool Episode::Step() {
   State& e = *state_;
   if (e.Begin()) {
     e.controller.Update(e.measured, e.reference, e.tau);
+    // the wall-clock limit, read at every tick (a hung Python controller's update is stopped
+    // from outside, python/controller_watchdog.h)
+    if (e.deadline.Passed()) {
+      const double limit = e.deadline.limit();
+      e.result.status = {"failed", e.data->time, TimeLimitReason(limit, e.data->time), limit};
+      ++e.k;
+      return true;
+    }
     if (const char* why = e.controller.Failure()) {
       e.result.status = {"failed", e.data->time, why};
       ++e.k;

@@ -16,12 +16,14 @@
 namespace mmbench {
 
 // How a run ended: "ok", "diverged" at `time` for `reason`, "failed" at `time` when the controller
-// reported a failure (Controller::Failure, its text the reason), or (set by the metrics' health
-// checks) "degraded" for `reason`. A diverged or failed run stopped early and is never scored.
+// reported a failure (Controller::Failure, its text the reason) or the run's wall-clock limit
+// passed (sim/time_limit.h; `time_limit` that limit), or (set by the metrics' health checks)
+// "degraded" for `reason`. A diverged or failed run stopped early and is never scored.
 struct RunStatus {
   std::string state = "ok";
   double time = 0.0;
   std::string reason;
+  double time_limit = 0.0;  // the wall-clock limit (s) that stopped the run, else 0
   bool ok() const { return state == "ok"; }
   bool diverged() const { return state == "diverged"; }
   bool failed() const { return state == "failed"; }

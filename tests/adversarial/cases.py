@@ -508,6 +508,72 @@ case("sigint_then_resume_ablation",
      f"$MM ablation {HOLD} --controllers joint_pd --seeds 80 --jobs 1 --set duration=20 --out o"
      " && test -f o/summary.json", 0, "", leaves=("o", "o/**"), timeout=90)
 
+# a run's wall-clock limit: a run past it fails naming it; bad values refused naming the option;
+# a resumed ablation or sweep runs again what a limit stopped
+case("time_limit_run", f"$MM run {HOLD} --set duration=3600 --time-limit 0.5 --out o", 3,
+     r"failed at t = [0-9.]+ s: wall-clock limit of 0\.5 s reached at t = [0-9.]+ s",
+     leaves=("o", "o/*"), timeout=30)
+case("time_limit_ablation", f"$MM ablation {HOLD} --controllers joint_pd --seeds 2 "
+     "--set duration=3600 --time-limit 0.3 --out o && "
+     "grep -c '\"time_limit\": 0.3' o/runs/hold/joint_pd/seed_*/metrics.json", 0,
+     "seed_1/metrics.json:1\n.*seed_2/metrics.json:1",
+     leaves=("o", "o/**"), timeout=30)
+for command, args in [("run", f"{HOLD}"), ("ablation", f"{HOLD} --seeds 1"),
+                      ("sweep", "tiny.yaml")]:
+    for name, value in [("zero", "0"), ("negative", "-1"), ("nan", "nan"), ("inf", "inf"),
+                        ("text", "soon"), ("tiny", "1e-9")]:
+        case(f"time_limit_{command}_{name}", f"$MM {command} {args} --time-limit {value} --out o",
+             2, f"--time-limit.*'{value}'", setup=SWEEP)
+case("time_limit_then_resume_sweep",
+     "$MM sweep tiny.yaml --out o --jobs 1 --time-limit 0.001 && false || "
+     "$MM sweep tiny.yaml --out o --jobs 1", 0,
+     r"1 runs in this shard, 0 already done, 1 run now \(0 failed",
+     setup=SWEEP.replace("duration=0.02", "duration=2"), leaves=("o", "o/**"), timeout=60)
+case("time_limit_then_resume_ablation",
+     f"set -m; $MM ablation {HOLD} --controllers joint_pd --seeds 4 --jobs 1 --set duration=40 "
+     "--time-limit 0.1 --out o & "
+     "until test -e .o.mmbench-partial/runs/hold/joint_pd/seed_1/metrics.json; do sleep 0.01; "
+     "done; kill -KILL $!; wait $!; grep -q time_limit "
+     ".o.mmbench-partial/runs/hold/joint_pd/seed_1/metrics.json && "
+     f"$MM ablation {HOLD} --controllers joint_pd --seeds 4 --jobs 1 --set duration=40 --out o "
+     "&& ! grep -l time_limit o/runs/hold/joint_pd/seed_*/metrics.json", 0, "",
+     leaves=("o", "o/**"), timeout=120)
+
+# a Python controller that hangs: the first Ctrl-C stops it (KeyboardInterrupt, and the script
+# goes on), and so does a run's wall-clock limit
+HANG = ("cat > hang.py <<EOF\nimport sys, time, mmbench\n"
+        "class Hang(mmbench.Controller):\n"
+        "    def update(self, state, reference, model):\n"
+        "        print('hanging', flush=True)\n"
+        "        {body}\n"
+        "mmbench.register_controller('hang', Hang)\n"
+        "try:\n    {call}\nexcept KeyboardInterrupt:\n    print('KeyboardInterrupt')\n"
+        "print('went on')\nEOF")
+HANG_ABLATION = (f"mmbench.ablation(['{HOLD}'], controllers=['hang'], seeds=2, jobs={{jobs}}, "
+                 "out='o'{limit})")
+for name, body, call in [
+        ("run_loop", "while True: pass", f"mmbench.run('{HOLD}', controller='hang')"),
+        ("run_sleep", "time.sleep(1e9)", f"mmbench.run('{HOLD}', controller='hang')"),
+        ("ablation_loop", "while True: pass", HANG_ABLATION.format(jobs=1, limit="")),
+        ("ablation_polling", "while True: time.sleep(0.01)",
+         HANG_ABLATION.format(jobs=2, limit=""))]:
+    case(f"python_hang_{name}_ctrl_c", "set -m; $PY hang.py > log & "
+         "until grep -q hanging log; do sleep 0.02; done; sleep 0.3; kill -INT $!; wait $!; "
+         "echo exit=$?; cat log; test ! -e o", 0, "exit=0(.|\n)*KeyboardInterrupt\nwent on",
+         setup=HANG.format(body=body, call=call),
+         leaves=("hang.py", "log", ".o.mmbench-partial", ".o.mmbench-partial/**"), timeout=30)
+for name, call in [("run", f"print(mmbench.run('{HOLD}', controller='hang', "
+                           "time_limit=0.5).status['reason'])"),
+                   ("ablation", HANG_ABLATION.format(jobs=2, limit=", time_limit=0.5") +
+                    "; print(open('o/runs/hold/hang/seed_2/metrics.json').read())")]:
+    case(f"python_hang_{name}_time_limit", "$PY hang.py", 0,
+         "wall-clock limit of 0.5 s reached at t = 0 s(.|\n)*went on",
+         setup=HANG.format(body="while True: pass", call=call),
+         leaves=("hang.py", "o", "o/**"), timeout=30)
+for name, value in [("nan", "float('nan')"), ("negative", "-1"), ("zero", "0")]:
+    python(f"time_limit_{name}", f"mmbench.run('{HOLD}', time_limit={value})", 1,
+           "InputError: time_limit: must be a number of seconds")
+
 # the wall's law and the tool: non-finite or out-of-range values refused, a tool that is no sphere
 for key, value, why in [("robot.tool_radius", "nan", "must be a number"),
                         ("robot.tool_radius", "inf", "must be"),

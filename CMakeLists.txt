@@ -149,6 +149,7 @@ add_library(mmbench_core SHARED
   src/robot_import/nominal_urdf.cc
   src/robot_import/task_layout.cc
   src/robot_import/hand_reach.cc
+  src/robot_import/fitted_gains.cc
   src/robot_import/import.cc
   src/robot_import/visuals_onto.cc
   controllers/joint_pd_hold.cc

@@ -155,6 +155,11 @@ void SetupImportUrdfCommand(CLI::App& app) {
       std::cout << "joint PD hold (wn " << FormatDouble(kHoldNaturalFrequency) << " rad/s, zeta "
                 << FormatDouble(kHoldDampingRatio) << "): kp [" << list(s.kp) << "], kd ["
                 << list(s.kd) << "]\n";
+      const TaskGains& g = s.task_gains;
+      std::cout << "task-space gains (the UR5e's natural frequency and damping ratio per axis at "
+                   "the paper's gains): K_d ["
+                << list({g.K_d.begin(), g.K_d.end()}) << "], D_d ["
+                << list({g.D_d.begin(), g.D_d.end()}) << "]\n";
     }
     if (s.scenario) {
       const TaskLayout& l = s.layout;

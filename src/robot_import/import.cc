@@ -4,6 +4,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -53,33 +54,6 @@ std::string JointDynamics(const ArmTree& arm, std::optional<double>& damping,
          " <dynamics> as robot.joint_damping " + FormatDouble(*damping) +
          " N m s/rad and robot.joint_friction " + FormatDouble(*friction) +
          " N m (scene.xml keeps each joint's own)";
-}
-
-// kp_i = m_i wn^2, kd_i = 2 zeta wn m_i with m_i = 1 / (M(q0)^-1)_ii of the nominal model (see
-// import.h)
-void HoldGains(const std::string& nominal_urdf, const ArmTree& arm, const std::vector<double>& q0,
-               double armature, std::vector<double>& kp, std::vector<double>& kd) {
-  NominalModelOptions options;
-  options.root_link = arm.root;
-  options.armature.assign(q0.size(), armature);
-  const NominalModel model = NominalModel::FromUrdfFile(nominal_urdf, options);
-  NominalDynamics dynamics(model);
-  NominalTerms terms;
-  terms.Resize(model.dof());
-  const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(q0.data(), q0.size());
-  dynamics.Compute(q, Eigen::VectorXd::Zero(q.size()), terms);
-  const double wn = kHoldNaturalFrequency, zeta = kHoldDampingRatio;
-  const auto rounded = [](double x) {  // 4 significant digits: a design value, not a measurement
-    char text[32];
-    std::snprintf(text, sizeof(text), "%.4g", x);
-    return std::strtod(text, nullptr);
-  };
-  const Eigen::MatrixXd M_inv = terms.M.inverse();
-  for (int i = 0; i < model.dof(); ++i) {
-    const double m = 1.0 / M_inv(i, i);
-    kp.push_back(rounded(std::clamp(m * wn * wn, 0.0, kMaxJointPdKp)));
-    kd.push_back(rounded(std::clamp(2.0 * zeta * wn * m, 0.0, kMaxJointPdKd)));
-  }
 }
 
 std::vector<double> EffortLimits(const ArmTree& arm) {
@@ -146,6 +120,23 @@ void WriteHold(const ArmTree& arm, const std::vector<double>& q, const ImportSum
   WriteFileAtomic(path, std::string(y.c_str()) + "\n");
 }
 
+// The rule and the figures of the fitted task-space gains, for scenario.yaml's header.
+std::string TaskGainsComment(const TaskGains& g) {
+  const auto figures = [](const std::array<double, 6>& xs) {
+    std::string text;
+    for (double x : xs)
+      text += (text.empty() ? "" : ", ") + FormatDouble(std::round(x * 1e4) / 1e4);
+    return "[" + text + "]";
+  };
+  return "task_control.K_d and D_d fitted to the arm (docs/robot_import.md#gains): per task "
+         "axis, the UR5e's\nnatural frequency and damping ratio at the paper's gains kept, "
+         "K_i = K_paper,i r_i and\nD_i = D_paper,i r_i with r_i = Lambda_ii / Lambda_UR5e,ii, "
+         "Lambda = (J M^-1 J^T)^-1 of the nominal\nmodel at initial_q in the mount frame "
+         "(armature included; the UR5e's at its start, with\nits plant's armature 0.1): "
+         "Lambda_ii " +
+         figures(g.lambda) + ",\nLambda_UR5e,ii " + figures(g.lambda_ref) + " (kg; kg m^2).";
+}
+
 // The paper's high-dynamic scenario (`task`) on the imported arm: its robot section the
 // import's, with the start configuration and the wall of `layout`, the hold gains for the
 // null-space term of arms with more than six joints, the URDF's joint speed limits.
@@ -179,6 +170,9 @@ void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& la
   }
   root["joint_pd"]["kp"] = list(summary.kp);
   root["joint_pd"]["kd"] = list(summary.kd);
+  const TaskGains& g = summary.task_gains;
+  root["task_control"]["K_d"] = list({g.K_d.begin(), g.K_d.end()});
+  root["task_control"]["D_d"] = list({g.D_d.begin(), g.D_d.end()});
   root["metrics"]["joint_speed_limits"] = list(SpeedLimits(arm));
   root["wall"]["face_y"] = FormatDouble(layout.face_y);
   YAML::Emitter y;
@@ -189,7 +183,8 @@ void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& la
                      "gains) on it, with its robot section, initial_q solved so that the tool\n"
                      "starts where the UR5e's does, joint_pd's gains (the null-space term of an "
                      "arm of more\nthan six joints) and the URDF's joint speed limits "
-                     "(docs/robot_import.md#the-task).")
+                     "(docs/robot_import.md#the-task).\n" +
+                     TaskGainsComment(g))
     << root;
   WriteFileAtomic(path, std::string(y.c_str()) + "\n");
 }
@@ -313,7 +308,15 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
     }
     summary.layout = layout;
     summary.start_given = !o.initial_q.empty();
-    HoldGains(out.File("robot.urdf"), arm, layout.initial_q, o.armature, summary.kp, summary.kd);
+    HoldGains(out.File("robot.urdf"), arm.root, layout.initial_q, o.armature, summary.kp,
+              summary.kd);
+    // the UR5e's task inertia as its plant has it (Menagerie's armature), the arm's with its own
+    const TaskControlConfig& paper = TaskControlOf(task.controller_sections);
+    summary.task_gains =
+        FitTaskGains(paper.K_d, paper.D_d,
+                     TaskInertia(task.robot.nominal_urdf, task.robot.nominal_root_link,
+                                 task.robot.initial_q, kDefaultArmature),
+                     TaskInertia(out.File("robot.urdf"), arm.root, layout.initial_q, o.armature));
     WriteWipe(arm, o.task, layout, summary, damping, friction, out.File("scenario.yaml"));
     WriteHold(arm, layout.initial_q, summary, damping, friction, out.File("hold.yaml"));
     for (const char* file : {"scenario.yaml", "hold.yaml"}) {

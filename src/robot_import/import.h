@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "config/data_dir.h"
+#include "robot_import/fitted_gains.h"
 #include "robot_import/mesh_convert.h"
 #include "robot_import/task_layout.h"
 
@@ -21,16 +22,6 @@ namespace mmbench {
 // models/scene.xml gives it. A URDF carries none, and on an arm's bare rigid bodies the task-space
 // controllers at 125 Hz can shake a light wrist apart (docs/robot_import.md).
 inline constexpr double kDefaultArmature = 0.1;
-// The joint-PD hold of the scenario: per joint, kp = m wn^2 and kd = 2 zeta wn m with
-// m = 1 / (M^-1)_ii, M the nominal joint-space inertia at initial_q (armature included): the
-// inertia the joint meets when the others give way, never more than M_ii. Each joint is then
-// critically damped at wn or faster, well below the control rate (wn T = 0.16 at 125 Hz); M_ii
-// itself can be far more than an arm with parallel axes (the UR5e's at zeros) lets one joint
-// see, and its gains shake such an arm apart at 125 Hz. Rounded to 4 digits, clipped to the
-// scenario's ranges of kp and kd.
-inline constexpr double kHoldNaturalFrequency = 20.0;  // wn (rad/s)
-inline constexpr double kHoldDampingRatio = 1.0;       // zeta (-)
-
 struct ImportOptions {
   std::string urdf;
   std::string out;
@@ -62,6 +53,7 @@ struct ImportSummary {
   double tool_offset = 0.0;          // mmbench's tool along the tool link's z (m): past the hand
   double armature = 0.0;             // on every moving joint (kg m^2; kg)
   std::vector<double> kp, kd;        // the scenario's hold gains (when it was written)
+  TaskGains task_gains;              // its task-space gains, fitted to the arm (when written)
   std::string dynamics;              // what became of the URDF's joint <dynamics>, "" if none
   // the moving joints whose URDF gives no effort limit (or 0: taken as 1000 N m, the largest a
   // scenario takes) or no velocity limit (or 0: taken as the scenario's default), for the report

@@ -148,6 +148,7 @@ add_library(mmbench_core SHARED
   src/robot_import/link_geoms.cc
   src/robot_import/nominal_urdf.cc
   src/robot_import/task_layout.cc
+  src/robot_import/task_limits.cc
   src/robot_import/hand_reach.cc
   src/robot_import/fitted_gains.cc
   src/robot_import/import.cc

@@ -129,7 +129,7 @@ void SetupImportUrdfCommand(CLI::App& app) {
     };
     if (!s.no_effort.empty()) {
       std::cout << "no effort limit (missing or 0) on joint(s) " << joints(s.no_effort)
-                << ": torque limit 1000 N m taken, not the arm's (robot.torque_limits)\n";
+                << ": torque limit 1000 N m taken, not the arm's (robot.torque.limits)\n";
     }
     if (!s.no_velocity.empty()) {
       std::cout << "no velocity limit (missing or 0) on joint(s) " << joints(s.no_velocity) << ": "
@@ -155,6 +155,20 @@ void SetupImportUrdfCommand(CLI::App& app) {
       std::cout << "joint PD hold (wn " << FormatDouble(kHoldNaturalFrequency) << " rad/s, zeta "
                 << FormatDouble(kHoldDampingRatio) << "): kp [" << list(s.kp) << "], kd ["
                 << list(s.kd) << "]\n";
+      const TaskLimits& t = s.limits;
+      const auto fig = [](double x) { return FormatDouble(std::round(x * 1e3) / 1e3); };
+      std::cout << "rated limits: the task's reference (" << t.samples
+                << " samples) needs at most joint " << t.speed.joint << " at " << fig(t.speed.value)
+                << " of its " << fig(t.speed.limit) << " rad/s (t " << fig(t.speed.time)
+                << " s) and joint " << t.torque.joint << " " << fig(t.torque.value) << " of its "
+                << fig(t.torque.limit) << " N m (t " << fig(t.torque.time) << " s), within "
+                << fig(kLimitMargin) << " of each"
+                << (t.speed_scale < 1.0 || t.force_scale < 1.0
+                        ? "; the task scaled to fit: its wipe and the base's motion slowed to " +
+                              fig(t.speed_scale) + " of the UR5e's speed, its desired force " +
+                              fig(t.force_scale) + " of the UR5e's"
+                        : "; the UR5e's task as it is")
+                << '\n';
       const TaskGains& g = s.task_gains;
       std::cout << "task-space gains (the UR5e's natural frequency and damping ratio per axis at "
                    "the paper's gains): K_d ["

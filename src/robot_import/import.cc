@@ -23,6 +23,7 @@
 #include "robot_import/mjcf_writer.h"
 #include "robot_import/nominal_urdf.h"
 #include "robot_import/rigid_body.h"
+#include "robot_import/task_limits.h"
 #include "robot_import/urdf_tree.h"
 #include "robot_import/xml_util.h"
 #include "scenario/load.h"
@@ -137,12 +138,27 @@ std::string TaskGainsComment(const TaskGains& g) {
          figures(g.lambda) + ",\nLambda_UR5e,ii " + figures(g.lambda_ref) + " (kg; kg m^2).";
 }
 
+// What the rated limits did to the task, for scenario.yaml's header.
+std::string LimitsComment(const TaskLimits& l) {
+  const auto figure = [](double x) { return FormatDouble(std::round(x * 1e3) / 1e3); };
+  return "\nRated limits (docs/robot_import.md#rated-limits): the reference needs at most joint " +
+         std::to_string(l.speed.joint) + " at " + figure(l.speed.value) + " of its " +
+         figure(l.speed.limit) + " rad/s\nand joint " + std::to_string(l.torque.joint) + " " +
+         figure(l.torque.value) + " of its " + figure(l.torque.limit) + " N m" +
+         (l.speed_scale < 1.0 || l.force_scale < 1.0
+              ? ",\nwith the task slowed to " + figure(l.speed_scale) +
+                    " of the UR5e's speed (wipe, base, approach, release) and its force " +
+                    figure(l.force_scale) + " of the UR5e's."
+              : ": the UR5e's task as it is.");
+}
+
 // The paper's high-dynamic scenario (`task`) on the imported arm: its robot section the
 // import's, with the start configuration and the wall of `layout`, the hold gains for the
 // null-space term of arms with more than six joints, the URDF's joint speed limits.
 void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& layout,
-               const ImportSummary& summary, const std::optional<double>& damping,
-               const std::optional<double>& friction, const std::string& path) {
+               const Scenario& scaled, const ImportSummary& summary,
+               const std::optional<double>& damping, const std::optional<double>& friction,
+               const std::string& path) {
   YAML::Node root = YAML::LoadFile(task);
   const auto list = [](const std::vector<double>& xs) {
     YAML::Node node(YAML::NodeType::Sequence);
@@ -175,6 +191,16 @@ void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& la
   root["task_control"]["D_d"] = list({g.D_d.begin(), g.D_d.end()});
   root["metrics"]["joint_speed_limits"] = list(SpeedLimits(arm));
   root["wall"]["face_y"] = FormatDouble(layout.face_y);
+  if (summary.limits.speed_scale < 1.0 || summary.limits.force_scale < 1.0) {
+    root["duration"] = FormatDouble(scaled.duration);
+    root["task"]["approach_start"] = FormatDouble(scaled.task.approach_start);
+    root["task"]["release_end"] = FormatDouble(scaled.task.release_end);
+    root["task"]["wipe_period"] = FormatDouble(scaled.task.wipe_period);
+    root["task"]["force_levels"] = list(scaled.task.force_levels);
+    root["base"]["motion"]["forward_speed"] = FormatDouble(scaled.base.motion.forward_speed);
+    root["base"]["motion"]["lateral_period"] = FormatDouble(scaled.base.motion.lateral_period);
+    root["base"]["motion"]["yaw_period"] = FormatDouble(scaled.base.motion.yaw_period);
+  }
   YAML::Emitter y;
   y << YAML::Comment("The robot " + arm.model->getName() +
                      " imported by mmbench import-urdf from " + arm.source +
@@ -184,7 +210,7 @@ void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& la
                      "starts where the UR5e's does, joint_pd's gains (the null-space term of an "
                      "arm of more\nthan six joints) and the URDF's joint speed limits "
                      "(docs/robot_import.md#the-task).\n" +
-                     TaskGainsComment(g))
+                     TaskGainsComment(g) + LimitsComment(summary.limits))
     << root;
   WriteFileAtomic(path, std::string(y.c_str()) + "\n");
 }
@@ -308,6 +334,10 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
     }
     summary.layout = layout;
     summary.start_given = !o.initial_q.empty();
+    // the task within the arm's rated limits, scaled where it is not
+    mine.robot.initial_q = layout.initial_q;
+    mine.wall.face_y = layout.face_y;
+    summary.limits = FitTaskToLimits(mine, SpeedLimits(arm), EffortLimits(arm), arm.source);
     HoldGains(out.File("robot.urdf"), arm.root, layout.initial_q, o.armature, summary.kp,
               summary.kd);
     // the UR5e's task inertia as its plant has it (Menagerie's armature), the arm's with its own
@@ -317,7 +347,7 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
                      TaskInertia(task.robot.nominal_urdf, task.robot.nominal_root_link,
                                  task.robot.initial_q, kDefaultArmature),
                      TaskInertia(out.File("robot.urdf"), arm.root, layout.initial_q, o.armature));
-    WriteWipe(arm, o.task, layout, summary, damping, friction, out.File("scenario.yaml"));
+    WriteWipe(arm, o.task, layout, mine, summary, damping, friction, out.File("scenario.yaml"));
     WriteHold(arm, layout.initial_q, summary, damping, friction, out.File("hold.yaml"));
     for (const char* file : {"scenario.yaml", "hold.yaml"}) {
       const Scene check(LoadScenario(out.File(file)));  // what mmbench run will load

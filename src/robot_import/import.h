@@ -14,6 +14,7 @@
 #include "robot_import/fitted_gains.h"
 #include "robot_import/mesh_convert.h"
 #include "robot_import/task_layout.h"
+#include "robot_import/task_limits.h"
 
 namespace mmbench {
 
@@ -53,6 +54,7 @@ struct ImportSummary {
   double tool_offset = 0.0;          // mmbench's tool along the tool link's z (m): past the hand
   double armature = 0.0;             // on every moving joint (kg m^2; kg)
   std::vector<double> kp, kd;        // the scenario's hold gains (when it was written)
+  TaskLimits limits;                 // the task's peaks against the rated limits, its scaling
   TaskGains task_gains;              // its task-space gains, fitted to the arm (when written)
   std::string dynamics;              // what became of the URDF's joint <dynamics>, "" if none
   // the moving joints whose URDF gives no effort limit (or 0: taken as 1000 N m, the largest a

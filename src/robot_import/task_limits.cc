@@ -1,0 +1,186 @@
+#include "robot_import/task_limits.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+#include <kdl/chainiksolverpos_lma.hpp>
+
+#include "config/problems.h"
+#include "config/yaml_writer.h"
+#include "model/nominal_model.h"
+#include "scene/scene.h"
+#include "sim/base_command.h"
+#include "sim/plant_io.h"
+#include "sim/run_scenario.h"
+#include "sim/task_reference.h"
+
+namespace mmbench {
+namespace {
+
+constexpr double kSamplePeriod = 0.02;  // s between the reference's samples
+constexpr double kScaleStep = 0.9;      // each try scales by this
+
+// Peaks of the reference of `s` over its duration.
+TaskLimits Evaluate(const Scenario& s, const std::vector<double>& velocity,
+                    const std::vector<double>& effort, const std::string& source) {
+  const Scene scene(s);
+  mjData* d = mj_makeData(scene.model());
+  const int n = scene.index().arm_joints();
+  for (int i = 0; i < n; ++i) d->qpos[scene.index().arm_qpos[i]] = s.robot.initial_q[i];
+  mj_forward(scene.model(), d);
+  const Eigen::Isometry3d X_IT0 = SitePose(d, scene.index().site_tool);
+  const Eigen::Isometry3d X_IB0 = TrueBaseState(scene, d).X_IB;
+  mj_deleteData(d);
+  const TaskReferenceGenerator reference(s.task, s.base.motion, X_IT0,
+                                         s.wall.face_y - scene.ToolRadius() + s.task.contact_depth);
+
+  const NominalModel model = MakeNominalModel(s);
+  KDL::ChainIkSolverPos_LMA ik(model.chain(), Eigen::Matrix<double, 6, 1>::Ones(), 1e-12, 1000);
+  NominalDynamics dynamics(model);
+  NominalTerms terms;
+  terms.Resize(n);
+  const BaseMotionConfig& m = s.base.motion;
+  const auto mount_at = [&](double t) {  // the base's commanded pose, random changes left out
+    const double tau = std::max(0.0, t - m.start_time);
+    Eigen::Isometry3d X_IB = X_IB0;
+    X_IB.pretranslate(
+        Eigen::Vector3d(ForwardDrive(m, t).x,
+                        m.lateral_amplitude * std::sin(2 * M_PI * tau / m.lateral_period), 0.0));
+    X_IB.rotate(Eigen::AngleAxisd(m.yaw_amplitude * std::sin(2 * M_PI * tau / m.yaw_period),
+                                  Eigen::Vector3d::UnitZ()));
+    return Eigen::Isometry3d(X_IB * scene.X_BA());
+  };
+
+  // the configurations along the reference, each solved from the one before
+  const int samples = static_cast<int>(s.duration / kSamplePeriod) + 1;
+  std::vector<Eigen::VectorXd> q(samples);
+  std::vector<Eigen::Vector3d> force_A(samples);
+  KDL::JntArray in(n), out(n);
+  in.data = Eigen::Map<const Eigen::VectorXd>(s.robot.initial_q.data(), n);
+  TaskReference ref;
+  for (int k = 0; k < samples; ++k) {
+    const double t = k * kSamplePeriod;
+    reference.At(t, ref);
+    const Eigen::Isometry3d X_IA = mount_at(t);
+    Eigen::Isometry3d X_IT = Eigen::Isometry3d::Identity();
+    X_IT.linear() = ref.R;
+    X_IT.translation() = ref.p;
+    const Eigen::Isometry3d X_AT = X_IA.inverse() * X_IT;
+    KDL::Frame goal;
+    for (int r = 0; r < 3; ++r) {
+      goal.p(r) = X_AT.translation()(r);
+      for (int c = 0; c < 3; ++c) goal.M(r, c) = X_AT.linear()(r, c);
+    }
+    ik.CartToJnt(in, goal, out);
+    dynamics.Compute(out.data, Eigen::VectorXd::Zero(n), terms);
+    if (!out.data.allFinite() || (terms.X_AT.translation() - X_AT.translation()).norm() > 1e-3) {
+      throw InputError({source, 0, 0}, "",
+                       "the wiping task's reference leaves the arm's reach at t = " +
+                           FormatDouble(std::round(t * 100) / 100) +
+                           " s (docs/robot_import.md#rated-limits)");
+    }
+    q[k] = out.data;
+    in = out;
+    force_A[k] = X_IA.linear().transpose() * ref.f.head<3>();
+  }
+
+  // speeds by central differences, accelerations by second differences limited by minmod (the
+  // smallest of the three around a sample where they agree in sign, else 0): the reference's
+  // velocity steps (the wipe starting at full speed at contact_start, stopping at release_start)
+  // count as steps, as the controllers meet them, not as unbounded accelerations; torques by
+  // inverse dynamics
+  const auto second = [&](int k) {
+    return Eigen::VectorXd((q[k + 1] - 2 * q[k] + q[k - 1]) / (kSamplePeriod * kSamplePeriod));
+  };
+  TaskLimits peaks;
+  peaks.samples = samples;
+  for (int k = 1; k + 1 < samples; ++k) {
+    const Eigen::VectorXd qd = (q[k + 1] - q[k - 1]) / (2 * kSamplePeriod);
+    Eigen::VectorXd qdd = second(k);
+    for (int j : {k - 1, k + 1}) {
+      if (j < 1 || j + 1 >= samples) continue;
+      const Eigen::VectorXd other = second(j);
+      for (int i = 0; i < n; ++i) {
+        qdd(i) = qdd(i) * other(i) <= 0.0
+                     ? 0.0
+                     : std::copysign(std::min(std::abs(qdd(i)), std::abs(other(i))), qdd(i));
+      }
+    }
+    dynamics.Compute(q[k], qd, terms);
+    Eigen::VectorXd tau =
+        terms.M * qdd + terms.C * qd + terms.G + terms.J.topRows<3>().transpose() * force_A[k];
+    for (int i = 0; i < n; ++i) {
+      const double speed = std::abs(qd(i)), torque = std::abs(tau(i)) + s.robot.joint_friction +
+                                                     s.robot.joint_damping * speed;
+      peaks.speed.Take(speed, velocity[i], i + 1, k * kSamplePeriod);
+      peaks.torque.Take(torque, effort[i], i + 1, k * kSamplePeriod);
+    }
+  }
+  return peaks;
+}
+
+// the task of `base` with its speeds and forces scaled: the wipe's period and the base's
+// periods lengthened and its forward speed lowered by `speed`; the approach (started earlier)
+// and the release (ended later, the back-off after it as long, the run as much longer) lengthened
+// by 1 / `speed`; the force levels times `force`
+Scenario Scaled(const Scenario& base, double speed, double force) {
+  Scenario s = base;
+  TaskConfig& k = s.task;
+  k.approach_start = std::max(0.0, k.contact_start - (k.contact_start - k.approach_start) / speed);
+  const double release_end = k.release_start + (k.release_end - k.release_start) / speed;
+  s.duration += 2.0 * (release_end - k.release_end);
+  k.release_end = release_end;
+  s.task.wipe_period /= speed;
+  s.base.motion.forward_speed *= speed;
+  s.base.motion.lateral_period /= speed;
+  s.base.motion.yaw_period /= speed;
+  for (double& f : s.task.force_levels) f *= force;
+  return s;
+}
+
+std::string Figure(double x) { return FormatDouble(std::round(x * 1e3) / 1e3); }
+
+}  // namespace
+
+TaskLimits FitTaskToLimits(Scenario& mine, const std::vector<double>& velocity,
+                           const std::vector<double>& effort, const std::string& source) {
+  double speed = 1.0, force = 1.0;
+  TaskLimits p = Evaluate(mine, velocity, effort, source);
+  const TaskLimits first = p;
+  while (!p.speed.Fits() && speed * kScaleStep >= kMinTaskScale - 1e-12) {
+    speed *= kScaleStep;
+    p = Evaluate(Scaled(mine, speed, force), velocity, effort, source);
+  }
+  while (p.speed.Fits() && !p.torque.Fits() && force * kScaleStep >= kMinTaskScale - 1e-12) {
+    force *= kScaleStep;
+    p = Evaluate(Scaled(mine, speed, force), velocity, effort, source);
+  }
+  if (!p.speed.Fits() || !p.torque.Fits()) {
+    const TaskLimits& q = p;
+    const std::string what =
+        !q.speed.Fits()
+            ? "joint " + std::to_string(q.speed.joint) + " at " + Figure(q.speed.value) +
+                  " rad/s at t = " + Figure(q.speed.time) + " s, over " + Figure(kLimitMargin) +
+                  " of its rated " + Figure(q.speed.limit)
+            : "joint " + std::to_string(q.torque.joint) + " needing " + Figure(q.torque.value) +
+                  " N m at t = " + Figure(q.torque.time) + " s, over " + Figure(kLimitMargin) +
+                  " of its rated " + Figure(q.torque.limit);
+    throw InputError(
+        {source, 0, 0}, "",
+        "the arm cannot do the wiping task within its rated limits: at the UR5e's task its "
+        "reference needs joint " +
+            std::to_string(first.speed.joint) + " at " + Figure(first.speed.value) +
+            " rad/s (rated " + Figure(first.speed.limit) + ") and joint " +
+            std::to_string(first.torque.joint) + " " + Figure(first.torque.value) + " N m (rated " +
+            Figure(first.torque.limit) + "); slowed to " + Figure(speed) + " and its force to " +
+            Figure(force) + " of the UR5e's, it still has " + what +
+            " (docs/robot_import.md#rated-limits)");
+  }
+  p.speed_scale = speed;
+  p.force_scale = force;
+  mine = Scaled(mine, speed, force);
+  return p;
+}
+
+}  // namespace mmbench

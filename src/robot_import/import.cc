@@ -198,8 +198,9 @@ void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& la
     root["task"]["wipe_period"] = FormatDouble(scaled.task.wipe_period);
     root["task"]["force_levels"] = list(scaled.task.force_levels);
     root["base"]["motion"]["forward_speed"] = FormatDouble(scaled.base.motion.forward_speed);
-    root["base"]["motion"]["lateral_period"] = FormatDouble(scaled.base.motion.lateral_period);
-    root["base"]["motion"]["yaw_period"] = FormatDouble(scaled.base.motion.yaw_period);
+    root["base"]["motion"]["lateral_amplitude"] =
+        FormatDouble(scaled.base.motion.lateral_amplitude);
+    root["base"]["motion"]["yaw_amplitude"] = FormatDouble(scaled.base.motion.yaw_amplitude);
   }
   YAML::Emitter y;
   y << YAML::Comment("The robot " + arm.model->getName() +

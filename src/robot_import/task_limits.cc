@@ -120,10 +120,10 @@ TaskLimits Evaluate(const Scenario& s, const std::vector<double>& velocity,
   return peaks;
 }
 
-// the task of `base` with its speeds and forces scaled: the wipe's period and the base's
-// periods lengthened and its forward speed lowered by `speed`; the approach (started earlier)
-// and the release (ended later, the back-off after it as long, the run as much longer) lengthened
-// by 1 / `speed`; the force levels times `force`
+// the task of `base` with its speeds and forces scaled: the wipe's period lengthened and the
+// base's forward speed and its sway's and yaw's amplitudes lowered by `speed`; the approach
+// (started earlier) and the release (ended later, the back-off after it as long, the run as much
+// longer) lengthened by 1 / `speed`; the force levels times `force`
 Scenario Scaled(const Scenario& base, double speed, double force) {
   Scenario s = base;
   TaskConfig& k = s.task;
@@ -133,8 +133,8 @@ Scenario Scaled(const Scenario& base, double speed, double force) {
   k.release_end = release_end;
   s.task.wipe_period /= speed;
   s.base.motion.forward_speed *= speed;
-  s.base.motion.lateral_period /= speed;
-  s.base.motion.yaw_period /= speed;
+  s.base.motion.lateral_amplitude *= speed;  // its periods kept: their phase at the release too
+  s.base.motion.yaw_amplitude *= speed;
   for (double& f : s.task.force_levels) f *= force;
   return s;
 }

@@ -52,7 +52,8 @@ TEST(ImportLimits, SlowJointsSlowTheTask) {
   EXPECT_LT(speed, 1.0);
   EXPECT_GE(speed, 0.25);
   EXPECT_NEAR(s["base"]["motion"]["forward_speed"].as<double>(), 0.2 * speed, 1e-9);
-  EXPECT_NEAR(s["base"]["motion"]["lateral_period"].as<double>(), 8.0 / speed, 1e-9);
+  EXPECT_NEAR(s["base"]["motion"]["lateral_amplitude"].as<double>(), 0.064 * speed, 1e-9);
+  EXPECT_NEAR(s["base"]["motion"]["yaw_amplitude"].as<double>(), 0.05 * speed, 1e-9);
   EXPECT_NEAR(s["task"]["approach_start"].as<double>(), 20.0 - 5.0 / speed, 1e-9);
   EXPECT_NEAR(s["task"]["release_end"].as<double>(), 50.0 + 5.0 / speed, 1e-9);
   EXPECT_NEAR(s["duration"].as<double>(), 65.0 + 2.0 * (5.0 / speed - 5.0), 1e-9);

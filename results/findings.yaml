@@ -15,3 +15,6 @@ findings:
   - see: stress/realistic-no-friction
   - see: stress/realistic-friction
   - see: stress/sway-outside-the-law
+  - see: contenders/ude-beats-standard-paper
+  - see: contenders/sway-ok
+  - see: contenders/c2-vs-c1-tuned

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git 4c1d0d1bcae4-dirty), MuJoCo 2.2.2; scenario hash af9250acd22f2906
+# mmbench 0.1.0 (git 77d40e5a5ff4), MuJoCo 2.2.2; scenario hash 6f165f62673e60ba
 name: "low_dynamic"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "base at 0.2 m/s with seeded random velocity changes; wiping a compliant wall"  # what the scenario is for
 duration: 65  # simulated time (s)
@@ -10,8 +10,8 @@ control:  # the control loop
   period: 0.008  # control period, a whole number of physics steps (s)
   controller: "C1"  # controller id (mmbench run --help lists them)
 robot:  # the simulated robot
-  scene: "../../../../models/scene.xml"  # MJCF scene of the plant; relative to the scenario file
-  nominal_urdf: "../../../../models/ur5e_nominal.urdf"  # URDF of the nominal model; relative to the scenario file
+  scene: "../../../models/scene.xml"  # MJCF scene of the plant; relative to the scenario file
+  nominal_urdf: "../../../models/ur5e_nominal.urdf"  # URDF of the nominal model; relative to the scenario file
   nominal_root_link: "base_link"  # the nominal model's link at the arm's mount (the scene's body arm_base)
   initial_q: [0.6051, -1.5177, 2.1652, 2.494, -0.6051, 0]  # initial arm joint angles (rad)
   tool_extra_mass: 0  # payload added to the plant's tool beyond the F/T sensor; the controllers assume the tool's own mass, so they read its weight as a contact force (kg)
@@ -146,3 +146,30 @@ metrics:  # how a run is scored
   tool_penetration_limit: 1  # the run is degraded when the tool's sphere sinks into the wall deeper than this times its radius, beyond the range of the contact law (-)
 output:  # what a run records
   record_period: 0.008  # time between rows of timeseries.csv (s)
+admittance:  # admittance control (controller admittance)
+  stiffness: [200, 200, 200, 20, 20, 20]  # admittance spring per axis (N/m x3, N m/rad x3)
+  mass: [8, 8, 8, 0.8, 0.8, 0.8]  # admittance mass per axis (kg x3, kg m^2 x3)
+  damping_ratio: [1, 1, 1, 1, 1, 1]  # damping = damping_ratio 2 sqrt(mass stiffness) on a free axis (-)
+  selected_axes: [1, 1, 1, 1, 1, 1]  # weight of the measured wrench on each free axis: 1 selects, 0 ignores (-)
+  force_damping: [180, 180, 180, 8, 8, 8]  # damping on a force-controlled axis (N s/m x3, N m s/rad x3)
+  ft_filter_coefficient: 0.4  # exponential smoothing of the wrench: 1 = no filter (-)
+  dls_threshold: 0.01  # singular value of J below which damped least squares starts (-)
+  dls_damping: 0.05  # damping of the least squares at a singularity (-)
+parallel_fp:  # parallel force/position control (controller parallel_fp)
+  K_P: [200, 200, 200, 20, 20, 20]  # position stiffness (N/m x3, N m/rad x3)
+  D: [80, 80, 80, 4, 4, 4]  # position damping (N s/m x3, N m s/rad x3)
+  K_F: 5  # proportional gain of the force PI (-)
+  K_I: 13  # integral gain of the force PI (1/s)
+  dls_threshold: 0.01  # singular value of J below which damped least squares starts (-)
+  dls_damping: 0.05  # damping of the least squares at a singularity (-)
+osc_hybrid:  # operational-space hybrid control (osc_hybrid)
+  motion_stiffness_task: [100, 100, 100, 100, 100, 100]  # motion stiffness per unit task mass, axes of {I} (1/s^2 x3, 1/s^2 x3)
+  motion_damping_ratio_task: [1, 1, 1, 1, 1, 1]  # damping ratio of the motion control per axis (-)
+  contact_wrench_stiffness_task: 5  # proportional gain of the force control (-)
+  contact_wrench_integral_task: 16  # integral gain of the force control (1/s)
+  contact_damping_task: 20  # velocity damping of the force-controlled axes per unit task mass (1/s)
+  contact_integral_limit: 20  # bound on the force control's integral term (N; N m)
+  nullspace_stiffness: 10  # posture stiffness of a redundant arm's null space per unit joint mass (1/s^2)
+  nullspace_damping_ratio: 1  # damping ratio of the null-space posture control (-)
+  dls_threshold: 0.01  # singular value of J Mq^-1/2 below which Lambda is damped (-)
+  dls_damping: 0.05  # damping of Lambda at a singularity (-)

@@ -45,16 +45,9 @@ struct TraceRow {
   int runs = 0;  // spent on it: 0 when it met a point evaluated before
 };
 
-std::string Csv(const std::string& cell) {
-  if (cell.find_first_of(",\"") == std::string::npos) return cell;
-  std::string quoted = "\"";
-  for (char c : cell) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + "\"";
-}
-
 std::string TraceHeader(const SearchSpace& space) {
   std::string line = "evaluation,phase";
-  for (const Dimension& d : space.dimensions) line += "," + Csv(d.name);
+  for (const Dimension& d : space.dimensions) line += "," + CsvField(d.name);
   return line + ",objective,ok,degraded,lost,runs";
 }
 

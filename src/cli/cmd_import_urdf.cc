@@ -120,7 +120,7 @@ void SetupImportUrdfCommand(CLI::App& app) {
       std::cout << "lumped onto the tool link " << s.tool << " (mass and inertia at the default "
                 << "joint positions, visuals): ";
       for (size_t i = 0; i < s.lumped.size(); ++i) std::cout << (i ? ", " : "") << s.lumped[i];
-      std::cout << " (" << FormatDouble(s.lumped_mass) << " kg)\n";
+      std::cout << " (" << FormatDouble(std::round(s.lumped_mass * 1e6) / 1e6) << " kg)\n";
     }
     const auto joints = [](const std::vector<std::string>& names) {
       std::string text;
@@ -162,7 +162,9 @@ void SetupImportUrdfCommand(CLI::App& app) {
                 << " of its " << fig(t.speed.limit) << " rad/s (t " << fig(t.speed.time)
                 << " s) and joint " << t.torque.joint << " " << fig(t.torque.value) << " of its "
                 << fig(t.torque.limit) << " N m (t " << fig(t.torque.time) << " s), within "
-                << fig(kLimitMargin) << " of each"
+                << fig(kLimitMargin) << " of each, and passes the tool's Jacobian's smallest "
+                << "singular value " << fig(t.min_singular) << " m/rad (t "
+                << fig(t.singular_time) << " s)"
                 << (t.speed_scale < 1.0 || t.force_scale < 1.0
                         ? "; the task scaled to fit: its wipe and the base's motion slowed to " +
                               fig(t.speed_scale) + " of the UR5e's speed, its desired force " +
@@ -199,6 +201,14 @@ void SetupImportUrdfCommand(CLI::App& app) {
                                 " m: they may strike it"
                           : "")
                   << ")\n";
+        if (!s.why_moved.empty()) {
+          std::cout << "mount: moved to " << MountText(s.mount) << " m in the base frame ("
+                    << s.mount_searched << " of the deck's mounts tried"
+                    << (s.riser > 0.0 ? ", on a riser of " +
+                                            FormatDouble(std::round(s.riser * 1e3) / 1e3) + " m"
+                                      : "")
+                    << "): " << s.why_moved << '\n';
+        }
       }
       std::cout << "run it:  " << mmbench << " run " << out << "/scenario.yaml --out out/"
                 << SafeName(s.robot) << "   [--controller C4 ...]: the paper's high-dynamic "

@@ -6,14 +6,14 @@
 
 namespace mmbench {
 
-double ReachAlongZ(const mjModel* m, int body) {
+double ReachAlongZ(const mjModel* m, int body, int side) {
   double reach = 0.0;
   for (int g = 0; g < m->ngeom; ++g) {
     if (m->geom_bodyid[g] != body || !(m->geom_contype[g] || m->geom_conaffinity[g])) continue;
     const Eigen::Vector3d p(m->geom_pos + 3 * g);
     const double* q = m->geom_quat + 4 * g;
     const Eigen::Matrix3d R = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
-    const Eigen::Vector3d z = R.row(2).transpose();  // the body's z in the geom's frame
+    const Eigen::Vector3d z = side * R.row(2).transpose();  // the body's z in the geom's frame
     const double* s = m->geom_size + 3 * g;
     double extent = 0.0;  // beyond the geom's centre along the body's z
     switch (m->geom_type[g]) {
@@ -44,7 +44,7 @@ double ReachAlongZ(const mjModel* m, int body) {
       default:  // planes and height fields: not a hand's
         continue;
     }
-    reach = std::max(reach, p.z() + extent);
+    reach = std::max(reach, side * p.z() + extent);
   }
   return reach;
 }

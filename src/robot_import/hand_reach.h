@@ -6,9 +6,10 @@
 
 namespace mmbench {
 
-// The farthest point of the colliding geoms of body `body` of `m` along the body's z (m; 0 when
-// none reaches past the body's origin): mesh geoms by their vertices, boxes by their corners,
-// spheres, capsules, cylinders and ellipsoids by their exact extent along z.
-double ReachAlongZ(const mjModel* m, int body);
+// The farthest point of the colliding geoms of body `body` of `m` along the body's z, or with
+// `side` -1 along its -z (m; 0 when none reaches past the body's origin): mesh geoms by their
+// vertices, boxes by their corners, spheres, capsules, cylinders and ellipsoids by their exact
+// extent along z.
+double ReachAlongZ(const mjModel* m, int body, int side);
 
 }  // namespace mmbench

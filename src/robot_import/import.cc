@@ -21,6 +21,7 @@
 #include "robot_import/hand_reach.h"
 #include "robot_import/link_geoms.h"
 #include "robot_import/mjcf_writer.h"
+#include "robot_import/mount_search.h"
 #include "robot_import/nominal_urdf.h"
 #include "robot_import/rigid_body.h"
 #include "robot_import/task_limits.h"
@@ -152,6 +153,14 @@ std::string LimitsComment(const TaskLimits& l) {
               : ": the UR5e's task as it is.");
 }
 
+// Where the arm was mounted when the world's mount could not do the task, for scenario.yaml.
+std::string MountComment(const ImportSummary& s) {
+  if (s.why_moved.empty()) return "";
+  return "The arm is mounted at " + MountText(s.mount) + " m in the base frame (scene.xml), " +
+         std::to_string(s.mount_searched) + " of the deck's mounts searched: " + s.why_moved +
+         " (docs/robot_import.md#the-mount).\n";
+}
+
 // The paper's high-dynamic scenario (`task`) on the imported arm: its robot section the
 // import's, with the start configuration and the wall of `layout`, the hold gains for the
 // null-space term of arms with more than six joints, the URDF's joint speed limits.
@@ -211,7 +220,8 @@ void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& la
                      "starts where the UR5e's does, joint_pd's gains (the null-space term of an "
                      "arm of more\nthan six joints) and the URDF's joint speed limits "
                      "(docs/robot_import.md#the-task).\n" +
-                     TaskGainsComment(g) + LimitsComment(summary.limits))
+                     MountComment(summary) + TaskGainsComment(g) +
+                     LimitsComment(summary.limits))
     << root;
   WriteFileAtomic(path, std::string(y.c_str()) + "\n");
 }
@@ -282,12 +292,13 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
   const ArmGeometry geometry = PlaceGeoms(
       arm,
       ConvertGeoms(pending, (staging / "meshes").string(), summary.mesh_files, o.simplify_visuals));
-  // the world with this arm, loaded by MuJoCo
+  // the world with this arm at `mount`, loaded by MuJoCo
+  std::optional<Mount> mount = o.base_mount;
   const auto write_scene = [&] {
     tinyxml2::XMLDocument scene;
     LoadXml(scene, o.world);
     RebaseAssetFiles(scene, o.world);  // the world's own files, wherever DIR is
-    ReplaceArm(scene, o.world, arm, geometry, o.base_mount, o.armature);
+    ReplaceArm(scene, o.world, arm, geometry, mount, o.armature);
     SetHeaderComment(scene, "\n  Written by mmbench import-urdf from " + o.urdf +
                                 ": the world of " + o.world +
                                 "\n  (see its comments) with its arm replaced by " + summary.robot +
@@ -307,7 +318,8 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
     // a hand holds mmbench's tool beyond its collision geometry: the tool meets the wall first
     if (!arm.fingers.empty()) {
       arm.tool_offset =
-          ReachAlongZ(m.get(), mj_name2id(m.get(), mjOBJ_BODY, arm.BodyName(arm.tool).c_str()));
+          ReachAlongZ(m.get(), mj_name2id(m.get(), mjOBJ_BODY, arm.BodyName(arm.tool).c_str()),
+                      arm.tool_side);
       if (arm.tool_offset > 0.0) write_scene();
     }
   }
@@ -328,7 +340,19 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
     mine.nominal.armature.assign(n, o.armature);
     TaskLayout layout;
     if (o.initial_q.empty()) {
-      layout = PlaceTask(arm, task, mine);
+      const Mount world_mount = WorldMount(world, o.world);
+      const MountedLayout placed = MountArm(
+          o.base_mount.value_or(world_mount), !o.base_mount, task, arm.source,
+          [&](const Mount& m, LayoutFailure& failure) {
+            mount = m;
+            write_scene();
+            return PlaceTask(arm, task, mine, failure);
+          });
+      layout = placed.layout;
+      summary.mount = placed.mount;
+      summary.mount_searched = placed.searched;
+      summary.riser = std::max(0.0, placed.mount[2] - world_mount[2]);
+      summary.why_moved = placed.why_moved;
     } else {
       layout.initial_q = o.initial_q;
       layout.face_y = task.wall.face_y;

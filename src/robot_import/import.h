@@ -13,6 +13,7 @@
 #include "config/data_dir.h"
 #include "robot_import/fitted_gains.h"
 #include "robot_import/mesh_convert.h"
+#include "robot_import/mount_search.h"
 #include "robot_import/task_layout.h"
 #include "robot_import/task_limits.h"
 
@@ -45,6 +46,10 @@ struct ImportSummary {
   int mesh_files = 0;        // STL files written
   bool scenario = false;     // whether DIR/scenario.yaml and hold.yaml were written (6+ joints)
   TaskLayout layout;         // the wiping task's start and wall (when written)
+  Mount mount{};             // where the arm sits on the base (when the layout was solved)
+  int mount_searched = 0;    // the deck's mounts laid out (0: the world's or --base-mount's kept)
+  double riser = 0.0;        // the mount's height above the world's (m): a riser's
+  std::string why_moved;     // what stopped the task at the world's mount, when it moved
   bool start_given = false;  // the start configuration --initial-q's, not solved
   std::vector<std::string> lumped;   // the links lumped onto the tool link
   double lumped_mass = 0.0;          // their mass (kg)

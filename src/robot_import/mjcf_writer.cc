@@ -146,9 +146,12 @@ class ArmWriter {
     }
     if (link == arm_.tool) {
       XMLElement* tool = tool_->DeepClone(&doc_)->ToElement();
-      tool->SetAttribute("pos", Numbers({0.0, 0.0, arm_.tool_offset}).c_str());
-      tool->SetAttribute("quat",
-                         Numbers({kToolQuatInToolLink.begin(), kToolQuatInToolLink.end()}).c_str());
+      const Eigen::Isometry3d X_LT = ToolInToolLink(arm_);
+      const Eigen::Quaterniond q(X_LT.linear());
+      tool->SetAttribute("pos", Numbers({X_LT.translation().x(), X_LT.translation().y(),
+                                         X_LT.translation().z()})
+                                    .c_str());
+      tool->SetAttribute("quat", Numbers({q.w(), q.x(), q.y(), q.z()}).c_str());
       body->InsertEndChild(tool);
     }
   }
@@ -274,6 +277,18 @@ ToolSpec ReadTool(XMLDocument& world, const std::string& world_file) {
   return t;
 }
 
+Eigen::Isometry3d ToolInToolLink(const ArmTree& arm) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.translate(Eigen::Vector3d(0.0, 0.0, arm.tool_side * arm.tool_offset));
+  if (arm.tool_side < 0) X.rotate(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitX()));
+  X.rotate(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
+  return X;
+}
+
+std::array<double, 3> WorldMount(XMLDocument& world, const std::string& world_file) {
+  return Vec3Attribute(FindArm(world, world_file), "pos");
+}
+
 void ReplaceArm(XMLDocument& world, const std::string& world_file, const ArmTree& arm,
                 const ArmGeometry& geometry, const std::optional<std::array<double, 3>>& base_mount,
                 double armature) {
@@ -324,8 +339,18 @@ void ReplaceArm(XMLDocument& world, const std::string& world_file, const ArmTree
 
   XMLElement* arm_base = world.NewElement("body");
   arm_base->SetAttribute("name", "arm_base");
-  const std::array<double, 3> mount = base_mount ? *base_mount : Vec3Attribute(old_arm, "pos");
+  const std::array<double, 3> deck = Vec3Attribute(old_arm, "pos");
+  const std::array<double, 3> mount = base_mount ? *base_mount : deck;
   arm_base->SetAttribute("pos", Numbers({mount.begin(), mount.end()}).c_str());
+  if (const double riser = mount[2] - deck[2]; riser > 1e-9) {
+    XMLElement* column = world.NewElement("geom");
+    column->SetAttribute("name", "arm_riser");
+    column->SetAttribute("type", "cylinder");
+    column->SetAttribute("size", Numbers({kRiserRadius, 0.5 * riser}).c_str());
+    column->SetAttribute("pos", Numbers({mount[0], mount[1], deck[2] + 0.5 * riser}).c_str());
+    column->SetAttribute("rgba", "0.55 0.56 0.58 1");
+    old_arm->Parent()->InsertEndChild(column);
+  }
   if (const char* quat = old_arm->Attribute("quat")) arm_base->SetAttribute("quat", quat);
   Child(world, arm_base, "site")->SetAttribute("name", "arm_mount");
   arm_base->LastChildElement("site")->SetAttribute("size", 0.01);

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <tinyxml2.h>
+
+#include <Eigen/Geometry>
 #include <urdf_model/pose.h>
 
 #include <array>
@@ -38,19 +40,26 @@ struct ToolSpec {
   std::array<double, 3> com{}, diag_inertia{};
   std::array<double, 3> centre{};  // the site tool_center
 };
-// The tool frame in the tool link's frame: turned by pi about z (z kept), as the UR5e's tool0 to
-// tool_center in models/ur5e_nominal.urdf. MuJoCo order w x y z.
-inline constexpr std::array<double, 4> kToolQuatInToolLink = {0.0, 0.0, 0.0, 1.0};
+// The tool frame in the tool link's frame: tool_offset along the tool link's z on the side
+// ArmTree::tool_side, turned by pi about z (z kept) as the UR5e's tool0 to tool_center in
+// models/ur5e_nominal.urdf, and on the -z side first by pi about x.
+Eigen::Isometry3d ToolInToolLink(const ArmTree& arm);
 
 // Reads the tool body of `world`; throws InputError naming `world_file` if it has none.
 ToolSpec ReadTool(tinyxml2::XMLDocument& world, const std::string& world_file);
 
+// Where the arm of `world` (body arm_base) sits in its parent's frame; throws InputError naming
+// `world_file` if it has none.
+std::array<double, 3> WorldMount(tinyxml2::XMLDocument& world, const std::string& world_file);
+
 // Replaces the arm of `world` (body arm_base, its subtree, its default class and class arm_visual,
 // the meshes only it uses, the motors of its joints) by `arm`, mounted at `base_mount` in the
-// base's frame (default: where the world's arm sits), with `armature` (kg m^2; kg) on every moving
-// joint and mmbench's tool on the tool link, and adds the mesh assets of `geometry` (keyed by the
-// link whose body carries them; the root's go on arm_base). The root and the links fixed to it are
-// arm_base itself.
+// base's frame (default: where the world's arm sits; above that, on a riser: a cylinder of the
+// base, kRiserRadius, from the world's mount up to it), with `armature` (kg m^2; kg) on every
+// moving joint and mmbench's tool on the tool link, and adds the mesh assets of `geometry` (keyed
+// by the link whose body carries them; the root's go on arm_base). The root and the links fixed
+// to it are arm_base itself.
+inline constexpr double kRiserRadius = 0.06;  // m: the UR5e's base link's
 void ReplaceArm(tinyxml2::XMLDocument& world, const std::string& world_file, const ArmTree& arm,
                 const ArmGeometry& geometry, const std::optional<std::array<double, 3>>& base_mount,
                 double armature);

@@ -67,8 +67,7 @@ void WriteNominalUrdf(const ArmTree& arm, const ToolSpec& tool, const std::strin
   }
 
   // the tool: its frame as in the scene, tool_center at the site of that name
-  const Eigen::Quaterniond q_LT(kToolQuatInToolLink[0], kToolQuatInToolLink[1],
-                                kToolQuatInToolLink[2], kToolQuatInToolLink[3]);
+  const Eigen::Isometry3d X_LT = ToolInToolLink(arm);
   const Eigen::Vector3d centre(tool.centre.data());
   XMLElement* link = Child(doc, robot, "link");
   link->SetAttribute("name", "tool_center");
@@ -90,8 +89,8 @@ void WriteNominalUrdf(const ArmTree& arm, const ToolSpec& tool, const std::strin
   joint->SetAttribute("type", "fixed");
   Child(doc, joint, "parent")->SetAttribute("link", arm.tool.c_str());
   Child(doc, joint, "child")->SetAttribute("link", "tool_center");
-  SetOrigin(Child(doc, joint, "origin"), Eigen::Vector3d(0.0, 0.0, arm.tool_offset) + q_LT * centre,
-            q_LT.toRotationMatrix().eulerAngles(2, 1, 0).reverse());
+  SetOrigin(Child(doc, joint, "origin"), X_LT * centre,
+            X_LT.linear().eulerAngles(2, 1, 0).reverse());
 
   SetHeaderComment(doc,
                    "\n  The nominal model of " + arm.model->getName() +

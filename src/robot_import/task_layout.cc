@@ -200,7 +200,8 @@ std::vector<PathPose> PathPoses(const Scenario& s, const Eigen::Isometry3d& X_IT
 
 }  // namespace
 
-TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario mine) {
+std::optional<TaskLayout> PlaceTask(const ArmTree& arm, const Scenario& task_scenario,
+                                    Scenario mine, LayoutFailure& failure) {
   const Placed ur5e = Place(Scene(task_scenario), task_scenario.robot.initial_q);
   const int n = static_cast<int>(arm.moving_joints.size());
   mine.robot.initial_q.assign(n, 0.0);
@@ -226,11 +227,11 @@ TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario
   std::string best_failure;   // the farthest any start configuration got, and what stopped it
   double best_failure_shift = 0.0;
   int best_reached = 0;
-  for (double shift = 0.0; task_scenario.wall.face_y - shift >= kMinFaceY - 1e-12;
-       shift += kShiftStep) {
+  for (int step = 0; task_scenario.wall.face_y - step * kShiftStep >= kMinFaceY - 1e-12; ++step) {
+    const double shift = step * kShiftStep;
     Eigen::Isometry3d X_IT0 = ur5e.X_IT;
     X_IT0.translation().y() -= shift;
-    const double face_y = task_scenario.wall.face_y - shift;
+    const double face_y = std::round((task_scenario.wall.face_y - shift) * 1e9) / 1e9;
     const std::vector<PathPose> poses = PathPoses(task_scenario, X_IT0, face_y, radius);
     // the best: clear of the wall by kLayoutClearance where any is, then the farthest from a
     // singularity
@@ -291,19 +292,24 @@ TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario
                                               " wiping poses from the start pose";
     }
   }
+  failure = {best_reached, best_failure_shift, best_failure, reached_start};
+  return std::nullopt;
+}
+
+std::string LayoutRefusal(const Scenario& task_scenario, const std::string& from_start,
+                          const std::string& searched, const LayoutFailure& best,
+                          const std::string& best_at) {
+  const Eigen::Isometry3d X_IT = Place(Scene(task_scenario), task_scenario.robot.initial_q).X_IT;
   const auto mm = [](double x) { return FormatDouble(std::round(x * 1e3) / 1e3); };
-  throw InputError(
-      {arm.source, 0, 0}, "",
-      "the arm cannot do the wiping task within its joint limits: with the UR5e scenarios' "
-      "layout (the tool " +
-          mm(task_scenario.wall.face_y - ur5e.X_IT.translation().y()) +
-          " m from the wall, the wipe at z " +
-          mm(task_scenario.task.wipe_center - task_scenario.task.wipe_amplitude) + " to " +
-          mm(task_scenario.task.wipe_center + task_scenario.task.wipe_amplitude) + " m) " +
-          reached_start + ", nor with the wall and the start moved up to " +
-          mm(task_scenario.wall.face_y - kMinFaceY) +
-          " m towards it. Best found, with the task moved " + mm(best_failure_shift) +
-          " m: " + best_failure + ". Try --base-mount (docs/robot_import.md#the-task)");
+  return "the arm cannot do the wiping task within its joint limits: with the UR5e scenarios' "
+         "layout (the tool " +
+         mm(task_scenario.wall.face_y - X_IT.translation().y()) + " m from the wall, the wipe at z " +
+         mm(task_scenario.task.wipe_center - task_scenario.task.wipe_amplitude) + " to " +
+         mm(task_scenario.task.wipe_center + task_scenario.task.wipe_amplitude) + " m) " +
+         from_start + ", nor with the wall and the start moved up to " +
+         mm(task_scenario.wall.face_y - kMinFaceY) + " m towards it" + searched +
+         ". Best found, " + best_at + "with the task moved " + mm(best.shift) + " m: " +
+         best.best + " (docs/robot_import.md#the-task)";
 }
 
 }  // namespace mmbench

@@ -5,6 +5,7 @@
 // in steps, and an arm that reaches it nowhere refused (docs/robot_import.md#the-task).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,10 +29,26 @@ struct TaskLayout {
   int path_points = 0;            // the poses checked
 };
 
+// What a layout that found no whole path got farthest with, for the refusal.
+struct LayoutFailure {
+  int reached = 0;         // the poses its best start configuration reached (the start first)
+  double shift = 0.0;      // the task's shift then (m)
+  std::string best;        // "the best start configuration reaches N of the 10 wiping poses; ..."
+  std::string from_start;  // what the unshifted task reached: "it reaches N of the 10 ..."
+};
+
 // Lays out the task of `task_scenario` (a UR5e scenario: its start configuration places the
 // tool, its wall, timeline and base motion give the path) for the arm of `arm`, imported as
-// `mine` (its scene, nominal model and torque limits; initial_q any). Throws InputError naming
-// the URDF when no layout reaches the whole path.
-TaskLayout PlaceTask(const ArmTree& arm, const Scenario& task_scenario, Scenario mine);
+// `mine` (its scene, nominal model and torque limits; initial_q any). Without a layout that
+// reaches the whole path, returns none and fills `failure`.
+std::optional<TaskLayout> PlaceTask(const ArmTree& arm, const Scenario& task_scenario,
+                                    Scenario mine, LayoutFailure& failure);
+
+// The refusal of an arm that reaches the task nowhere: the UR5e scenarios' layout, what the arm
+// reached from its start (`from_start`), the task's shifts and `searched` (", nor ..." or ""),
+// and the best found (`best`, at `best_at`: "at the mount ... " or "").
+std::string LayoutRefusal(const Scenario& task_scenario, const std::string& from_start,
+                          const std::string& searched, const LayoutFailure& best,
+                          const std::string& best_at);
 
 }  // namespace mmbench

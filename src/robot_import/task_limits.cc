@@ -2,6 +2,7 @@
 
 #include <mujoco/mujoco.h>
 
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <kdl/chainiksolverpos_lma.hpp>
@@ -108,6 +109,11 @@ TaskLimits Evaluate(const Scenario& s, const std::vector<double>& velocity,
       }
     }
     dynamics.Compute(q[k], qd, terms);
+    const double sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(terms.J).singularValues().minCoeff();
+    if (k == 1 || sigma < peaks.min_singular) {
+      peaks.min_singular = sigma;
+      peaks.singular_time = k * kSamplePeriod;
+    }
     Eigen::VectorXd tau =
         terms.M * qdd + terms.C * qd + terms.G + terms.J.topRows<3>().transpose() * force_A[k];
     for (int i = 0; i < n; ++i) {

@@ -36,6 +36,8 @@ struct TaskLimits {
   double speed_scale = 1.0;  // the wipe's and the base's speeds times this (-)
   double force_scale = 1.0;  // the desired force levels times this (-)
   Peak speed, torque;        // of the (scaled) reference
+  // the smallest singular value of the tool's Jacobian along it (m/rad) and when
+  double min_singular = 0.0, singular_time = 0.0;
   int samples = 0;
 };
 

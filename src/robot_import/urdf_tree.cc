@@ -124,6 +124,16 @@ void FoldBelowTool(const urdf::Link& link, const Eigen::Isometry3d& X_TL, ArmTre
   }
 }
 
+// the last link of the chain of single fixed children from `link` (mmbench's tool_center aside)
+const urdf::Link& UnbranchedEnd(const urdf::Link& link) {
+  std::vector<urdf::LinkSharedPtr> children;
+  for (const urdf::LinkSharedPtr& child : link.child_links) {
+    if (child->name != kToolCenterLink) children.push_back(child);
+  }
+  if (children.size() != 1 || Moving(*children.front()->parent_joint)) return link;
+  return UnbranchedEnd(*children.front());
+}
+
 void CollectBelow(const urdf::Link& link, std::set<std::string>& names) {
   for (const urdf::LinkSharedPtr& child : link.child_links) {
     names.insert(child->name);
@@ -209,8 +219,9 @@ ArmTree ReadArmTree(const std::string& path, const std::string& tool_link) {
   }
   if (arm.moving_joints.empty()) fail("the URDF has no moving joint");
 
-  // the tool link: the end of the moving chain, or a link fixed below it
-  arm.tool = tool_link.empty() ? link->name : tool_link;
+  // the tool link: the end of the moving chain and the links fixed below it while they do not
+  // branch (a flange frame past the last joint, as Kinova's end_effector_link), or the one given
+  arm.tool = tool_link.empty() ? UnbranchedEnd(*link).name : tool_link;
   urdf::LinkConstSharedPtr tool = arm.model->getLink(arm.tool);
   if (!tool) fail("no link named '" + arm.tool + "' (--tool-link)");
   urdf::LinkConstSharedPtr up = tool;
@@ -224,6 +235,11 @@ ArmTree ReadArmTree(const std::string& path, const std::string& tool_link) {
   CollectBelow(*tool, arm.dropped_links);
   FoldMount(*arm.model->getRoot(), Eigen::Isometry3d::Identity(), arm);
   FoldBelowTool(*tool, Eigen::Isometry3d::Identity(), arm);
+  double finger_z = 0.0;  // the fingers' links along the tool link's z, summed
+  for (const std::string& j : arm.fingers) {
+    finger_z += arm.folded.at(arm.model->getJoint(j)->child_link_name).pose.translation().z();
+  }
+  if (finger_z < 0.0) arm.tool_side = -1;
 
   for (const auto& [name, l] : arm.model->links_) {
     if (arm.Kept(*l) && kReservedNames.count(name)) {

@@ -49,8 +49,11 @@ struct ArmTree {
   std::map<std::string, std::string> renamed;  // link -> its body's name, where not the same
   std::vector<std::string> fingers;  // the moving joints lumped onto the tool link (a hand's)
   bool hand_found = false;           // the tool link found as the link that holds the fingers
-  // where mmbench's tool sits along the tool link's z (m): with a hand, beyond its collision
-  // geometry (ImportUrdf measures it), else at the tool link's origin
+  // the side of the tool link's z that mmbench's tool points along: +1, or -1 for a hand whose
+  // fingers sit on its -z (Kinova's Jaco: the hand link's z points back into the arm)
+  int tool_side = 1;
+  // where mmbench's tool sits along that side of the tool link's z (m): with a hand, beyond its
+  // collision geometry (ImportUrdf measures it), else at the tool link's origin
   double tool_offset = 0.0;
 
   bool Kept(const urdf::Link& link) const { return !dropped_links.count(link.name); }
@@ -68,7 +71,8 @@ urdf::ModelInterfaceSharedPtr ParseUrdfFile(const std::string& path);
 // Parses the URDF file at `path` (ParseUrdfFile) and checks it as an arm to import: one chain of
 // moving joints (no mimic joint) from the root to the tool link, mass on every moving link, no
 // name that mmbench's scene uses itself. `tool_link` "" picks the child link of the last moving
-// joint, or the link that holds a hand (kFingerTravel); below a given tool link, anything goes
+// joint, followed along fixed joints while they do not branch (a flange frame past it), or the
+// link that holds a hand (kFingerTravel); below a given tool link, anything goes
 // (moving and mimic joints: lumped). Throws
 // InputError naming the file and the offending link or joint.
 ArmTree ReadArmTree(const std::string& path, const std::string& tool_link);

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <kdl/frames.hpp>
 #include <kdl/rigidbodyinertia.hpp>
+#include <map>
 #include <random>
 #include <sstream>
 
@@ -335,6 +336,45 @@ TEST(ImportHoldTest, AHandIsFoundWithoutToolLink) {
   for (const char* finger : {"left_finger_joint", "right_finger_joint"}) {  // lumped
     EXPECT_LT(mj_name2id(m.get(), mjOBJ_JOINT, finger), 0) << finger;
   }
+}
+
+// The same two-finger hand with its link's frame turned by pi about x, so that its z points back
+// into the arm and its fingers sit on its -z (as Kinova's Jaco hand is described): mmbench's tool
+// is held past the fingers on that side, pointing away from the arm, where the upright hand holds
+// it, in the plant and in the nominal model
+TEST(ImportHoldTest, AHandAlongItsLinksMinusZHoldsTheToolWhereTheUprightHandDoes) {
+  const std::string upright = testing::WithoutToolCenter(
+      testing::Ur5eUrdfWithVisuals(std::string(testing::kWorldRoot) + testing::kTwoFingerHand));
+  std::string flipped =
+      Replace(upright, "<origin xyz=\"0 0 0.01\" rpy=\"0 0 0.7853981633974483\"/>",
+              "<origin xyz=\"0 0 0.01\" rpy=\"3.141592653589793 0 0.7853981633974483\"/>");
+  // the fingers' frames where they were: turned back by pi about x in the hand's new frame
+  for (int finger = 0; finger < 2; ++finger) {
+    flipped = Replace(flipped, "<origin xyz=\"0 0 0.0584\"/>",
+                      "<origin xyz=\"0 0 -0.0584\" rpy=\"3.141592653589793 0 0\"/>");
+  }
+  std::map<std::string, Eigen::Isometry3d> tool;  // the tool body's pose at zero joint angles
+  for (const auto& [name, urdf] : {std::pair{"upright", upright}, {"flipped", flipped}}) {
+    testing::TempDir dir(std::string("import_hand_") + name);
+    std::string output;
+    const fs::path out = Import(dir, urdf, "", &output);
+    EXPECT_NE(output.find("its link hand the tool link"), std::string::npos) << output;
+    EXPECT_NE(output.find("mmbench's tool held 0.0784 m"), std::string::npos) << output;
+    const std::unique_ptr<mjModel, ModelDeleter> m(
+        mj_loadXML((out / "scene.xml").c_str(), nullptr, nullptr, 0));
+    ASSERT_TRUE(m);
+    mjData* d = mj_makeData(m.get());
+    mj_forward(m.get(), d);
+    const int b = mj_name2id(m.get(), mjOBJ_BODY, "tool");
+    Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+    X.translation() = Eigen::Vector3d(d->xpos + 3 * b);
+    X.linear() = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->xmat + 9 * b);
+    tool[name] = X;
+    mj_deleteData(d);
+    ExpectNominalModelIsThePlant(out, std::vector<double>(6, kDefaultArmature), true, 7);
+  }
+  EXPECT_LT((tool["flipped"].translation() - tool["upright"].translation()).norm(), 1e-9);
+  EXPECT_LT((tool["flipped"].linear() - tool["upright"].linear()).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 // fingers of long travel (0.5 m: an axis, not a finger) are no hand: the two chains are refused

@@ -9,6 +9,7 @@
 #include <mujoco/mujoco.h>
 
 #include <filesystem>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -129,6 +130,43 @@ INSTANTIATE_TEST_SUITE_P(Fixtures, ImportTaskTest,
                                            Case{"SevenJoints", SevenJoints, "", 7}),
                          [](const auto& info) { return std::string(info.param.name); });
 
+// a mount above the deck stands on a riser: a cylinder of the base from the deck up to it, which
+// meets the world as the base's body does; on the deck, none
+TEST(ImportMount, AMountAboveTheDeckStandsOnARiser) {
+  for (const double z : {0.5, 0.35}) {
+    const testing::TempDir dir("import_riser");
+    const fs::path urdf = testing::WriteTestRobot(dir.path(), Ur5eWorldRootHand());
+    const testing::Outcome r = testing::RunMmbench(
+        "import-urdf " + urdf.string() + " --out " + (dir.path() / "imported").string() +
+        " --package-path test_description=" + (dir.path() / "robot").string() +
+        " --base-mount 0.05,0.02," + std::to_string(z));
+    ASSERT_EQ(r.code, 0) << r.output;
+    EXPECT_EQ(r.output.find("mount: moved"), std::string::npos) << r.output;  // given, kept
+    const std::unique_ptr<mjModel, testing::ModelDeleter> m(mj_loadXML(
+        (dir.path() / "imported/scene.xml").c_str(), nullptr, nullptr, 0));
+    ASSERT_TRUE(m);
+    const int base = mj_name2id(m.get(), mjOBJ_BODY, "mir_base");
+    const int arm = mj_name2id(m.get(), mjOBJ_BODY, "arm_base");
+    EXPECT_NEAR(m->body_pos[3 * arm + 2], z, 1e-12);
+    const int riser = mj_name2id(m.get(), mjOBJ_GEOM, "arm_riser");
+    if (z == 0.35) {
+      EXPECT_LT(riser, 0);
+      continue;
+    }
+    ASSERT_GE(riser, 0);
+    EXPECT_EQ(m->geom_bodyid[riser], base);
+    EXPECT_EQ(m->geom_type[riser], mjGEOM_CYLINDER);
+    EXPECT_NEAR(m->geom_size[3 * riser], 0.06, 1e-12);
+    EXPECT_NEAR(m->geom_size[3 * riser + 1], 0.5 * (z - 0.35), 1e-12);
+    EXPECT_NEAR(m->geom_pos[3 * riser], 0.05, 1e-12);
+    EXPECT_NEAR(m->geom_pos[3 * riser + 1], 0.02, 1e-12);
+    EXPECT_NEAR(m->geom_pos[3 * riser + 2], 0.5 * (z + 0.35), 1e-12);
+    const int body = mj_name2id(m.get(), mjOBJ_GEOM, "mir_body");
+    EXPECT_EQ(m->geom_contype[riser], m->geom_contype[body]);
+    EXPECT_EQ(m->geom_conaffinity[riser], m->geom_conaffinity[body]);
+  }
+}
+
 TEST(ImportTaskRefusal, AnArmThatCannotReachTheWallIsRefusedWithTheReason) {
   const testing::TempDir dir("import_short_arm");
   std::string urdf = testing::SevenJointArmUrdf();
@@ -144,9 +182,16 @@ TEST(ImportTaskRefusal, AnArmThatCannotReachTheWallIsRefusedWithTheReason) {
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find(file.string() + ": the arm cannot do the wiping task"), std::string::npos)
       << r.output;
-  // the best it found and what stopped it: arms of 0.1 m cannot reach the start 0.45 m up
-  EXPECT_NE(r.output.find("Best found, with the task moved "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("out of reach (the nearest the solver got: "), std::string::npos)
+  // the deck's mounts searched, the best found and what stopped it: arms of 0.1 m cannot reach
+  // the start 0.45 m up, nor 0.15 m up from the highest riser
+  EXPECT_NE(r.output.find("nor from any of the 11 mounts searched on the base's deck"),
+            std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("Best found, at the mount (0, "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("of the 10 wiping poses; the next, at the wall at z "), std::string::npos)
+      << r.output;
+  EXPECT_TRUE(r.output.find("out of reach (the nearest the solver got: ") != std::string::npos ||
+              r.output.find("beyond its limits [") != std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }

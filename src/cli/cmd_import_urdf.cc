@@ -163,8 +163,8 @@ void SetupImportUrdfCommand(CLI::App& app) {
                 << " s) and joint " << t.torque.joint << " " << fig(t.torque.value) << " of its "
                 << fig(t.torque.limit) << " N m (t " << fig(t.torque.time) << " s), within "
                 << fig(kLimitMargin) << " of each, and passes the tool's Jacobian's smallest "
-                << "singular value " << fig(t.min_singular) << " m/rad (t "
-                << fig(t.singular_time) << " s)"
+                << "singular value " << fig(t.min_singular) << " m/rad (t " << fig(t.singular_time)
+                << " s)"
                 << (t.speed_scale < 1.0 || t.force_scale < 1.0
                         ? "; the task scaled to fit: its wipe and the base's motion slowed to " +
                               fig(t.speed_scale) + " of the UR5e's speed, its desired force " +

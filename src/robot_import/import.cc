@@ -220,8 +220,7 @@ void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& la
                      "starts where the UR5e's does, joint_pd's gains (the null-space term of an "
                      "arm of more\nthan six joints) and the URDF's joint speed limits "
                      "(docs/robot_import.md#the-task).\n" +
-                     MountComment(summary) + TaskGainsComment(g) +
-                     LimitsComment(summary.limits))
+                     MountComment(summary) + TaskGainsComment(g) + LimitsComment(summary.limits))
     << root;
   WriteFileAtomic(path, std::string(y.c_str()) + "\n");
 }
@@ -317,9 +316,8 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
     const auto m = write_scene();
     // a hand holds mmbench's tool beyond its collision geometry: the tool meets the wall first
     if (!arm.fingers.empty()) {
-      arm.tool_offset =
-          ReachAlongZ(m.get(), mj_name2id(m.get(), mjOBJ_BODY, arm.BodyName(arm.tool).c_str()),
-                      arm.tool_side);
+      arm.tool_offset = ReachAlongZ(
+          m.get(), mj_name2id(m.get(), mjOBJ_BODY, arm.BodyName(arm.tool).c_str()), arm.tool_side);
       if (arm.tool_offset > 0.0) write_scene();
     }
   }
@@ -341,13 +339,13 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
     TaskLayout layout;
     if (o.initial_q.empty()) {
       const Mount world_mount = WorldMount(world, o.world);
-      const MountedLayout placed = MountArm(
-          o.base_mount.value_or(world_mount), !o.base_mount, task, arm.source,
-          [&](const Mount& m, LayoutFailure& failure) {
-            mount = m;
-            write_scene();
-            return PlaceTask(arm, task, mine, failure);
-          });
+      const MountedLayout placed =
+          MountArm(o.base_mount.value_or(world_mount), !o.base_mount, task, arm.source,
+                   [&](const Mount& m, LayoutFailure& failure) {
+                     mount = m;
+                     write_scene();
+                     return PlaceTask(arm, task, mine, failure);
+                   });
       layout = placed.layout;
       summary.mount = placed.mount;
       summary.mount_searched = placed.searched;

@@ -148,9 +148,9 @@ class ArmWriter {
       XMLElement* tool = tool_->DeepClone(&doc_)->ToElement();
       const Eigen::Isometry3d X_LT = ToolInToolLink(arm_);
       const Eigen::Quaterniond q(X_LT.linear());
-      tool->SetAttribute("pos", Numbers({X_LT.translation().x(), X_LT.translation().y(),
-                                         X_LT.translation().z()})
-                                    .c_str());
+      tool->SetAttribute(
+          "pos", Numbers({X_LT.translation().x(), X_LT.translation().y(), X_LT.translation().z()})
+                     .c_str());
       tool->SetAttribute("quat", Numbers({q.w(), q.x(), q.y(), q.z()}).c_str());
       body->InsertEndChild(tool);
     }

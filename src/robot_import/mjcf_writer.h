@@ -5,10 +5,9 @@
 #pragma once
 
 #include <tinyxml2.h>
-
-#include <Eigen/Geometry>
 #include <urdf_model/pose.h>
 
+#include <Eigen/Geometry>
 #include <array>
 #include <map>
 #include <optional>

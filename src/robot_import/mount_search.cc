@@ -30,12 +30,6 @@ bool Good(const TaskLayout& l) {
   return l.clearance >= kLayoutClearance && l.min_singular >= kGoodSingular;
 }
 
-// PlaceTask's order: clear of the wall first, then the farthest from a singularity
-bool Better(const TaskLayout& a, const TaskLayout& b) {
-  const bool a_clear = a.clearance >= kLayoutClearance, b_clear = b.clearance >= kLayoutClearance;
-  return a_clear != b_clear ? a_clear : a.min_singular > b.min_singular;
-}
-
 }  // namespace
 
 MountedLayout MountArm(
@@ -62,12 +56,14 @@ MountedLayout MountArm(
       if (failure.reached > best_failure.reached) best_failure = failure, best_failure_at = m;
       continue;
     }
-    if (!best || Better(*layout, best->layout)) best = MountedLayout{m, *layout, searched, ""};
+    if (!best || BetterLayout(*layout, best->layout))
+      best = MountedLayout{m, *layout, searched, ""};
     if (Good(*layout)) break;
   }
   if (best) {
     best->why_moved = "at the world's mount " + MountText(first) + " " + at_first.from_start +
-                      " and, with the task moved " + FormatDouble(std::round(at_first.shift * 1e3) / 1e3) + " m, " + at_first.best;
+                      " and, with the task moved " +
+                      FormatDouble(std::round(at_first.shift * 1e3) / 1e3) + " m, " + at_first.best;
     // the chosen mount's scene is the one written last only when the search stopped there
     if (best->searched != searched) {
       LayoutFailure unused;

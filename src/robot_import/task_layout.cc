@@ -237,11 +237,6 @@ std::optional<TaskLayout> PlaceTask(const ArmTree& arm, const Scenario& task_sce
     // singularity
     TaskLayout best;
     best.min_singular = -1.0;
-    const auto better = [](const TaskLayout& a, const TaskLayout& b) {
-      const bool a_clear = a.clearance >= kLayoutClearance,
-                 b_clear = b.clearance >= kLayoutClearance;
-      return a_clear != b_clear ? a_clear : a.min_singular > b.min_singular;
-    };
     int most_reached = 0;
     std::string first_why;  // why the start pose failed, from zeros
     for (const Eigen::VectorXd& seed : seeds) {
@@ -270,7 +265,7 @@ std::optional<TaskLayout> PlaceTask(const ArmTree& arm, const Scenario& task_sce
       }
       most_reached = std::max(most_reached, reached);
       if (reached == static_cast<int>(poses.size()) &&
-          (best.min_singular < 0.0 || better(candidate, best))) {
+          (best.min_singular < 0.0 || BetterLayout(candidate, best))) {
         candidate.initial_q.assign(q0.data(), q0.data() + n);
         best = candidate;
       }
@@ -296,6 +291,11 @@ std::optional<TaskLayout> PlaceTask(const ArmTree& arm, const Scenario& task_sce
   return std::nullopt;
 }
 
+bool BetterLayout(const TaskLayout& a, const TaskLayout& b) {
+  const bool a_clear = a.clearance >= kLayoutClearance, b_clear = b.clearance >= kLayoutClearance;
+  return a_clear != b_clear ? a_clear : a.min_singular > b.min_singular;
+}
+
 std::string LayoutRefusal(const Scenario& task_scenario, const std::string& from_start,
                           const std::string& searched, const LayoutFailure& best,
                           const std::string& best_at) {
@@ -303,13 +303,14 @@ std::string LayoutRefusal(const Scenario& task_scenario, const std::string& from
   const auto mm = [](double x) { return FormatDouble(std::round(x * 1e3) / 1e3); };
   return "the arm cannot do the wiping task within its joint limits: with the UR5e scenarios' "
          "layout (the tool " +
-         mm(task_scenario.wall.face_y - X_IT.translation().y()) + " m from the wall, the wipe at z " +
+         mm(task_scenario.wall.face_y - X_IT.translation().y()) +
+         " m from the wall, the wipe at z " +
          mm(task_scenario.task.wipe_center - task_scenario.task.wipe_amplitude) + " to " +
          mm(task_scenario.task.wipe_center + task_scenario.task.wipe_amplitude) + " m) " +
          from_start + ", nor with the wall and the start moved up to " +
-         mm(task_scenario.wall.face_y - kMinFaceY) + " m towards it" + searched +
-         ". Best found, " + best_at + "with the task moved " + mm(best.shift) + " m: " +
-         best.best + " (docs/robot_import.md#the-task)";
+         mm(task_scenario.wall.face_y - kMinFaceY) + " m towards it" + searched + ". Best found, " +
+         best_at + "with the task moved " + mm(best.shift) + " m: " + best.best +
+         " (docs/robot_import.md#the-task)";
 }
 
 }  // namespace mmbench

@@ -29,6 +29,10 @@ struct TaskLayout {
   int path_points = 0;            // the poses checked
 };
 
+// Whether layout `a` is better than `b`: clear of the wall by kLayoutClearance where the other is
+// not, else farther from a singularity (the larger min_singular).
+bool BetterLayout(const TaskLayout& a, const TaskLayout& b);
+
 // What a layout that found no whole path got farthest with, for the refusal.
 struct LayoutFailure {
   int reached = 0;         // the poses its best start configuration reached (the start first)

@@ -142,8 +142,8 @@ TEST(ImportMount, AMountAboveTheDeckStandsOnARiser) {
         " --base-mount 0.05,0.02," + std::to_string(z));
     ASSERT_EQ(r.code, 0) << r.output;
     EXPECT_EQ(r.output.find("mount: moved"), std::string::npos) << r.output;  // given, kept
-    const std::unique_ptr<mjModel, testing::ModelDeleter> m(mj_loadXML(
-        (dir.path() / "imported/scene.xml").c_str(), nullptr, nullptr, 0));
+    const std::unique_ptr<mjModel, testing::ModelDeleter> m(
+        mj_loadXML((dir.path() / "imported/scene.xml").c_str(), nullptr, nullptr, 0));
     ASSERT_TRUE(m);
     const int base = mj_name2id(m.get(), mjOBJ_BODY, "mir_base");
     const int arm = mj_name2id(m.get(), mjOBJ_BODY, "arm_base");

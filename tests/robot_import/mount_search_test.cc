@@ -37,17 +37,16 @@ class MountArmTest : public ::testing::Test {
   // poses reached), recording the mounts asked
   MountedLayout Search(bool search,
                        const std::function<std::optional<TaskLayout>(const Mount&)>& at) {
-    return MountArm(kDeck, search, task_, "arm.urdf",
-                     [&](const Mount& m, LayoutFailure& failure) {
-                      asked_.push_back(m);
-                      std::optional<TaskLayout> l = at(m);
-                      // the higher, the farther it got
-                      if (!l) {
-                        failure = {static_cast<int>(std::lround(m[2] * 100)), 0.1,
-                                   "reached at " + MountText(m), "it reaches less"};
-                      }
-                      return l;
-                    });
+    return MountArm(kDeck, search, task_, "arm.urdf", [&](const Mount& m, LayoutFailure& failure) {
+      asked_.push_back(m);
+      std::optional<TaskLayout> l = at(m);
+      // the higher, the farther it got
+      if (!l) {
+        failure = {static_cast<int>(std::lround(m[2] * 100)), 0.1, "reached at " + MountText(m),
+                   "it reaches less"};
+      }
+      return l;
+    });
   }
   static TaskLayout Layout(double clearance, double sigma) {
     TaskLayout l;
@@ -55,8 +54,8 @@ class MountArmTest : public ::testing::Test {
     l.min_singular = sigma;
     return l;
   }
-  const Scenario task_ = LoadScenario(std::string(MMBENCH_SOURCE_DIR) +
-                                      "/scenarios/paper/high_dynamic.yaml");
+  const Scenario task_ =
+      LoadScenario(std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/high_dynamic.yaml");
   std::vector<Mount> asked_;
 };
 
@@ -88,7 +87,7 @@ TEST_F(MountArmTest, TheFirstGoodMountOfTheSearchIsTaken) {
 TEST_F(MountArmTest, WithoutAGoodMountTheBestIsTakenAndWrittenLast) {
   const MountedLayout r = Search(true, [](const Mount& m) -> std::optional<TaskLayout> {
     if (m[2] < 0.4) return std::nullopt;
-    if (m[2] < 0.5) return Layout(0.0, 0.2);         // in the wall
+    if (m[2] < 0.5) return Layout(0.0, 0.2);                 // in the wall
     if (m[2] < 0.6) return Layout(0.03, 0.01 + 0.1 * m[1]);  // clear, nearly singular
     return Layout(0.03, 0.005);
   });

@@ -3,11 +3,16 @@
 // [--package-path ...]` alone: the printed run wipes the wall under C1 and C4 over the paper's
 // full 65 s high-dynamic timeline, status ok, the force RMSE under 3 N.
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
+#include <Eigen/Geometry>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "scenario/load.h"
+#include "scene/scene.h"
+#include "sim/plant_io.h"
 #include "support/cli.h"
 
 namespace mmbench {
@@ -79,6 +84,101 @@ TEST(PublicArmHand, XArm6GripperIsFoundAsAHandAndGetsItsOwnGains) {
   const std::string scenario = ReadFile(out / "scenario.yaml");
   EXPECT_EQ(scenario.find("K_d: [200, 200, 200, 20, 20, 20]"), std::string::npos) << scenario;
   EXPECT_NE(scenario.find("task_control.K_d and D_d fitted to the arm"), std::string::npos);
+}
+
+// The tool's pose at the start of `s` in the plant, and the position of body `body` then.
+struct StartPose {
+  Eigen::Isometry3d X_IT;
+  Eigen::Vector3d body;
+};
+StartPose AtStart(const Scenario& s, const char* body) {
+  const Scene scene(s);
+  mjData* d = mj_makeData(scene.model());
+  for (int i = 0; i < scene.index().arm_joints(); ++i) {
+    d->qpos[scene.index().arm_qpos[i]] = s.robot.initial_q[i];
+  }
+  mj_forward(scene.model(), d);
+  const int b = mj_name2id(scene.model(), mjOBJ_BODY, body);
+  EXPECT_GE(b, 0) << body;
+  const StartPose p{SitePose(d, scene.index().site_tool),
+                    b >= 0 ? Eigen::Vector3d(d->xpos + 3 * b) : Eigen::Vector3d::Zero()};
+  mj_deleteData(d);
+  return p;
+}
+
+// Imports tests/robot_import/public/`urdf` with `packages` into dir/imported; returns the output.
+std::string ImportPublic(const testing::TempDir& dir, const std::string& urdf,
+                         const std::string& packages) {
+  const std::string public_dir = std::string(MMBENCH_SOURCE_DIR) + "/tests/robot_import/public/";
+  const testing::Outcome r = testing::RunMmbench(
+      "import-urdf " + public_dir + urdf + " --out " + (dir.path() / "imported").string() +
+      " --package-path " + packages + "=" + public_dir + fs::path(urdf).parent_path().string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  return r.output;
+}
+
+const Scenario& Paper() {
+  static const Scenario s =
+      LoadScenario(std::string(MMBENCH_SOURCE_DIR) + "/scenarios/paper/high_dynamic.yaml");
+  return s;
+}
+
+// Kinova's Gen3: its last joint's link bracelet_link has its z pointing back into the arm; the
+// tool link is its flange frame end_effector_link, found along the fixed joint below it, so the
+// tool points away from the arm, at the wall, past the bracelet
+TEST(PublicArmTool, KinovaGen3TakesItsFlangeFrameAndPointsTheToolAwayFromTheArm) {
+  const testing::TempDir dir("public_gen3");
+  const std::string output = ImportPublic(dir, "kinova_gen3/gen3_7dof.urdf", "kortex_description");
+  const std::string nominal = ReadFile(dir.path() / "imported/robot.urdf");
+  EXPECT_NE(nominal.find("<parent link=\"end_effector_link\"/>"), std::string::npos);
+  const StartPose p = AtStart(LoadScenario(dir.path() / "imported/scenario.yaml"), "bracelet_link");
+  const Eigen::Isometry3d want = AtStart(Paper(), "wrist_3_link").X_IT;
+  EXPECT_LT((p.X_IT.translation() - want.translation()).norm(), 1e-4);  // the wall not moved
+  EXPECT_LT(Eigen::AngleAxisd(p.X_IT.linear() * want.linear().transpose()).angle(), 1e-3);
+  EXPECT_GT((p.X_IT.translation() - p.body).dot(p.X_IT.linear().col(2)), 0.05);
+  EXPECT_EQ(output.find("they may strike it"), std::string::npos) << output;
+}
+
+// Kinova's Jaco2 with its three-finger hand, described with the hand link's z pointing back into
+// the arm (the fingers on its -z): found as a hand, the tool held past the fingers on that side,
+// pointing at the wall; its low rated speeds (0.628 rad/s) slow the task
+TEST(PublicArmTool, KinovaJaco2HandOnItsLinksMinusZHoldsTheToolPastTheFingers) {
+  const testing::TempDir dir("public_jaco2");
+  const std::string output = ImportPublic(dir, "kinova_jaco2/j2n6s300.urdf", "kinova_description");
+  EXPECT_NE(output.find("hand: 6 finger joints"), std::string::npos) << output;
+  EXPECT_NE(output.find("its link j2n6s300_link_6 the tool link"), std::string::npos) << output;
+  EXPECT_NE(output.find("the task scaled to fit"), std::string::npos) << output;
+  const Scenario mine = LoadScenario(dir.path() / "imported/scenario.yaml");
+  EXPECT_LT(mine.base.motion.forward_speed, Paper().base.motion.forward_speed);
+  // the tool ahead of the hand's link along the tool's z, past the fingers (0.163 m), pointing at
+  // the wall (+y)
+  const StartPose p = AtStart(mine, "j2n6s300_link_6");
+  EXPECT_GT((p.X_IT.translation() - p.body).dot(p.X_IT.linear().col(2)), 0.163);
+  EXPECT_GT(p.X_IT.linear().col(2).y(), 0.999);
+  EXPECT_EQ(output.find("they may strike it"), std::string::npos) << output;
+}
+
+// UR's UR3 (0.5 m of reach) cannot reach the wipe's top from the deck: the import finds it a
+// mount on a riser, the tool at the UR5e scenarios' start less the task's shift
+TEST(PublicArmMount, Ur3IsMountedOnARiserFoundByTheImport) {
+  const testing::TempDir dir("public_ur3");
+  const std::string output = ImportPublic(dir, "ur3/ur3_robot.urdf", "ur_description");
+  EXPECT_NE(output.find("mount: moved to (0, 0, 0.45) m in the base frame"), std::string::npos)
+      << output;
+  EXPECT_NE(output.find("on a riser of 0.1 m"), std::string::npos) << output;
+  EXPECT_NE(output.find("at the world's mount (0, 0, 0.35) it cannot put the tool at the start"),
+            std::string::npos)
+      << output;
+  const Scenario mine = LoadScenario(dir.path() / "imported/scenario.yaml");
+  const StartPose p = AtStart(mine, "wrist_3_link");
+  const Eigen::Isometry3d want = AtStart(Paper(), "wrist_3_link").X_IT;
+  const double shift = Paper().wall.face_y - mine.wall.face_y;
+  EXPECT_LT((p.X_IT.translation() - want.translation() + Eigen::Vector3d(0, shift, 0)).norm(),
+            1e-4);
+  const Scene scene(mine);
+  const int riser = mj_name2id(scene.model(), mjOBJ_GEOM, "arm_riser");
+  ASSERT_GE(riser, 0);
+  EXPECT_NEAR(scene.model()->geom_size[3 * riser + 1], 0.05, 1e-12);  // half of 0.1 m
 }
 
 }  // namespace

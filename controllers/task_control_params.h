@@ -48,7 +48,10 @@ struct TaskControlConfig {
   // bandwidth multipliers: G(s) becomes G(s / scale), every pole and zero times scale
   double G_f2_bandwidth_scale = 1.0;
   double G_f1_bandwidth_scale = 1.0;
-  std::string discretization = "tustin";  // tustin | zoh
+  // what the UDE filters (C1-C3, C1_full): the products M0 x_dot, M0 v, C0 v as the paper prints
+  // them, or the velocities x_dot, v, then times M0 and C0 of the moment (docs/controllers.md)
+  std::string ude_filter_input = "product";  // product | velocity
+  std::string discretization = "tustin";     // tustin | zoh
   // C1_full's base acceleration: odometry through s G_f1, or the base IMU's accelerometer (its
   // yaw acceleration from the gyro through s G_f1)
   std::string base_acceleration = "odometry";  // odometry | imu
@@ -70,6 +73,10 @@ struct TaskControlConfig {
     v.Field("G_f1_bandwidth_scale", G_f1_bandwidth_scale,
             "multiplies the bandwidth of every G_f1: G_f1(s) becomes G_f1(s / scale) (-)",
             Check::Range(0.01, 100.0));
+    v.Field("ude_filter_input", ude_filter_input,
+            "what the UDE filters: product (M0 x_dot, M0 v, C0 v: the paper's) or velocity (x_dot "
+            "and v, then times M0 and C0 of the moment)",
+            Check::OneOf({"product", "velocity"}));
     v.Field("discretization", discretization, "continuous-to-discrete method of every filter",
             Check::OneOf({"tustin", "zoh"}));
     v.Field("base_acceleration", base_acceleration,

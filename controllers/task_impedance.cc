@@ -52,6 +52,7 @@ void TaskImpedanceController::Configure(const ControllerContext& context) {
     kd_null_ = Eigen::Map<const Eigen::VectorXd>(null_space_.kd.data(), n);
   }
   const Discretization method = ParseDiscretization(config_.discretization);
+  filter_velocity_ = config_.ude_filter_input == "velocity";
   if (variant_.ude) {
     const double scale = config_.G_f2_bandwidth_scale;
     s_gf2_ = Bank(config_.G_f2, scale, true, context.period, method, "G_f2");
@@ -195,7 +196,9 @@ void TaskImpedanceController::UpdateOf(const MeasuredState& state, const TaskRef
     t.f_ff -= t.mu_c_hat;
   } else if (variant_.extended_ude) {
     const Vector6 v = t.x_dot - t.J * qd;  // eta_dot + d
-    t.mu_c_hat = config_.G_f1_factor * s_gf1_.Step(t.M0 * v) + gf1_.Step(t.C0 * v);
+    t.mu_c_hat = filter_velocity_
+                     ? Vector6(config_.G_f1_factor * (t.M0 * s_gf1_.Step(v)) + t.C0 * gf1_.Step(v))
+                     : Vector6(config_.G_f1_factor * s_gf1_.Step(t.M0 * v) + gf1_.Step(t.C0 * v));
     t.f_ff -= t.mu_c_hat;
   }
   t.s_hat = s_hat_;
@@ -212,7 +215,11 @@ void TaskImpedanceController::UpdateOf(const MeasuredState& state, const TaskRef
     tau = tau_task.cwiseMax(-context_.torque_limit).cwiseMin(context_.torque_limit);
   }
   t.f_fb = jinv.transpose() * tau - t.f_ff;
-  if (variant_.ude) s_hat_ = s_gf2_.Step(t.M0 * t.x_dot) - gf2_.Step(t.f_fb);
+  if (variant_.ude) {
+    s_hat_ =
+        (filter_velocity_ ? Vector6(t.M0 * s_gf2_.Step(t.x_dot)) : s_gf2_.Step(t.M0 * t.x_dot)) -
+        gf2_.Step(t.f_fb);
+  }
 }
 
 }  // namespace mmbench

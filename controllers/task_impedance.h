@@ -12,6 +12,8 @@
 //       c = G_f1_factor                                     eq. (f_ff)
 //   C1_full: as C1 with mu_c_hat the net coupling (model/base_reaction.h) at the base twist and
 //       acceleration estimated as [G_f1] and [s G_f1] of the odometry twist
+//   With ude_filter_input velocity, every filter takes the velocity and M0 or C0 multiplies its
+//   output: M0 [s G_f2](x_dot), c M0 [s G_f1](v) + C0 [G_f1](v).
 //   tau = J^T f, clipped to the actuator limits. An arm of n > 6 joints takes J^-1 as the
 //   dynamically consistent inverse J_bar = Mq^-1 J^T (J Mq^-1 J^T)^-1 and adds a joint PD
 //   towards its start configuration in the null space of the task:
@@ -103,7 +105,8 @@ class TaskImpedanceController final : public Controller {
   FilterBank6 s_gf2_, gf2_, s_gf1_, gf1_;
   std::unique_ptr<BaseReaction> reaction_;  // C1_full
   Eigen::VectorXd tau_c_;
-  bool imu_ = false;  // C1_full's base acceleration from the base IMU
+  bool imu_ = false;              // C1_full's base acceleration from the base IMU
+  bool filter_velocity_ = false;  // ude_filter_input velocity: M0 [s G](x_dot), not [s G](M0 x_dot)
   // fixed sizes for six and seven joints: their updates never touch the heap
   std::variant<TaskTermsOf<6>, TaskTermsOf<7>, TaskTermsOf<Eigen::Dynamic>> last_;
   Vector6 s_hat_ = Vector6::Zero();

@@ -13,6 +13,7 @@
 #include <Eigen/SVD>
 #include <cmath>
 #include <functional>
+#include <map>
 #include <vector>
 
 #include "controllers/admittance.h"
@@ -240,10 +241,14 @@ TaskTerms Expected(const Scene& scene, const Scenario& s, TaskControllerVariant 
     base_only.qd.setZero();
     Put(scene, base_only, d);
     const Vector6 base_twist = SiteTwist(scene, d);
-    t.mu_c_hat = c.G_f1_factor * FirstOutput(c.G_f1, c.G_f1_bandwidth_scale, s.control.period, true)
-                                     .cwiseProduct(t.M0 * base_twist) +
-                 FirstOutput(c.G_f1, c.G_f1_bandwidth_scale, s.control.period, false)
-                     .cwiseProduct(t.C0 * base_twist);
+    const Vector6 b_s = FirstOutput(c.G_f1, c.G_f1_bandwidth_scale, s.control.period, true),
+                  b = FirstOutput(c.G_f1, c.G_f1_bandwidth_scale, s.control.period, false);
+    // the filters on the products (the paper's form), or on the twist, times M0 and C0
+    t.mu_c_hat = c.ude_filter_input == "velocity"
+                     ? Vector6(c.G_f1_factor * t.M0 * b_s.cwiseProduct(base_twist) +
+                               t.C0 * b.cwiseProduct(base_twist))
+                     : Vector6(c.G_f1_factor * b_s.cwiseProduct(t.M0 * base_twist) +
+                               b.cwiseProduct(t.C0 * base_twist));
     t.f_ff -= t.mu_c_hat;
   }
   t.f = t.f_ff + t.u;  // the UDE estimate applied at the first update is zero
@@ -252,9 +257,10 @@ TaskTerms Expected(const Scene& scene, const Scenario& s, TaskControllerVariant 
   t.f_fb = J_inv.transpose() * *tau - t.f_ff;
   *s_hat_next = Vector6::Zero();
   if (v.ude) {
+    const Vector6 b_s = FirstOutput(c.G_f2, c.G_f2_bandwidth_scale, s.control.period, true);
     *s_hat_next =
-        FirstOutput(c.G_f2, c.G_f2_bandwidth_scale, s.control.period, true)
-            .cwiseProduct(t.M0 * t.x_dot) -
+        (c.ude_filter_input == "velocity" ? Vector6(t.M0 * b_s.cwiseProduct(t.x_dot))
+                                          : Vector6(b_s.cwiseProduct(t.M0 * t.x_dot))) -
         FirstOutput(c.G_f2, c.G_f2_bandwidth_scale, s.control.period, false).cwiseProduct(t.f_fb);
   }
   mj_deleteData(d);
@@ -348,6 +354,26 @@ TEST_F(TaskTermsTest, EveryTermEqualsTheOneFormedFromMujoco) {
   for (const auto& [id, variant] : kVariants) {
     Check(id, variant, ref_, false);
   }
+}
+
+// ude_filter_input velocity: the filters take x_dot and eta_dot + d, M0 and C0 multiply their
+// outputs; at this state (the filters' axes differ: 6 and 3 rad/s, M0 full) the estimates differ
+// from the products' form
+TEST_F(TaskTermsTest, TheUdeFiltersTheVelocitiesWhenAsked) {
+  std::map<std::string, Vector6> estimate;
+  for (const char* form : {"product", "velocity"}) {
+    TaskControlOf(s_.controller_sections).ude_filter_input = form;
+    for (const auto& [id, variant] : kVariants) {
+      if (variant.ude) Check(id, variant, ref_, false);
+    }
+    TaskImpedanceController c1(TaskControlOf(s_.controller_sections), kVariants[0].second);
+    c1.Configure(MakeControllerContext(scene_, twin_, s_));
+    c1.Reset(measured_);
+    Eigen::VectorXd tau(kN);
+    c1.Update(measured_, ref_, tau);
+    estimate[form] = c1.uncertainty_estimate();
+  }
+  EXPECT_GT((estimate["velocity"] - estimate["product"]).norm(), 1e-3 * estimate["product"].norm());
 }
 
 TEST_F(TaskTermsTest, TheUdeSeesTheWrenchThatTheLimitedTorquesApply) {

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 #include <filesystem>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -179,6 +180,29 @@ TEST(PublicArmMount, Ur3IsMountedOnARiserFoundByTheImport) {
   const int riser = mj_name2id(scene.model(), mjOBJ_GEOM, "arm_riser");
   ASSERT_GE(riser, 0);
   EXPECT_NEAR(scene.model()->geom_size[3 * riser + 1], 0.05, 1e-12);  // half of 0.1 m
+}
+
+// On the UR3 a base driving at constant speed (0.2 m/s from 10 s, no sway, yaw or random
+// changes) makes C1 diverge in free motion with the paper's UDE, which filters M0 x_dot and
+// M0 v and so passes dM0/dt times the base's velocity; filtering the velocities
+// (ude_filter_input velocity) it holds its reference (docs/controllers.md#control-law)
+TEST(PublicArmMount, OnTheUr3TheProductFormOfTheUdeDivergesUnderAConstantBaseSpeed) {
+  const testing::TempDir dir("public_ur3_ude");
+  ImportPublic(dir, "ur3/ur3_robot.urdf", "ur_description");
+  std::map<std::string, std::string> state;
+  for (const char* form : {"product", "velocity"}) {
+    const fs::path run = dir.path() / form;
+    const testing::Outcome r = testing::RunMmbench(
+        "run " + (dir.path() / "imported/scenario.yaml").string() + " --out " + run.string() +
+        " --controller C1 --set duration=20 --set base.motion.lateral_amplitude=0"
+        " --set base.motion.yaw_amplitude=0 --set 'base.motion.random_rms=[0,0,0]'"
+        " --set task_control.ude_filter_input=" +
+        form);
+    EXPECT_EQ(r.code, form == std::string("product") ? 3 : 0) << r.output;  // 3: a run failed
+    state[form] = nlohmann::json::parse(ReadFile(run / "metrics.json"))["status"]["state"];
+  }
+  EXPECT_EQ(state["product"], "diverged");
+  EXPECT_EQ(state["velocity"], "ok");
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 # mmbench resolved scenario: every value this run used
-# mmbench 0.1.0 (git 77d40e5a5ff4), MuJoCo 2.2.2; scenario hash ed1b56b1e14347d7
+# mmbench 0.1.0 (git 3d08a918d52e), MuJoCo 2.2.2; scenario hash 5e2460dd48dbbeee
 name: "high_dynamic"  # scenario name, which names its files: A-Z a-z 0-9 _ . -
 description: "low-dynamic plus a lateral sinusoid (8 s) and a yaw oscillation of the base"  # what the scenario is for
 duration: 65  # simulated time (s)
@@ -127,6 +127,7 @@ task_control:  # the task-space controllers C1-C4
   G_f1_factor: 1  # gain on the s G_f1 branch: 1 = theory, 3 = the paper's printed filter (-)
   G_f2_bandwidth_scale: 1  # multiplies the bandwidth of every G_f2: G_f2(s) becomes G_f2(s / scale) (-)
   G_f1_bandwidth_scale: 1  # multiplies the bandwidth of every G_f1: G_f1(s) becomes G_f1(s / scale) (-)
+  ude_filter_input: "product"  # what the UDE filters: product (M0 x_dot, M0 v, C0 v: the paper's) or velocity (x_dot and v, then times M0 and C0 of the moment)
   discretization: "tustin"  # continuous-to-discrete method of every filter
   base_acceleration: "odometry"  # C1_full's base acceleration: odometry (through s G_f1) or imu (the accelerometer)
   dls_threshold: 0.01  # singular value of J_hat below which damped least squares starts (-)

@@ -1,7 +1,10 @@
 // Public arm descriptions (tests/robot_import/public/, each with its licence and source in
 // docs/robot_import.md#public-arms), imported by `mmbench import-urdf FILE --out DIR
-// [--package-path ...]` alone: the printed run wipes the wall under C1 and C4 over the paper's
-// full 65 s high-dynamic timeline, status ok, the force RMSE under 3 N.
+// [--package-path ...]` alone: for the panda, the UR10 and the xArm6 the printed run wipes the
+// wall under C1 and C4 over the paper's full 65 s high-dynamic timeline, status ok, the force
+// RMSE under 3 N; for the Gen3, the Jaco2 and the UR3 (whose wipes end degraded:
+// docs/robot_import.md#arms-tried) what the import found: the flange frame, a hand on its
+// link's -z, a mount on a riser.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 

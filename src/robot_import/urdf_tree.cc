@@ -162,6 +162,17 @@ urdf::ModelInterfaceSharedPtr ParseUrdfFile(const std::string& path) {
     }
   }
   CheckUrdfValues(*model, path);
+  // the tree's depth, counted without recursion, before anything walks it recursively
+  std::vector<std::pair<urdf::LinkConstSharedPtr, int>> open{{model->getRoot(), 1}};
+  while (!open.empty()) {
+    const auto [link, depth] = open.back();
+    open.pop_back();
+    if (depth > kMaxTreeDepth) {
+      fail("its tree of links is deeper than " + std::to_string(kMaxTreeDepth) + " (at link '" +
+           link->name + "'): mmbench imports no tree that deep");
+    }
+    for (const urdf::LinkSharedPtr& child : link->child_links) open.push_back({child, depth + 1});
+  }
   return model;
 }
 

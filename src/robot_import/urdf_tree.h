@@ -11,6 +11,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "robot_import/rigid_body.h"
@@ -26,6 +27,8 @@ struct FoldedLink {
 // The link named so below the tool link is mmbench's own tool (as in models/ur5e_nominal.urdf):
 // left out with its subtree, not lumped, since the scene's tool takes its place.
 inline constexpr const char* kToolCenterLink = "tool_center";
+// The deepest tree of links imported (a published arm with its hand is a few dozen deep).
+inline constexpr int kMaxTreeDepth = 256;
 
 // A finger: a branch below the arm's chain through a moving joint whose moving joints are all a
 // mimic or of small travel (a prismatic joint up to kFingerTravel, a revolute one up to
@@ -64,8 +67,9 @@ struct ArmTree {
   }
 };
 
-// Parses the URDF file at `path`; throws InputError naming it when it cannot, or when a joint
-// has a type other than revolute, continuous, prismatic or fixed (naming the joint).
+// Parses the URDF file at `path`; throws InputError naming it when it cannot, when a joint has a
+// type other than revolute, continuous, prismatic or fixed (naming the joint), or when its tree
+// is deeper than kMaxTreeDepth links.
 urdf::ModelInterfaceSharedPtr ParseUrdfFile(const std::string& path);
 
 // Parses the URDF file at `path` (ParseUrdfFile) and checks it as an arm to import: one chain of

@@ -263,6 +263,14 @@ case("import_urdf_dev_urandom", "$MM import-urdf /dev/urandom --out o", 2, "a ch
 case("import_urdf_fifo", "$MM import-urdf fifo --out o", 2, "a FIFO", setup=FIFO, timeout=20)
 case("import_urdf_big", "$MM import-urdf big --out o", 2, "larger than mmbench reads",
      setup=BIG, timeout=20)
+# a chain of 100,000 fixed links past the flange: refused before any recursive walk of the tree
+DEEP_URDF = ("$PY -c \"import sys; s = open(sys.argv[1]).read(); "
+             "chain = ''.join('<link name=\\'x%d\\'/><joint name=\\'jx%d\\' type=\\'fixed\\'>"
+             "<parent link=\\'%s\\'/><child link=\\'x%d\\'/></joint>' "
+             "% (i, i, 'x%d' % (i - 1) if i else 'tool0', i) for i in range(100000)); "
+             "open('r.urdf', 'w').write(s.replace('</robot>', chain + '</robot>'))\" " + NOMINAL)
+case("import_urdf_deep_chain", "$MM import-urdf r.urdf --out o", 2,
+     "r.urdf: its tree of links is deeper than 256", setup=DEEP_URDF, timeout=60)
 case("sweep_fifo", "$MM sweep fifo --out o", 2, "a FIFO", setup=FIFO, timeout=20)
 case("sweep_dev_zero", "$MM sweep /dev/zero --out o", 2, "a character device", timeout=20)
 case("ablation_fifo", "$MM ablation fifo --out o", 2, "a FIFO", setup=FIFO, timeout=20)

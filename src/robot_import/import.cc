@@ -330,6 +330,16 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
   summary.scenario = n >= SceneIndex::kMinArmDof && !o.task.empty();
   if (summary.scenario) {
     const Scenario task = LoadScenario(o.task);
+    if (summary.dynamics.empty()) {  // the task's own joint friction and damping apply
+      const std::vector<double> limits = EffortLimits(arm);
+      const double weakest = *std::min_element(limits.begin(), limits.end());
+      summary.dynamics = "none in the URDF: the task's robot.joint_friction " +
+                         FormatDouble(task.robot.joint_friction) + " N m and robot.joint_damping " +
+                         FormatDouble(task.robot.joint_damping) +
+                         " N m s/rad apply (the UR5e's), the friction " +
+                         FormatDouble(std::round(task.robot.joint_friction / weakest * 100) / 100) +
+                         " of the weakest joint's rated " + FormatDouble(weakest) + " N m";
+    }
     Scenario mine = task;
     mine.robot.scene = out.File("scene.xml");
     mine.robot.nominal_urdf = out.File("robot.urdf");

@@ -61,7 +61,8 @@ struct ImportSummary {
   std::vector<double> kp, kd;        // the scenario's hold gains (when it was written)
   TaskLimits limits;                 // the task's peaks against the rated limits, its scaling
   TaskGains task_gains;              // its task-space gains, fitted to the arm (when written)
-  std::string dynamics;              // what became of the URDF's joint <dynamics>, "" if none
+  // what became of the URDF's joint <dynamics>, or with none the task's friction that applies
+  std::string dynamics;
   // the moving joints whose URDF gives no effort limit (or 0: taken as 1000 N m, the largest a
   // scenario takes) or no velocity limit (or 0: taken as the scenario's default), for the report
   std::vector<std::string> no_effort, no_velocity;

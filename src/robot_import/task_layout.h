@@ -2,7 +2,8 @@
 // by inverse kinematics (KDL's Levenberg-Marquardt solver on the nominal chain) so that the tool
 // starts at the UR5e scenario's pose in the world, and the wiping path checked within reach and
 // within the joint limits; where it is not, the task (start pose and wall) moved towards the arm
-// in steps, and an arm that reaches it nowhere refused (docs/robot_import.md#the-task).
+// in steps; where it reaches it nowhere, what got farthest, for the mount search
+// (robot_import/mount_search.h) and the refusal (docs/robot_import.md#the-task).
 #pragma once
 
 #include <optional>

@@ -141,6 +141,12 @@ TEST(PublicArmTool, KinovaGen3TakesItsFlangeFrameAndPointsTheToolAwayFromTheArm)
   EXPECT_LT(Eigen::AngleAxisd(p.X_IT.linear() * want.linear().transpose()).angle(), 1e-3);
   EXPECT_GT((p.X_IT.translation() - p.body).dot(p.X_IT.linear().col(2)), 0.05);
   EXPECT_EQ(output.find("they may strike it"), std::string::npos) << output;
+  // no <dynamics>: the UR5e task's 2 N m of friction applies, 0.22 of the 9 N m wrists' rating
+  EXPECT_NE(output.find("joint dynamics: none in the URDF: the task's robot.joint_friction 2 N m"
+                        " and robot.joint_damping 0.2 N m s/rad apply (the UR5e's), the friction "
+                        "0.22 of the weakest joint's rated 9 N m"),
+            std::string::npos)
+      << output;
 }
 
 // Kinova's Jaco2 with its three-finger hand, described with the hand link's z pointing back into

@@ -16,10 +16,12 @@ from conftest import SOURCE
 HOLD = str(SOURCE / "scenarios/hold.yaml")
 
 # a controller whose update never returns: `body` loops in the interpreter or sleeps in C
-HANG = ("import time, mmbench\n"
+# (one write of the whole line: two threads' print() calls can interleave as "hanginghanging")
+HANG = ("import sys, time, mmbench\n"
         "class Hang(mmbench.Controller):\n"
         "    def update(self, state, reference, model):\n"
-        "        print('hanging', flush=True)\n"
+        "        sys.stdout.write('hanging\\n')\n"
+        "        sys.stdout.flush()\n"
         "        {body}\n"
         "mmbench.register_controller('hang', Hang)\n")
 

@@ -156,19 +156,21 @@ void SetupImportUrdfCommand(CLI::App& app) {
                 << FormatDouble(kHoldDampingRatio) << "): kp [" << list(s.kp) << "], kd ["
                 << list(s.kd) << "]\n";
       const TaskLimits& t = s.limits;
-      const auto fig = [](double x) { return FormatDouble(std::round(x * 1e3) / 1e3); };
       std::cout << "rated limits: the task's reference (" << t.samples
-                << " samples) needs at most joint " << t.speed.joint << " at " << fig(t.speed.value)
-                << " of its " << fig(t.speed.limit) << " rad/s (t " << fig(t.speed.time)
-                << " s) and joint " << t.torque.joint << " " << fig(t.torque.value) << " of its "
-                << fig(t.torque.limit) << " N m (t " << fig(t.torque.time) << " s), within "
-                << fig(kLimitMargin) << " of each, and passes the tool's Jacobian's smallest "
-                << "singular value " << fig(t.min_singular) << " m/rad (t " << fig(t.singular_time)
-                << " s)"
+                << " samples) needs at most joint " << t.speed.joint << " at "
+                << FormatMilli(t.speed.value) << " of its " << FormatMilli(t.speed.limit)
+                << " rad/s (t " << FormatMilli(t.speed.time) << " s) and joint " << t.torque.joint
+                << " " << FormatMilli(t.torque.value) << " of its " << FormatMilli(t.torque.limit)
+                << " N m (t " << FormatMilli(t.torque.time) << " s), within "
+                << FormatMilli(kLimitMargin)
+                << " of each, and passes the tool's Jacobian's smallest "
+                << "singular value " << FormatMilli(t.min_singular) << " m/rad (t "
+                << FormatMilli(t.singular_time) << " s)"
                 << (t.speed_scale < 1.0 || t.force_scale < 1.0
                         ? "; the task scaled to fit: its wipe and the base's motion slowed to " +
-                              fig(t.speed_scale) + " of the UR5e's speed, its desired force " +
-                              fig(t.force_scale) + " of the UR5e's"
+                              FormatMilli(t.speed_scale) +
+                              " of the UR5e's speed, its desired force " +
+                              FormatMilli(t.force_scale) + " of the UR5e's"
                         : "; the UR5e's task as it is")
                 << '\n';
       const TaskGains& g = s.task_gains;
@@ -186,15 +188,15 @@ void SetupImportUrdfCommand(CLI::App& app) {
         std::cout << "wiping task: initial_q by inverse kinematics, the tool where the UR5e "
                      "scenarios start it"
                   << (l.shift > 0.0
-                          ? ", the task moved " + FormatDouble(std::round(l.shift * 1e3) / 1e3) +
+                          ? ", the task moved " + FormatMilli(l.shift) +
                                 " m towards the arm (wall at y " + FormatDouble(l.face_y) + " m)"
                           : ", the wall at y " + FormatDouble(l.face_y) + " m")
                   << "; " << l.path_points << " poses of its path within reach and the joint "
                   << "limits (smallest singular value of the tool Jacobian "
-                  << FormatDouble(std::round(l.min_singular * 1e3) / 1e3) << "; the links "
+                  << FormatMilli(l.min_singular) << "; the links "
                   << (l.clearance >= kClearanceHorizon
                           ? "more than " + FormatDouble(kClearanceHorizon)
-                          : "at least " + FormatDouble(std::round(l.clearance * 1e3) / 1e3))
+                          : "at least " + FormatMilli(l.clearance))
                   << " m from the wall"
                   << (l.clearance < kLayoutClearance
                           ? ", nearer than " + FormatDouble(kLayoutClearance) +
@@ -204,9 +206,7 @@ void SetupImportUrdfCommand(CLI::App& app) {
         if (!s.why_moved.empty()) {
           std::cout << "mount: moved to " << MountText(s.mount) << " m in the base frame ("
                     << s.mount_searched << " of the deck's mounts tried"
-                    << (s.riser > 0.0 ? ", on a riser of " +
-                                            FormatDouble(std::round(s.riser * 1e3) / 1e3) + " m"
-                                      : "")
+                    << (s.riser > 0.0 ? ", on a riser of " + FormatMilli(s.riser) + " m" : "")
                     << "): " << s.why_moved << '\n';
         }
       }

@@ -1,6 +1,7 @@
 #include "config/yaml_writer.h"
 
 #include <charconv>
+#include <cmath>
 
 namespace mmbench {
 
@@ -9,5 +10,7 @@ std::string FormatDouble(double x) {
   const auto result = std::to_chars(buffer, buffer + sizeof(buffer), x);
   return std::string(buffer, result.ptr);
 }
+
+std::string FormatMilli(double x) { return FormatDouble(std::round(x * 1e3) / 1e3); }
 
 }  // namespace mmbench

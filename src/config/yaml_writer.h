@@ -16,6 +16,8 @@ namespace mmbench {
 
 // Shortest text that reads back as exactly `x`.
 std::string FormatDouble(double x);
+// FormatDouble of `x` rounded to three decimals (a figure in mm, mrad or ms for a message).
+std::string FormatMilli(double x);
 
 // A scalar's text in the tree of YamlNodeWriter: FormatDouble, decimal integers, true or false.
 inline std::string ScalarText(double x) { return FormatDouble(x); }

@@ -141,15 +141,14 @@ std::string TaskGainsComment(const TaskGains& g) {
 
 // What the rated limits did to the task, for scenario.yaml's header.
 std::string LimitsComment(const TaskLimits& l) {
-  const auto figure = [](double x) { return FormatDouble(std::round(x * 1e3) / 1e3); };
   return "\nRated limits (docs/robot_import.md#rated-limits): the reference needs at most joint " +
-         std::to_string(l.speed.joint) + " at " + figure(l.speed.value) + " of its " +
-         figure(l.speed.limit) + " rad/s\nand joint " + std::to_string(l.torque.joint) + " " +
-         figure(l.torque.value) + " of its " + figure(l.torque.limit) + " N m" +
+         std::to_string(l.speed.joint) + " at " + FormatMilli(l.speed.value) + " of its " +
+         FormatMilli(l.speed.limit) + " rad/s\nand joint " + std::to_string(l.torque.joint) + " " +
+         FormatMilli(l.torque.value) + " of its " + FormatMilli(l.torque.limit) + " N m" +
          (l.speed_scale < 1.0 || l.force_scale < 1.0
-              ? ",\nwith the task slowed to " + figure(l.speed_scale) +
+              ? ",\nwith the task slowed to " + FormatMilli(l.speed_scale) +
                     " of the UR5e's speed (wipe, base, approach, release) and its force " +
-                    figure(l.force_scale) + " of the UR5e's."
+                    FormatMilli(l.force_scale) + " of the UR5e's."
               : ": the UR5e's task as it is.");
 }
 

@@ -8,8 +8,7 @@
 namespace mmbench {
 
 std::string MountText(const Mount& m) {
-  const auto mm = [](double x) { return FormatDouble(std::round(x * 1e3) / 1e3); };
-  return "(" + mm(m[0]) + ", " + mm(m[1]) + ", " + mm(m[2]) + ")";
+  return "(" + FormatMilli(m[0]) + ", " + FormatMilli(m[1]) + ", " + FormatMilli(m[2]) + ")";
 }
 
 std::vector<Mount> DeckMounts(const Mount& first) {
@@ -62,8 +61,8 @@ MountedLayout MountArm(
   }
   if (best) {
     best->why_moved = "at the world's mount " + MountText(first) + " " + at_first.from_start +
-                      " and, with the task moved " +
-                      FormatDouble(std::round(at_first.shift * 1e3) / 1e3) + " m, " + at_first.best;
+                      " and, with the task moved " + FormatMilli(at_first.shift) + " m, " +
+                      at_first.best;
     // the chosen mount's scene is the one written last only when the search stopped there
     if (best->searched != searched) {
       LayoutFailure unused;

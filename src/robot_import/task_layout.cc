@@ -138,15 +138,15 @@ class Solver {
     const double angle =
         Eigen::AngleAxisd(terms_.X_AT.linear() * X_AT.linear().transpose()).angle();
     if (position > kPositionTolerance || angle > kOrientationTolerance) {
-      why_ = "out of reach (the nearest the solver got: " + Rounded(position) + " m and " +
-             Rounded(angle) + " rad off)";
+      why_ = "out of reach (the nearest the solver got: " + FormatMilli(position) + " m and " +
+             FormatMilli(angle) + " rad off)";
       return false;
     }
     for (int i = 0; i < q.size(); ++i) {
       if (q(i) < bounds_.lower(i) || q(i) > bounds_.upper(i)) {
-        why_ = "reached with joint " + std::to_string(i + 1) + " at " + Rounded(q(i)) +
-               ", beyond its limits [" + Rounded(bounds_.lower(i)) + ", " +
-               Rounded(bounds_.upper(i)) + "]";
+        why_ = "reached with joint " + std::to_string(i + 1) + " at " + FormatMilli(q(i)) +
+               ", beyond its limits [" + FormatMilli(bounds_.lower(i)) + ", " +
+               FormatMilli(bounds_.upper(i)) + "]";
         return false;
       }
     }
@@ -158,8 +158,6 @@ class Solver {
   const std::string& why() const { return why_; }
 
  private:
-  static std::string Rounded(double x) { return FormatDouble(std::round(x * 1e3) / 1e3); }
-
   KDL::ChainIkSolverPos_LMA ik_;
   NominalDynamics dynamics_;
   NominalTerms terms_;
@@ -300,17 +298,16 @@ std::string LayoutRefusal(const Scenario& task_scenario, const std::string& from
                           const std::string& searched, const LayoutFailure& best,
                           const std::string& best_at) {
   const Eigen::Isometry3d X_IT = Place(Scene(task_scenario), task_scenario.robot.initial_q).X_IT;
-  const auto mm = [](double x) { return FormatDouble(std::round(x * 1e3) / 1e3); };
   return "the arm cannot do the wiping task within its joint limits: with the UR5e scenarios' "
          "layout (the tool " +
-         mm(task_scenario.wall.face_y - X_IT.translation().y()) +
+         FormatMilli(task_scenario.wall.face_y - X_IT.translation().y()) +
          " m from the wall, the wipe at z " +
-         mm(task_scenario.task.wipe_center - task_scenario.task.wipe_amplitude) + " to " +
-         mm(task_scenario.task.wipe_center + task_scenario.task.wipe_amplitude) + " m) " +
+         FormatMilli(task_scenario.task.wipe_center - task_scenario.task.wipe_amplitude) + " to " +
+         FormatMilli(task_scenario.task.wipe_center + task_scenario.task.wipe_amplitude) + " m) " +
          from_start + ", nor with the wall and the start moved up to " +
-         mm(task_scenario.wall.face_y - kMinFaceY) + " m towards it" + searched + ". Best found, " +
-         best_at + "with the task moved " + mm(best.shift) + " m: " + best.best +
-         " (docs/robot_import.md#the-task)";
+         FormatMilli(task_scenario.wall.face_y - kMinFaceY) + " m towards it" + searched +
+         ". Best found, " + best_at + "with the task moved " + FormatMilli(best.shift) +
+         " m: " + best.best + " (docs/robot_import.md#the-task)";
 }
 
 }  // namespace mmbench

@@ -145,8 +145,6 @@ Scenario Scaled(const Scenario& base, double speed, double force) {
   return s;
 }
 
-std::string Figure(double x) { return FormatDouble(std::round(x * 1e3) / 1e3); }
-
 }  // namespace
 
 TaskLimits FitTaskToLimits(Scenario& mine, const std::vector<double>& velocity,
@@ -166,22 +164,23 @@ TaskLimits FitTaskToLimits(Scenario& mine, const std::vector<double>& velocity,
     const TaskLimits& q = p;
     const std::string what =
         !q.speed.Fits()
-            ? "joint " + std::to_string(q.speed.joint) + " at " + Figure(q.speed.value) +
-                  " rad/s at t = " + Figure(q.speed.time) + " s, over " + Figure(kLimitMargin) +
-                  " of its rated " + Figure(q.speed.limit)
-            : "joint " + std::to_string(q.torque.joint) + " needing " + Figure(q.torque.value) +
-                  " N m at t = " + Figure(q.torque.time) + " s, over " + Figure(kLimitMargin) +
-                  " of its rated " + Figure(q.torque.limit);
+            ? "joint " + std::to_string(q.speed.joint) + " at " + FormatMilli(q.speed.value) +
+                  " rad/s at t = " + FormatMilli(q.speed.time) + " s, over " +
+                  FormatMilli(kLimitMargin) + " of its rated " + FormatMilli(q.speed.limit)
+            : "joint " + std::to_string(q.torque.joint) + " needing " +
+                  FormatMilli(q.torque.value) + " N m at t = " + FormatMilli(q.torque.time) +
+                  " s, over " + FormatMilli(kLimitMargin) + " of its rated " +
+                  FormatMilli(q.torque.limit);
     throw InputError(
         {source, 0, 0}, "",
         "the arm cannot do the wiping task within its rated limits: at the UR5e's task its "
         "reference needs joint " +
-            std::to_string(first.speed.joint) + " at " + Figure(first.speed.value) +
-            " rad/s (rated " + Figure(first.speed.limit) + ") and joint " +
-            std::to_string(first.torque.joint) + " " + Figure(first.torque.value) + " N m (rated " +
-            Figure(first.torque.limit) + "); slowed to " + Figure(speed) + " and its force to " +
-            Figure(force) + " of the UR5e's, it still has " + what +
-            " (docs/robot_import.md#rated-limits)");
+            std::to_string(first.speed.joint) + " at " + FormatMilli(first.speed.value) +
+            " rad/s (rated " + FormatMilli(first.speed.limit) + ") and joint " +
+            std::to_string(first.torque.joint) + " " + FormatMilli(first.torque.value) +
+            " N m (rated " + FormatMilli(first.torque.limit) + "); slowed to " +
+            FormatMilli(speed) + " and its force to " + FormatMilli(force) +
+            " of the UR5e's, it still has " + what + " (docs/robot_import.md#rated-limits)");
   }
   p.speed_scale = speed;
   p.force_scale = force;

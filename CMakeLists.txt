@@ -149,6 +149,8 @@ add_library(mmbench_core SHARED
   src/robot_import/link_geoms.cc
   src/robot_import/nominal_urdf.cc
   src/robot_import/mount_search.cc
+  src/robot_import/pose_solver.cc
+  src/robot_import/reference_path.cc
   src/robot_import/task_layout.cc
   src/robot_import/task_limits.cc
   src/robot_import/hand_reach.cc

@@ -30,6 +30,8 @@ src/sim/wall_contact.cc|wall_.damping * rate|0.5 * wall_.damping * rate|WallLawT
 src/metrics/metrics.cc|w.force = Over({{task.contact_start, task.release_start}});|w.force = Over({{task.contact_start, 1e300}});|MetricsTest.KnownErrorsInEachWindowWithItsEdges|the wipe/force window never closes
 src/metrics/metrics.cc|if (t >= a && t < b) return true;|if (t >= a && t <= b) return true;|MetricsTest.KnownErrorsInEachWindowWithItsEdges|every window takes one extra sample, at its end
 controllers/task_space.h|  Eigen::Matrix<double, N, 1> qd, G_q;|  Eigen::VectorXd qd, G_q;|ControllerUpdateTest.NoRegisteredControllerAllocates|a heap Eigen::VectorXd in Update
+src/robot_import/pose_solver.cc|        e + kp_inv.asDiagonal() *|        e - kp_inv.asDiagonal() *|PoseSolverTest.ASevenJointArmRestsWhereNoSelfMotionBringsItNearerItsStart|a redundant arm's rest point solved with the pose's correction turned against its start
+src/robot_import/pose_solver.cc|    for (int j = i + 1; j < J.cols(); ++j) {|    for (int j = J.cols(); j < J.cols(); ++j) {|PoseSolverTest.TheDistanceFromASingularitySeesTwoJointAxesInLine|the distance from a singularity blind to two joint axes in line
 src/robot_import/mount_search.cc|    if (Good(*layout)) break;|    if (false && Good(*layout)) break;|MountArmTest.|the mount search goes past the first good mount
 src/robot_import/urdf_tree.cc|  if (finger_z < 0.0) arm.tool_side = -1;|  if (finger_z > 0.0) arm.tool_side = -1;|ImportHoldTest.AHandAlongItsLinksMinusZHoldsTheToolWhereTheUprightHandDoes HandImport.|the tool held on the side of a hand's link away from its fingers
 controllers/task_impedance.cc|t.J_dot = B_dot * J_A + B * J_A_dot;|t.J_dot = B * J_A_dot;|TaskTermsTest.|the B_dot J_A term of C1/C2's J_dot dropped

@@ -53,7 +53,8 @@ mmbench_test(robot_import_test robot_import/import_test.cc robot_import/import_e
              robot_import/import_inertia_test.cc robot_import/import_gains_test.cc
              robot_import/import_limits_test.cc
              robot_import/import_task_test.cc robot_import/mesh_simplify_test.cc
-             robot_import/mount_search_test.cc
+             robot_import/mount_search_test.cc robot_import/pose_solver_test.cc
+             robot_import/reference_path_test.cc
              robot_import/test_robot.cc)
 # public arm descriptions imported alone and wiped for 65 s under C1 and C4 (label long: two
 # full-length runs per arm)

@@ -163,8 +163,8 @@ void SetupImportUrdfCommand(CLI::App& app) {
                 << " " << FormatMilli(t.torque.value) << " of its " << FormatMilli(t.torque.limit)
                 << " N m (t " << FormatMilli(t.torque.time) << " s), within "
                 << FormatMilli(kLimitMargin)
-                << " of each, and passes the tool's Jacobian's smallest "
-                << "singular value " << FormatMilli(t.min_singular) << " m/rad (t "
+                << " of each, and passes " << FormatMilli(t.min_singular)
+                << " m/rad from a singularity (t "
                 << FormatMilli(t.singular_time) << " s)"
                 << (t.speed_scale < 1.0 || t.force_scale < 1.0
                         ? "; the task scaled to fit: its wipe and the base's motion slowed to " +
@@ -192,7 +192,7 @@ void SetupImportUrdfCommand(CLI::App& app) {
                                 " m towards the arm (wall at y " + FormatDouble(l.face_y) + " m)"
                           : ", the wall at y " + FormatDouble(l.face_y) + " m")
                   << "; " << l.path_points << " poses of its path within reach and the joint "
-                  << "limits (smallest singular value of the tool Jacobian "
+                  << "limits (distance from a singularity "
                   << FormatMilli(l.min_singular) << "; the links "
                   << (l.clearance >= kClearanceHorizon
                           ? "more than " + FormatDouble(kClearanceHorizon)

@@ -7,6 +7,7 @@
 
 #include "controllers/joint_pd_params.h"
 #include "model/nominal_model.h"
+#include "robot_import/pose_solver.h"
 
 namespace mmbench {
 namespace {
@@ -40,9 +41,9 @@ void HoldGains(const std::string& nominal_urdf, const std::string& root_link,
                std::vector<double>& kd) {
   const NominalTerms terms = TermsAt(nominal_urdf, root_link, q0, armature);
   const double wn = kHoldNaturalFrequency, zeta = kHoldDampingRatio;
-  const Eigen::MatrixXd M_inv = terms.M.inverse();
-  for (int i = 0; i < M_inv.rows(); ++i) {
-    const double m = 1.0 / M_inv(i, i);
+  const Eigen::VectorXd masses = JointMasses(terms.M);
+  for (int i = 0; i < masses.size(); ++i) {
+    const double m = masses(i);
     kp.push_back(Rounded(std::clamp(m * wn * wn, 0.0, kMaxJointPdKp)));
     kd.push_back(Rounded(std::clamp(2.0 * zeta * wn * m, 0.0, kMaxJointPdKd)));
   }

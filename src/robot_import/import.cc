@@ -38,14 +38,15 @@ namespace fs = std::filesystem;
 
 // The scenario's joint friction and damping from the URDF's <dynamics>: mmbench run applies one
 // value of each to every arm joint, so a common value is taken as it is, differing ones by their
-// largest; none given: the scenario's defaults. Returns what it did, "" when nothing.
-std::string JointDynamics(const ArmTree& arm, std::optional<double>& damping,
-                          std::optional<double>& friction) {
+// largest; none given: URDF's defaults for an absent <dynamics>, 0 and 0. Returns what it did,
+// "" for none given.
+std::string JointDynamics(const ArmTree& arm, double& damping, double& friction) {
   std::set<double> d, f;
   for (const urdf::JointConstSharedPtr& j : arm.moving_joints) {
     d.insert(j->dynamics ? j->dynamics->damping : 0.0);
     f.insert(j->dynamics ? j->dynamics->friction : 0.0);
   }
+  damping = friction = 0.0;
   if (std::none_of(arm.moving_joints.begin(), arm.moving_joints.end(),
                    [](const auto& j) { return static_cast<bool>(j->dynamics); })) {
     return "";
@@ -53,8 +54,8 @@ std::string JointDynamics(const ArmTree& arm, std::optional<double>& damping,
   damping = std::clamp(*d.rbegin(), 0.0, kMaxJointDamping);  // within the scenario's ranges
   friction = std::clamp(*f.rbegin(), 0.0, kMaxJointFriction);
   return std::string(d.size() == 1 && f.size() == 1 ? "the joints' common" : "the largest") +
-         " <dynamics> as robot.joint_damping " + FormatDouble(*damping) +
-         " N m s/rad and robot.joint_friction " + FormatDouble(*friction) +
+         " <dynamics> as robot.joint_damping " + FormatDouble(damping) +
+         " N m s/rad and robot.joint_friction " + FormatDouble(friction) +
          " N m (scene.xml keeps each joint's own)";
 }
 
@@ -76,7 +77,7 @@ std::vector<double> SpeedLimits(const ArmTree& arm) {
 }
 
 void WriteHold(const ArmTree& arm, const std::vector<double>& q, const ImportSummary& summary,
-               const std::optional<double>& damping, const std::optional<double>& friction,
+               double damping, double friction,
                const std::string& path) {
   const std::vector<double> limits = EffortLimits(arm);
   YAML::Emitter y;
@@ -102,12 +103,10 @@ void WriteHold(const ArmTree& arm, const std::vector<double>& q, const ImportSum
     << YAML::Comment("its link at the mount");
   numbers("initial_q", q, "start configuration (rad; m for prismatic joints)");
   numbers("torque_limits", limits, "the URDF's effort limits (N m; N)");
-  if (damping) {
-    y << YAML::Key << "joint_damping" << YAML::Value << FormatDouble(*damping)
-      << YAML::Comment("from the URDF's <dynamics damping> (N m s/rad)");
-    y << YAML::Key << "joint_friction" << YAML::Value << FormatDouble(*friction)
-      << YAML::Comment("from the URDF's <dynamics friction> (N m)");
-  }
+  y << YAML::Key << "joint_damping" << YAML::Value << FormatDouble(damping)
+    << YAML::Comment("from the URDF's <dynamics damping>, 0 where none (N m s/rad)");
+  y << YAML::Key << "joint_friction" << YAML::Value << FormatDouble(friction)
+    << YAML::Comment("from the URDF's <dynamics friction>, 0 where none (N m)");
   y << YAML::EndMap;
   if (summary.armature > 0.0) {
     y << YAML::Key << "nominal" << YAML::Value << YAML::BeginMap;
@@ -165,7 +164,7 @@ std::string MountComment(const ImportSummary& s) {
 // null-space term of arms with more than six joints, the URDF's joint speed limits.
 void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& layout,
                const Scenario& scaled, const ImportSummary& summary,
-               const std::optional<double>& damping, const std::optional<double>& friction,
+               double damping, double friction,
                const std::string& path) {
   YAML::Node root = YAML::LoadFile(task);
   const auto list = [](const std::vector<double>& xs) {
@@ -184,10 +183,8 @@ void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& la
   robot["nominal_root_link"] = arm.root;
   robot["initial_q"] = list(layout.initial_q);
   robot["torque_limits"] = list(EffortLimits(arm));
-  if (damping) {
-    robot["joint_damping"] = FormatDouble(*damping);
-    robot["joint_friction"] = FormatDouble(*friction);
-  }
+  robot["joint_damping"] = FormatDouble(damping);
+  robot["joint_friction"] = FormatDouble(friction);
   root["robot"] = robot;
   if (summary.armature > 0.0) {
     root["nominal"]["armature"] = list(std::vector<double>(n, summary.armature));
@@ -197,6 +194,7 @@ void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& la
   const TaskGains& g = summary.task_gains;
   root["task_control"]["K_d"] = list({g.K_d.begin(), g.K_d.end()});
   root["task_control"]["D_d"] = list({g.D_d.begin(), g.D_d.end()});
+  root["task_control"]["ude_filter_input"] = "velocity";
   root["metrics"]["joint_speed_limits"] = list(SpeedLimits(arm));
   root["wall"]["face_y"] = FormatDouble(layout.face_y);
   if (summary.limits.speed_scale < 1.0 || summary.limits.force_scale < 1.0) {
@@ -218,7 +216,11 @@ void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& la
                      "gains) on it, with its robot section, initial_q solved so that the tool\n"
                      "starts where the UR5e's does, joint_pd's gains (the null-space term of an "
                      "arm of more\nthan six joints) and the URDF's joint speed limits "
-                     "(docs/robot_import.md#the-task).\n" +
+                     "(docs/robot_import.md#the-task).\n"
+                     "task_control.ude_filter_input velocity: the UDE filters the velocities, "
+                     "not the paper's\nproducts M0 x_dot, which pass dM0/dt times the base's "
+                     "velocity (on the UR3 and the Jaco2\nC1 diverges with them under the "
+                     "forward drive alone; docs/controllers.md#control-law).\n" +
                      MountComment(summary) + TaskGainsComment(g) + LimitsComment(summary.limits))
     << root;
   WriteFileAtomic(path, std::string(y.c_str()) + "\n");
@@ -324,26 +326,28 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
   summary.fingers = arm.fingers;
   summary.hand_found = arm.hand_found;
   WriteNominalUrdf(arm, tool, out.File("robot.urdf"));
-  std::optional<double> damping, friction;
+  double damping = 0.0, friction = 0.0;
   summary.dynamics = JointDynamics(arm, damping, friction);
   summary.scenario = n >= SceneIndex::kMinArmDof && !o.task.empty();
   if (summary.scenario) {
     const Scenario task = LoadScenario(o.task);
-    if (summary.dynamics.empty()) {  // the task's own joint friction and damping apply
+    if (summary.dynamics.empty()) {
       const std::vector<double> limits = EffortLimits(arm);
       const double weakest = *std::min_element(limits.begin(), limits.end());
-      summary.dynamics = "none in the URDF: the task's robot.joint_friction " +
-                         FormatDouble(task.robot.joint_friction) + " N m and robot.joint_damping " +
-                         FormatDouble(task.robot.joint_damping) +
-                         " N m s/rad apply (the UR5e's), the friction " +
-                         FormatDouble(std::round(task.robot.joint_friction / weakest * 100) / 100) +
-                         " of the weakest joint's rated " + FormatDouble(weakest) + " N m";
+      summary.dynamics =
+          "none in the URDF: robot.joint_damping 0 N m s/rad and robot.joint_friction 0 N m, "
+          "URDF's defaults (the UR5e's " +
+          FormatDouble(task.robot.joint_friction) + " N m would be " +
+          FormatDouble(std::round(task.robot.joint_friction / weakest * 100) / 100) +
+          " of the weakest joint's rated " + FormatDouble(weakest) + " N m)";
     }
     Scenario mine = task;
     mine.robot.scene = out.File("scene.xml");
     mine.robot.nominal_urdf = out.File("robot.urdf");
     mine.robot.nominal_root_link = arm.root;
     mine.robot.torque_limits = EffortLimits(arm);
+    mine.robot.joint_damping = damping;
+    mine.robot.joint_friction = friction;
     mine.nominal.armature.assign(n, o.armature);
     TaskLayout layout;
     if (o.initial_q.empty()) {

@@ -19,8 +19,8 @@ namespace mmbench {
 // its edge is 0.292 m from the world's mount: 0.2 leaves 9 cm for the arm's own base) and up on a
 // riser, a column from the deck to the mount; in steps of kMountStep.
 inline constexpr double kMountStep = 0.1, kMaxDeckOffset = 0.2, kMaxRiser = 0.3;
-// A searched layout is taken at once when the smallest singular value of the tool Jacobian along
-// its path is at least this (m/rad; the UR5e's own at the world's mount: 0.104).
+// A searched layout is taken at once when its path keeps at least this from a singularity
+// (m/rad; the UR5e's own at the world's mount: 0.104).
 inline constexpr double kGoodSingular = 0.05;
 
 using Mount = std::array<double, 3>;  // in the base frame; the wall is along its +y

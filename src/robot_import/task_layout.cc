@@ -2,10 +2,8 @@
 
 #include <mujoco/mujoco.h>
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
-#include <kdl/chainiksolverpos_lma.hpp>
 #include <limits>
 #include <memory>
 #include <random>
@@ -14,6 +12,9 @@
 #include "config/yaml_writer.h"
 #include "model/nominal_model.h"
 #include "scene/scene.h"
+#include "robot_import/pose_solver.h"
+#include "robot_import/reference_path.h"
+#include "sim/base_command.h"
 #include "sim/plant_io.h"
 #include "sim/run_scenario.h"
 
@@ -28,6 +29,11 @@ constexpr int kRestarts = 200;
 // the task moves towards the arm in these steps until the wall would be nearer the base than
 // the scenario allows (wall.face_y >= 0.3 m)
 constexpr double kShiftStep = 0.05, kMinFaceY = 0.3;
+// start configurations closer than this in every joint are one (rad; m)
+constexpr double kSameStart = 1e-3;
+// the poses' best layouts followed along the whole reference, sampled every kDensePeriod (s)
+constexpr int kDenseCandidates = 8;
+constexpr double kDensePeriod = 0.1;
 
 struct Bounds {
   Eigen::VectorXd lower, upper;
@@ -49,15 +55,15 @@ Bounds JointBounds(const ArmTree& arm) {
   return b;
 }
 
-// The pose the tool of `scene` takes at configuration `q`, in {I}, with its mount's.
+// The pose the tool of `scene` takes at configuration `q`, in {I}, with its base's.
 struct Placed {
-  Eigen::Isometry3d X_IT, X_IA;
+  Eigen::Isometry3d X_IT, X_IB;
 };
 Placed Place(const Scene& scene, const std::vector<double>& q) {
   mjData* d = mj_makeData(scene.model());
   for (int i = 0; i < scene.index().arm_joints(); ++i) d->qpos[scene.index().arm_qpos[i]] = q[i];
   mj_forward(scene.model(), d);
-  const Placed p{SitePose(d, scene.index().site_tool), TrueBaseState(scene, d).X_IB * scene.X_BA()};
+  const Placed p{SitePose(d, scene.index().site_tool), TrueBaseState(scene, d).X_IB};
   mj_deleteData(d);
   return p;
 }
@@ -84,11 +90,12 @@ class Clearance {
   Clearance(const Clearance&) = delete;
   Clearance& operator=(const Clearance&) = delete;
 
-  // with the wall's face at `face_y`
-  double At(const Eigen::VectorXd& q, double face_y) {
+  // with the wall's face at `face_y` and the base moved by `base` (x, y, yaw) from its start
+  double At(const Eigen::VectorXd& q, double face_y, const Eigen::Vector3d& base) {
     m_->geom_pos[3 * scene_.index().geom_wall + 1] = face_y;
     mj_resetData(m_, d_);
     for (int i = 0; i < q.size(); ++i) d_->qpos[scene_.index().arm_qpos[i]] = q(i);
+    for (int k = 0; k < 3; ++k) d_->qpos[scene_.index().base_qpos[k]] += base(k);
     mj_fwdPosition(m_, d_);
     double nearest = kClearanceHorizon;
     for (int i = 0; i < d_->ncon; ++i) {
@@ -105,43 +112,32 @@ class Clearance {
   mjData* d_;
 };
 
+// Solves the task's poses within the joint limits: from a seed, and, for an arm of more than six
+// joints, at the rest point of its null-space PD towards the start configuration
+// (robot_import/pose_solver.h), where the controllers hold it.
 class Solver {
  public:
-  Solver(const NominalModel& model, Bounds bounds)
-      : ik_(model.chain(), Eigen::Matrix<double, 6, 1>::Ones(), 1e-12, 1000),
-        dynamics_(model),
-        bounds_(std::move(bounds)) {
-    terms_.Resize(model.dof());
-  }
+  Solver(const NominalModel& model, Bounds bounds) : pose_(model), bounds_(std::move(bounds)) {}
 
-  // a configuration near `seed` at which the tool is at `X_AT` within the limits; its tool
-  // Jacobian's smallest singular value into `sigma`; when there is none, what stopped it into
-  // why() (the pose out of reach by so much, or a joint beyond its limit)
+  // a configuration near `seed` (balanced towards `q0` with stiffness `kp` when given) at which
+  // the tool is at `X_AT` within the limits; its tool Jacobian's smallest singular value into
+  // `sigma`; when there is none, what stopped it into why() (the pose out of reach by so much,
+  // or a joint beyond its limit)
   bool Solve(const Eigen::VectorXd& seed, const Eigen::Isometry3d& X_AT, Eigen::VectorXd& q,
-             double& sigma) {
+             double& sigma, const Eigen::VectorXd* kp = nullptr) {
     why_.clear();
-    KDL::JntArray in(seed.size()), out(seed.size());
-    in.data = seed;
-    KDL::Frame goal;
-    for (int r = 0; r < 3; ++r) {
-      goal.p(r) = X_AT.translation()(r);
-      for (int c = 0; c < 3; ++c) goal.M(r, c) = X_AT.linear()(r, c);
-    }
-    ik_.CartToJnt(in, goal, out);
-    q = out.data;
+    double position = 0.0, angle = 0.0;
+    q = pose_.Solve(seed, X_AT, position, angle);
     if (!q.allFinite()) {
       why_ = "the solver found no configuration";
       return false;
     }
-    dynamics_.Compute(q, Eigen::VectorXd::Zero(q.size()), terms_);
-    const double position = (terms_.X_AT.translation() - X_AT.translation()).norm();
-    const double angle =
-        Eigen::AngleAxisd(terms_.X_AT.linear() * X_AT.linear().transpose()).angle();
     if (position > kPositionTolerance || angle > kOrientationTolerance) {
       why_ = "out of reach (the nearest the solver got: " + FormatMilli(position) + " m and " +
              FormatMilli(angle) + " rad off)";
       return false;
     }
+    if (kp) q = pose_.Balance(seed, *kp, X_AT, q);
     for (int i = 0; i < q.size(); ++i) {
       if (q(i) < bounds_.lower(i) || q(i) > bounds_.upper(i)) {
         why_ = "reached with joint " + std::to_string(i + 1) + " at " + FormatMilli(q(i)) +
@@ -150,47 +146,70 @@ class Solver {
         return false;
       }
     }
-    sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(terms_.J).singularValues().minCoeff();
+    sigma = SingularityDistance(pose_.J());
     return true;
   }
+
+  // the distance from a singularity at q
+  double Singularity(const Eigen::VectorXd& q) {
+    pose_.At(q);
+    return SingularityDistance(pose_.J());
+  }
+
+  // the null-space PD's stiffness at `q0`, up to a common factor
+  Eigen::VectorXd Stiffness(const Eigen::VectorXd& q0) { return JointMasses(pose_.Inertia(q0)); }
 
   const Bounds& bounds() const { return bounds_; }
   const std::string& why() const { return why_; }
 
  private:
-  KDL::ChainIkSolverPos_LMA ik_;
-  NominalDynamics dynamics_;
-  NominalTerms terms_;
+  PoseSolver pose_;
   Bounds bounds_;
   std::string why_;
 };
 
-// A tool pose of the task in {I}, with the mount at its start, and where the wall is then.
+// A tool pose of the task in {I} and the base's planar displacement from its start then (x, y in
+// m, yaw in rad).
 struct PathPose {
   Eigen::Isometry3d X_IT;
-  double face_y;
+  Eigen::Vector3d base = Eigen::Vector3d::Zero();
   std::string name;  // for messages
 };
 
 // The start; half way to the wall; at the wall (its face, the contact depth) at the wipe's
-// lowest, middle and highest point, each also with the base swayed sideways by its lateral
-// amplitude towards and away from the wall (tool and wall move together relative to the mount).
+// lowest, middle and highest point, each also with the base swayed each way by its amplitude
+// and yawed as it is then (the tool's reference stays where it is in {I}; the random changes
+// left out).
 std::vector<PathPose> PathPoses(const Scenario& s, const Eigen::Isometry3d& X_IT0, double face_y,
                                 double tool_radius) {
-  std::vector<PathPose> poses{{X_IT0, face_y, "the start"}};
+  // at the sway's extremes (sin = +-1) the yaw's too where their periods are the same (in
+  // phase), else either way
+  const BaseMotionConfig& m = s.base.motion;
+  std::vector<Eigen::Vector3d> corners{Eigen::Vector3d::Zero()};
+  for (double sway : {1.0, -1.0}) {
+    for (double yaw : m.lateral_period == m.yaw_period ? std::vector<double>{sway}
+                                                        : std::vector<double>{1.0, -1.0}) {
+      const Eigen::Vector3d corner(0.0, sway * m.lateral_amplitude, yaw * m.yaw_amplitude);
+      if (std::find(corners.begin(), corners.end(), corner) == corners.end()) {
+        corners.push_back(corner);
+      }
+    }
+  }
+  const auto moved = [](const Eigen::Vector3d& base) {
+    return base.isZero() ? std::string()
+                         : " with the base swayed " + FormatMilli(base.y()) + " m and yawed " +
+                               FormatMilli(base.z()) + " rad";
+  };
+  std::vector<PathPose> poses{{X_IT0, Eigen::Vector3d::Zero(), "the start"}};
   const double y_contact = face_y - tool_radius + s.task.contact_depth;
   Eigen::Isometry3d at = X_IT0;
   at.translation().y() = 0.5 * (X_IT0.translation().y() + y_contact);
-  poses.push_back({at, face_y, "half way to the wall"});
-  const double sway = std::abs(s.base.motion.lateral_amplitude);
+  poses.push_back({at, Eigen::Vector3d::Zero(), "half way to the wall"});
   for (double z : {s.task.wipe_center - s.task.wipe_amplitude, s.task.wipe_center,
                    s.task.wipe_center + s.task.wipe_amplitude}) {
-    for (double dy : {0.0, sway, -sway}) {
-      at.translation() << X_IT0.translation().x(), y_contact + dy, z;
-      poses.push_back({at, face_y + dy,
-                       "at the wall at z " + FormatDouble(z) +
-                           (dy == 0.0 ? std::string(" m")
-                                      : " m with the base swayed " + FormatDouble(dy) + " m")});
+    for (const Eigen::Vector3d& base : corners) {
+      at.translation() << X_IT0.translation().x(), y_contact, z;
+      poses.push_back({at, base, "at the wall at z " + FormatDouble(z) + " m" + moved(base)});
     }
   }
   return poses;
@@ -209,6 +228,9 @@ std::optional<TaskLayout> PlaceTask(const ArmTree& arm, const Scenario& task_sce
   const double radius = scene.ToolRadius();
   Solver solver(model, JointBounds(arm));
   Clearance clearance(scene);
+  const auto mount_at = [&](const PathPose& pose) {
+    return Eigen::Isometry3d(MovedBase(start.X_IB, pose.base) * scene.X_BA());
+  };
 
   std::mt19937_64 rng(1);
   std::vector<Eigen::VectorXd> seeds{Eigen::VectorXd::Zero(n)};
@@ -231,28 +253,28 @@ std::optional<TaskLayout> PlaceTask(const ArmTree& arm, const Scenario& task_sce
     X_IT0.translation().y() -= shift;
     const double face_y = std::round((task_scenario.wall.face_y - shift) * 1e9) / 1e9;
     const std::vector<PathPose> poses = PathPoses(task_scenario, X_IT0, face_y, radius);
-    // the best: clear of the wall by kLayoutClearance where any is, then the farthest from a
-    // singularity
-    TaskLayout best;
-    best.min_singular = -1.0;
+    // the layouts of whole paths, distinct
+    std::vector<TaskLayout> whole;
     int most_reached = 0;
     std::string first_why;  // why the start pose failed, from zeros
     for (const Eigen::VectorXd& seed : seeds) {
       Eigen::VectorXd q0, q;
       TaskLayout candidate;
       double sigma = 0.0;
-      if (!solver.Solve(seed, start.X_IA.inverse() * poses[0].X_IT, q0, sigma)) {
+      if (!solver.Solve(seed, mount_at(poses[0]).inverse() * poses[0].X_IT, q0, sigma)) {
         if (first_why.empty()) first_why = solver.why();
         continue;
       }
       candidate.min_singular = sigma;
-      candidate.clearance = clearance.At(q0, poses[0].face_y);
+      candidate.clearance = clearance.At(q0, face_y, poses[0].base);
+      const Eigen::VectorXd kp = solver.Stiffness(q0);
       int reached = 1;
-      // every other pose from the start configuration: the arm's own branch
+      // every other pose from the start configuration: the arm's own branch, and a redundant
+      // arm's self-motion where its null-space PD holds it
       for (size_t p = 1; p < poses.size(); ++p, ++reached) {
-        if (!solver.Solve(q0, start.X_IA.inverse() * poses[p].X_IT, q, sigma)) break;
+        if (!solver.Solve(q0, mount_at(poses[p]).inverse() * poses[p].X_IT, q, sigma, &kp)) break;
         candidate.min_singular = std::min(candidate.min_singular, sigma);
-        candidate.clearance = std::min(candidate.clearance, clearance.At(q, poses[p].face_y));
+        candidate.clearance = std::min(candidate.clearance, clearance.At(q, face_y, poses[p].base));
       }
       if (reached > best_reached && reached < static_cast<int>(poses.size())) {
         best_reached = reached;
@@ -262,16 +284,41 @@ std::optional<TaskLayout> PlaceTask(const ArmTree& arm, const Scenario& task_sce
         best_failure_shift = shift;
       }
       most_reached = std::max(most_reached, reached);
-      if (reached == static_cast<int>(poses.size()) &&
-          (best.min_singular < 0.0 || BetterLayout(candidate, best))) {
+      const bool known = std::any_of(whole.begin(), whole.end(), [&](const TaskLayout& l) {
+        return (Eigen::Map<const Eigen::VectorXd>(l.initial_q.data(), n) - q0)
+                   .cwiseAbs()
+                   .maxCoeff() < kSameStart;
+      });
+      if (reached == static_cast<int>(poses.size()) && !known) {
         candidate.initial_q.assign(q0.data(), q0.data() + n);
-        best = candidate;
+        whole.push_back(candidate);
       }
     }
-    if (best.min_singular >= 0.0) {
-      best.face_y = face_y;
-      best.shift = shift;
-      best.path_points = static_cast<int>(poses.size());
+    // the best of the poses' kDenseCandidates best, each along its whole reference: clear of the
+    // wall by kLayoutClearance where any is, then the farthest from a singularity
+    std::stable_sort(whole.begin(), whole.end(), BetterLayout);
+    whole.resize(std::min<size_t>(whole.size(), kDenseCandidates));
+    std::optional<TaskLayout> best;
+    for (TaskLayout& l : whole) {
+      Scenario laid = mine;
+      laid.robot.initial_q = l.initial_q;
+      laid.wall.face_y = face_y;
+      const ReferencePath path = SolveReferencePath(laid, scene, model, kDensePeriod);
+      if (path.left_reach_at >= 0.0 ||
+          !std::all_of(path.q.begin(), path.q.end(),
+                       [&](const Eigen::VectorXd& q) { return solver.bounds().Hold(q); })) {
+        continue;  // the reference leaves the reach or the joint limits
+      }
+      for (size_t k = 0; k < path.q.size(); ++k) {
+        l.min_singular = std::min(l.min_singular, solver.Singularity(path.q[k]));
+        l.clearance = std::min(l.clearance, clearance.At(path.q[k], face_y, path.base[k]));
+      }
+      if (!best || BetterLayout(l, *best)) best = l;
+    }
+    if (best) {
+      best->face_y = face_y;
+      best->shift = shift;
+      best->path_points = static_cast<int>(poses.size());
       return best;
     }
     if (most_reached == 0 && best_failure.empty()) {
@@ -291,7 +338,8 @@ std::optional<TaskLayout> PlaceTask(const ArmTree& arm, const Scenario& task_sce
 
 bool BetterLayout(const TaskLayout& a, const TaskLayout& b) {
   const bool a_clear = a.clearance >= kLayoutClearance, b_clear = b.clearance >= kLayoutClearance;
-  return a_clear != b_clear ? a_clear : a.min_singular > b.min_singular;
+  if (a_clear != b_clear) return a_clear;
+  return a_clear ? a.min_singular > b.min_singular : a.clearance > b.clearance;
 }
 
 std::string LayoutRefusal(const Scenario& task_scenario, const std::string& from_start,

@@ -23,15 +23,16 @@ struct TaskLayout {
   std::vector<double> initial_q;  // the start configuration (rad; m)
   double face_y = 0.0;            // the wall's face (m, world y)
   double shift = 0.0;             // how far the task moved towards the arm from the UR5e's (m)
-  double min_singular = 0.0;      // the smallest singular value of the tool's Jacobian on the
-                                  // path (m/rad): how far the arm keeps from a singularity
+  double min_singular = 0.0;      // how far the arm keeps from a singularity on the path (m/rad;
+                                  // robot_import/pose_solver.h: SingularityDistance)
   double clearance = 0.0;         // the links' nearest approach to the wall on the path (m; at
                                   // most kClearanceHorizon: farther is not measured)
   int path_points = 0;            // the poses checked
 };
 
 // Whether layout `a` is better than `b`: clear of the wall by kLayoutClearance where the other is
-// not, else farther from a singularity (the larger min_singular).
+// not; both clear, farther from a singularity (the larger min_singular); neither, farther from
+// the wall (the larger clearance).
 bool BetterLayout(const TaskLayout& a, const TaskLayout& b);
 
 // What a layout that found no whole path got farthest with, for the refusal.

@@ -1,20 +1,15 @@
 #include "robot_import/task_limits.h"
 
-#include <mujoco/mujoco.h>
-
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
-#include <kdl/chainiksolverpos_lma.hpp>
 
 #include "config/problems.h"
 #include "config/yaml_writer.h"
 #include "model/nominal_model.h"
+#include "robot_import/pose_solver.h"
+#include "robot_import/reference_path.h"
 #include "scene/scene.h"
-#include "sim/base_command.h"
-#include "sim/plant_io.h"
 #include "sim/run_scenario.h"
-#include "sim/task_reference.h"
 
 namespace mmbench {
 namespace {
@@ -26,65 +21,21 @@ constexpr double kScaleStep = 0.9;      // each try scales by this
 TaskLimits Evaluate(const Scenario& s, const std::vector<double>& velocity,
                     const std::vector<double>& effort, const std::string& source) {
   const Scene scene(s);
-  mjData* d = mj_makeData(scene.model());
   const int n = scene.index().arm_joints();
-  for (int i = 0; i < n; ++i) d->qpos[scene.index().arm_qpos[i]] = s.robot.initial_q[i];
-  mj_forward(scene.model(), d);
-  const Eigen::Isometry3d X_IT0 = SitePose(d, scene.index().site_tool);
-  const Eigen::Isometry3d X_IB0 = TrueBaseState(scene, d).X_IB;
-  mj_deleteData(d);
-  const TaskReferenceGenerator reference(s.task, s.base.motion, X_IT0,
-                                         s.wall.face_y - scene.ToolRadius() + s.task.contact_depth);
-
   const NominalModel model = MakeNominalModel(s);
-  KDL::ChainIkSolverPos_LMA ik(model.chain(), Eigen::Matrix<double, 6, 1>::Ones(), 1e-12, 1000);
   NominalDynamics dynamics(model);
   NominalTerms terms;
   terms.Resize(n);
-  const BaseMotionConfig& m = s.base.motion;
-  const auto mount_at = [&](double t) {  // the base's commanded pose, random changes left out
-    const double tau = std::max(0.0, t - m.start_time);
-    Eigen::Isometry3d X_IB = X_IB0;
-    X_IB.pretranslate(
-        Eigen::Vector3d(ForwardDrive(m, t).x,
-                        m.lateral_amplitude * std::sin(2 * M_PI * tau / m.lateral_period), 0.0));
-    X_IB.rotate(Eigen::AngleAxisd(m.yaw_amplitude * std::sin(2 * M_PI * tau / m.yaw_period),
-                                  Eigen::Vector3d::UnitZ()));
-    return Eigen::Isometry3d(X_IB * scene.X_BA());
-  };
-
-  // the configurations along the reference, each solved from the one before
-  const int samples = static_cast<int>(s.duration / kSamplePeriod) + 1;
-  std::vector<Eigen::VectorXd> q(samples);
-  std::vector<Eigen::Vector3d> force_A(samples);
-  KDL::JntArray in(n), out(n);
-  in.data = Eigen::Map<const Eigen::VectorXd>(s.robot.initial_q.data(), n);
-  TaskReference ref;
-  for (int k = 0; k < samples; ++k) {
-    const double t = k * kSamplePeriod;
-    reference.At(t, ref);
-    const Eigen::Isometry3d X_IA = mount_at(t);
-    Eigen::Isometry3d X_IT = Eigen::Isometry3d::Identity();
-    X_IT.linear() = ref.R;
-    X_IT.translation() = ref.p;
-    const Eigen::Isometry3d X_AT = X_IA.inverse() * X_IT;
-    KDL::Frame goal;
-    for (int r = 0; r < 3; ++r) {
-      goal.p(r) = X_AT.translation()(r);
-      for (int c = 0; c < 3; ++c) goal.M(r, c) = X_AT.linear()(r, c);
-    }
-    ik.CartToJnt(in, goal, out);
-    dynamics.Compute(out.data, Eigen::VectorXd::Zero(n), terms);
-    if (!out.data.allFinite() || (terms.X_AT.translation() - X_AT.translation()).norm() > 1e-3) {
-      throw InputError({source, 0, 0}, "",
-                       "the wiping task's reference leaves the arm's reach at t = " +
-                           FormatDouble(std::round(t * 100) / 100) +
-                           " s (docs/robot_import.md#rated-limits)");
-    }
-    q[k] = out.data;
-    in = out;
-    force_A[k] = X_IA.linear().transpose() * ref.f.head<3>();
+  const ReferencePath path = SolveReferencePath(s, scene, model, kSamplePeriod);
+  if (path.left_reach_at >= 0.0) {
+    throw InputError({source, 0, 0}, "",
+                     "the wiping task's reference leaves the arm's reach at t = " +
+                         FormatDouble(std::round(path.left_reach_at * 100) / 100) +
+                         " s (docs/robot_import.md#rated-limits)");
   }
+  const std::vector<Eigen::VectorXd>& q = path.q;
+  const std::vector<Eigen::Vector3d>& force_A = path.force_A;
+  const int samples = static_cast<int>(q.size());
 
   // speeds by central differences, accelerations by second differences limited by minmod (the
   // smallest of the three around a sample where they agree in sign, else 0): the reference's
@@ -109,7 +60,7 @@ TaskLimits Evaluate(const Scenario& s, const std::vector<double>& velocity,
       }
     }
     dynamics.Compute(q[k], qd, terms);
-    const double sigma = Eigen::JacobiSVD<Eigen::MatrixXd>(terms.J).singularValues().minCoeff();
+    const double sigma = SingularityDistance(terms.J);
     if (k == 1 || sigma < peaks.min_singular) {
       peaks.min_singular = sigma;
       peaks.singular_time = k * kSamplePeriod;

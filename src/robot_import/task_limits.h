@@ -1,6 +1,7 @@
 // Whether an imported arm can do the wiping task within its rated limits: the task's reference
 // along its whole timeline (the tool's reference relative to the mount as the base's commanded
-// path, random changes left out, carries it) solved by nominal inverse kinematics, and the
+// path, random changes left out, carries it) solved by nominal inverse kinematics (a redundant
+// arm where its null-space PD holds it: robot_import/pose_solver.h), and the
 // torques it needs by the nominal inverse dynamics with the desired contact force and the
 // scenario's joint friction; peak joint speeds against the URDF's velocity limits and peak
 // torques against its effort limits, each within kLimitMargin. Where they are exceeded the task
@@ -36,7 +37,8 @@ struct TaskLimits {
   double speed_scale = 1.0;  // the wipe's and the base's speeds times this (-)
   double force_scale = 1.0;  // the desired force levels times this (-)
   Peak speed, torque;        // of the (scaled) reference
-  // the smallest singular value of the tool's Jacobian along it (m/rad) and when
+  // its nearest approach to a singularity (robot_import/pose_solver.h: SingularityDistance;
+  // m/rad) and when
   double min_singular = 0.0, singular_time = 0.0;
   int samples = 0;
 };

@@ -31,6 +31,13 @@ ForwardMotion ForwardDrive(const BaseMotionConfig& m, double t) {
   return {sign * (x0 + 0.5 * speed * t_ramp + speed * (u - t_ramp)), sign * speed, 0.0};
 }
 
+Eigen::Isometry3d MovedBase(const Eigen::Isometry3d& X_IB, const Eigen::Vector3d& planar) {
+  Eigen::Isometry3d moved = X_IB;
+  moved.pretranslate(Eigen::Vector3d(planar.x(), planar.y(), 0.0));
+  moved.rotate(Eigen::AngleAxisd(planar.z(), Eigen::Vector3d::UnitZ()));
+  return moved;
+}
+
 BaseCommand::BaseCommand(const BaseMotionConfig& motion, std::uint64_t seed) : motion_(motion) {
   // a stream of its own, so that the sensor noise of the same seed is independent of it;
   // uniform numbers from the generator's bits, identical on every standard library

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -17,6 +18,9 @@ struct ForwardMotion {
   double x = 0.0, v = 0.0, a = 0.0;  // m, m/s, m/s^2
 };
 ForwardMotion ForwardDrive(const BaseMotionConfig& motion, double t);
+
+// The base's pose `X_IB` moved by `planar` (x, y in {I}, m; yaw about its own z, rad).
+Eigen::Isometry3d MovedBase(const Eigen::Isometry3d& X_IB, const Eigen::Vector3d& planar);
 
 class BaseCommand {
  public:

@@ -64,13 +64,13 @@ TEST(ImportLimits, AWeakWristIsRefusedWithTheFigures) {
   const testing::TempDir dir("import_limits_weak");
   const fs::path out = dir.path() / "out";
   const testing::Outcome r = testing::RunMmbench(
-      "import-urdf " + Ur5eRated(dir, "effort=\"28\"", "effort=\"2\"").string() + " --out " +
+      "import-urdf " + Ur5eRated(dir, "effort=\"28\"", "effort=\"0.5\"").string() + " --out " +
       out.string());
   EXPECT_EQ(r.code, 2) << r.output;
   EXPECT_NE(r.output.find("rated.urdf: the arm cannot do the wiping task within its rated limits"),
             std::string::npos)
       << r.output;
-  EXPECT_NE(r.output.find("joint 4 needing 2.68"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("joint 4 needing 0.659"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
 }
 

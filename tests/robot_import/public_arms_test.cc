@@ -1,10 +1,10 @@
 // Public arm descriptions (tests/robot_import/public/, each with its licence and source in
 // docs/robot_import.md#public-arms), imported by `mmbench import-urdf FILE --out DIR
-// [--package-path ...]` alone: for the panda, the UR10 and the xArm6 the printed run wipes the
-// wall under C1 and C4 over the paper's full 65 s high-dynamic timeline, status ok, the force
-// RMSE under 3 N; for the Gen3, the Jaco2 and the UR3 (whose wipes end degraded:
-// docs/robot_import.md#arms-tried) what the import found: the flange frame, a hand on its
-// link's -z, a mount on a riser.
+// [--package-path ...]` alone: for the panda, the UR10, the xArm6 and the Gen3 the printed run
+// wipes the wall under C1 and C4 over the paper's full 65 s high-dynamic timeline, status ok,
+// the force RMSE under 3 N; for the Jaco2 and the UR3 (whose wipes end degraded:
+// docs/robot_import.md#arms-tried) what the import found: a hand on its link's -z, a mount on a
+// riser.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -66,7 +66,10 @@ INSTANTIATE_TEST_SUITE_P(Arms, PublicArmTest,
                                                " --package-path ur_description=@ur10"},
                                            Arm{"XArm6Gripper", "xarm6/xarm6_with_gripper.urdf",
                                                " --package-path xarm_description=@xarm6"
-                                               " --package-path xarm_gripper=@xarm6"}),
+                                               " --package-path xarm_gripper=@xarm6"},
+                                           Arm{"KinovaGen3", "kinova_gen3/gen3_7dof.urdf",
+                                               " --package-path "
+                                               "kortex_description=@kinova_gen3"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // xArm6 with its gripper (six revolute finger joints, five of them mimics, 0.85 rad of travel):
@@ -112,11 +115,13 @@ StartPose AtStart(const Scenario& s, const char* body) {
 
 // Imports tests/robot_import/public/`urdf` with `packages` into dir/imported; returns the output.
 std::string ImportPublic(const testing::TempDir& dir, const std::string& urdf,
-                         const std::string& packages) {
+                         const std::string& packages, const std::string& options = "",
+                         const std::string& folder = "imported") {
   const std::string public_dir = std::string(MMBENCH_SOURCE_DIR) + "/tests/robot_import/public/";
   const testing::Outcome r = testing::RunMmbench(
-      "import-urdf " + public_dir + urdf + " --out " + (dir.path() / "imported").string() +
-      " --package-path " + packages + "=" + public_dir + fs::path(urdf).parent_path().string());
+      "import-urdf " + public_dir + urdf + " --out " + (dir.path() / folder).string() +
+      " --package-path " + packages + "=" + public_dir + fs::path(urdf).parent_path().string() +
+      options);
   EXPECT_EQ(r.code, 0) << r.output;
   return r.output;
 }
@@ -141,12 +146,31 @@ TEST(PublicArmTool, KinovaGen3TakesItsFlangeFrameAndPointsTheToolAwayFromTheArm)
   EXPECT_LT(Eigen::AngleAxisd(p.X_IT.linear() * want.linear().transpose()).angle(), 1e-3);
   EXPECT_GT((p.X_IT.translation() - p.body).dot(p.X_IT.linear().col(2)), 0.05);
   EXPECT_EQ(output.find("they may strike it"), std::string::npos) << output;
-  // no <dynamics>: the UR5e task's 2 N m of friction applies, 0.22 of the 9 N m wrists' rating
-  EXPECT_NE(output.find("joint dynamics: none in the URDF: the task's robot.joint_friction 2 N m"
-                        " and robot.joint_damping 0.2 N m s/rad apply (the UR5e's), the friction "
-                        "0.22 of the weakest joint's rated 9 N m"),
+  // no <dynamics>: URDF's defaults, no friction (the UR5e's 2 N m: 0.22 of its wrists' rating)
+  EXPECT_NE(output.find("joint dynamics: none in the URDF: robot.joint_damping 0 N m s/rad and "
+                        "robot.joint_friction 0 N m, URDF's defaults (the UR5e's 2 N m would be "
+                        "0.22 of the weakest joint's rated 9 N m)"),
             std::string::npos)
       << output;
+  const Scenario mine = LoadScenario(dir.path() / "imported/scenario.yaml");
+  EXPECT_EQ(mine.robot.joint_friction, 0.0);
+  EXPECT_EQ(mine.robot.joint_damping, 0.0);
+  // the start chosen keeps its wrist's joints 5 and 7 out of line along the whole reference;
+  // the start the layout took before it followed the null-space PD's rest point (C4 diverged
+  // from it) brings them in line, which the Jacobian's smallest singular value alone
+  // does not show (it crosses joint 6 = 0 twice a sway period)
+  const auto distance = [](const std::string& printed) {
+    const size_t at = printed.find(" m/rad from a singularity (t ");
+    return at == std::string::npos
+               ? -1.0
+               : std::stod(printed.substr(printed.rfind("passes ", at) + 7, at));
+  };
+  EXPECT_GE(distance(output), 0.05) << output;
+  const std::string before = ImportPublic(
+      dir, "kinova_gen3/gen3_7dof.urdf", "kortex_description",
+      " --initial-q=[0.063016,0.661252,-1.449225,2.168411,0.315464,-0.58138,-1.170009]", "before");
+  EXPECT_GE(distance(before), 0.0) << before;
+  EXPECT_LT(distance(before), 0.005) << before;
 }
 
 // Kinova's Jaco2 with its three-finger hand, described with the hand link's z pointing back into
@@ -212,6 +236,9 @@ TEST(PublicArmMount, OnTheUr3TheProductFormOfTheUdeDivergesUnderAConstantBaseSpe
   }
   EXPECT_EQ(state["product"], "diverged");
   EXPECT_EQ(state["velocity"], "ok");
+  // the form the import writes
+  EXPECT_NE(ReadFile(dir.path() / "imported/scenario.yaml").find("ude_filter_input: velocity"),
+            std::string::npos);
 }
 
 }  // namespace

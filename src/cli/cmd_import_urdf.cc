@@ -205,7 +205,8 @@ void SetupImportUrdfCommand(CLI::App& app) {
                   << ")\n";
         if (!s.why_moved.empty()) {
           std::cout << "mount: moved to " << MountText(s.mount) << " m in the base frame ("
-                    << s.mount_searched << " of the deck's mounts tried"
+                    << "the deck's mount " << s.mount_searched << " of " << s.mount_tried
+                    << " tried"
                     << (s.riser > 0.0 ? ", on a riser of " + FormatMilli(s.riser) + " m" : "")
                     << "): " << s.why_moved << '\n';
         }

@@ -155,7 +155,8 @@ std::string LimitsComment(const TaskLimits& l) {
 std::string MountComment(const ImportSummary& s) {
   if (s.why_moved.empty()) return "";
   return "The arm is mounted at " + MountText(s.mount) + " m in the base frame (scene.xml), " +
-         std::to_string(s.mount_searched) + " of the deck's mounts searched: " + s.why_moved +
+         "the deck's mount " + std::to_string(s.mount_searched) + " of " +
+         std::to_string(s.mount_tried) + " searched: " + s.why_moved +
          " (docs/robot_import.md#the-mount).\n";
 }
 
@@ -362,6 +363,7 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
       layout = placed.layout;
       summary.mount = placed.mount;
       summary.mount_searched = placed.searched;
+      summary.mount_tried = placed.tried;
       summary.riser = std::max(0.0, placed.mount[2] - world_mount[2]);
       summary.why_moved = placed.why_moved;
     } else {

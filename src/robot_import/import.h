@@ -47,7 +47,9 @@ struct ImportSummary {
   bool scenario = false;     // whether DIR/scenario.yaml and hold.yaml were written (6+ joints)
   TaskLayout layout;         // the wiping task's start and wall (when written)
   Mount mount{};             // where the arm sits on the base (when the layout was solved)
-  int mount_searched = 0;    // the deck's mounts laid out (0: the world's or --base-mount's kept)
+  int mount_searched = 0;    // which of the deck's mounts was taken, 1-based (0: the world's or
+                             // --base-mount's kept)
+  int mount_tried = 0;       // the deck's mounts laid out
   double riser = 0.0;        // the mount's height above the world's (m): a riser's
   std::string why_moved;     // what stopped the task at the world's mount, when it moved
   bool start_given = false;  // the start configuration --initial-q's, not solved

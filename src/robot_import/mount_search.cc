@@ -35,7 +35,7 @@ MountedLayout MountArm(
     const Mount& first, bool search, const Scenario& task_scenario, const std::string& source,
     const std::function<std::optional<TaskLayout>(const Mount&, LayoutFailure&)>& lay_out) {
   LayoutFailure at_first;
-  if (std::optional<TaskLayout> layout = lay_out(first, at_first)) return {first, *layout, 0, ""};
+  if (std::optional<TaskLayout> layout = lay_out(first, at_first)) return {first, *layout, 0, 0, ""};
   if (!search) {
     throw InputError({source, 0, 0}, "",
                      LayoutRefusal(task_scenario, at_first.from_start,
@@ -56,10 +56,11 @@ MountedLayout MountArm(
       continue;
     }
     if (!best || BetterLayout(*layout, best->layout))
-      best = MountedLayout{m, *layout, searched, ""};
+      best = MountedLayout{m, *layout, searched, 0, ""};
     if (Good(*layout)) break;
   }
   if (best) {
+    best->tried = searched;
     best->why_moved = "at the world's mount " + MountText(first) + " " + at_first.from_start +
                       " and, with the task moved " + FormatMilli(at_first.shift) + " m, " +
                       at_first.best;

@@ -35,7 +35,8 @@ std::vector<Mount> DeckMounts(const Mount& first);
 struct MountedLayout {
   Mount mount{};
   TaskLayout layout;
-  int searched = 0;       // the deck's mounts laid out (0: the first mount's layout taken)
+  int searched = 0;       // which of the deck's mounts it is, 1-based (0: the first mount's)
+  int tried = 0;          // the deck's mounts laid out
   std::string why_moved;  // "" at the first mount, else what stopped the task there
 };
 

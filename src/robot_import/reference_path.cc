@@ -62,6 +62,7 @@ ReferencePath SolveReferencePath(const Scenario& s, const Scene& scene, const No
     path.q.push_back(q);
     path.base.push_back(planar);
     path.force_A.push_back(X_IA.linear().transpose() * ref.f.head<3>());
+    path.X_AT.push_back(X_AT);
   }
   return path;
 }

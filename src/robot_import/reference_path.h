@@ -7,6 +7,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <vector>
 
 #include "model/nominal_model.h"
@@ -21,6 +22,7 @@ struct ReferencePath {
   std::vector<Eigen::Vector3d> base;     // the base's planar displacement from its start then
                                          // (x, y in m, yaw in rad)
   std::vector<Eigen::Vector3d> force_A;  // the desired contact force then, in the mount frame (N)
+  std::vector<Eigen::Isometry3d> X_AT;   // the tool's reference then, in the mount frame
   double left_reach_at = -1.0;  // when the reference left the arm's reach (s; the samples end
                                 // there), -1 for never
 };

@@ -119,12 +119,13 @@ class Solver {
  public:
   Solver(const NominalModel& model, Bounds bounds) : pose_(model), bounds_(std::move(bounds)) {}
 
-  // a configuration near `seed` (balanced towards `q0` with stiffness `kp` when given) at which
-  // the tool is at `X_AT` within the limits; its tool Jacobian's smallest singular value into
-  // `sigma`; when there is none, what stopped it into why() (the pose out of reach by so much,
-  // or a joint beyond its limit)
+  // a configuration near `seed` (with stiffness `kp` given, balanced towards `rest`, by default
+  // the seed) at which the tool is at `X_AT` within the limits; its distance from a singularity
+  // into `sigma`; when there is none, what stopped it into why() (the pose out of reach by so
+  // much, or a joint beyond its limit)
   bool Solve(const Eigen::VectorXd& seed, const Eigen::Isometry3d& X_AT, Eigen::VectorXd& q,
-             double& sigma, const Eigen::VectorXd* kp = nullptr) {
+             double& sigma, const Eigen::VectorXd* kp = nullptr,
+             const Eigen::VectorXd* rest = nullptr) {
     why_.clear();
     double position = 0.0, angle = 0.0;
     q = pose_.Solve(seed, X_AT, position, angle);
@@ -137,7 +138,7 @@ class Solver {
              FormatMilli(angle) + " rad off)";
       return false;
     }
-    if (kp) q = pose_.Balance(seed, *kp, X_AT, q);
+    if (kp) q = pose_.Balance(rest ? *rest : seed, *kp, X_AT, q);
     for (int i = 0; i < q.size(); ++i) {
       if (q(i) < bounds_.lower(i) || q(i) > bounds_.upper(i)) {
         why_ = "reached with joint " + std::to_string(i + 1) + " at " + FormatMilli(q(i)) +
@@ -228,9 +229,11 @@ std::optional<TaskLayout> PlaceTask(const ArmTree& arm, const Scenario& task_sce
   const double radius = scene.ToolRadius();
   Solver solver(model, JointBounds(arm));
   Clearance clearance(scene);
-  const auto mount_at = [&](const PathPose& pose) {
-    return Eigen::Isometry3d(MovedBase(start.X_IB, pose.base) * scene.X_BA());
+  // the mount with the base moved by (x, y, yaw) from its start
+  const auto mount_of = [&](const Eigen::Vector3d& base) {
+    return Eigen::Isometry3d(MovedBase(start.X_IB, base) * scene.X_BA());
   };
+  const auto mount_at = [&](const PathPose& pose) { return mount_of(pose.base); };
 
   std::mt19937_64 rng(1);
   std::vector<Eigen::VectorXd> seeds{Eigen::VectorXd::Zero(n)};
@@ -299,7 +302,10 @@ std::optional<TaskLayout> PlaceTask(const ArmTree& arm, const Scenario& task_sce
     std::stable_sort(whole.begin(), whole.end(), BetterLayout);
     whole.resize(std::min<size_t>(whole.size(), kDenseCandidates));
     std::optional<TaskLayout> best;
+    const double excursion = kExcursionSigmas * RandomExcursionRms(task_scenario.base.motion).y();
     for (TaskLayout& l : whole) {
+      const Eigen::VectorXd q0 = Eigen::Map<const Eigen::VectorXd>(l.initial_q.data(), n);
+      const Eigen::VectorXd kp = solver.Stiffness(q0);
       Scenario laid = mine;
       laid.robot.initial_q = l.initial_q;
       laid.wall.face_y = face_y;
@@ -312,6 +318,18 @@ std::optional<TaskLayout> PlaceTask(const ArmTree& arm, const Scenario& task_sce
       for (size_t k = 0; k < path.q.size(); ++k) {
         l.min_singular = std::min(l.min_singular, solver.Singularity(path.q[k]));
         l.clearance = std::min(l.clearance, clearance.At(path.q[k], face_y, path.base[k]));
+        // the base farther each way along y by the random changes' excursion, the tool where it
+        // is: the links' clearance there, where the arm reaches it
+        for (double dy : {excursion, -excursion}) {
+          const Eigen::Vector3d moved = path.base[k] + Eigen::Vector3d(0.0, dy, 0.0);
+          const Eigen::Isometry3d X_AT =
+              mount_of(moved).inverse() * mount_of(path.base[k]) * path.X_AT[k];
+          Eigen::VectorXd q;
+          double sigma = 0.0;
+          if (dy != 0.0 && solver.Solve(path.q[k], X_AT, q, sigma, &kp, &q0)) {
+            l.clearance = std::min(l.clearance, clearance.At(q, face_y, moved));
+          }
+        }
       }
       if (!best || BetterLayout(l, *best)) best = l;
     }

@@ -18,6 +18,10 @@ namespace mmbench {
 // A layout keeps the arm's links this far from the wall along its path where it can (m); their
 // clearance is measured up to kClearanceHorizon.
 inline constexpr double kLayoutClearance = 0.02, kClearanceHorizon = 0.2;
+// Along the reference, the links' clearance is also measured with the base farther each way
+// along y by this many RMS of the random changes' excursion (sim/base_command.h), which a 65 s
+// run reaches about once.
+inline constexpr double kExcursionSigmas = 3.0;
 
 struct TaskLayout {
   std::vector<double> initial_q;  // the start configuration (rad; m)

@@ -31,6 +31,12 @@ ForwardMotion ForwardDrive(const BaseMotionConfig& m, double t) {
   return {sign * (x0 + 0.5 * speed * t_ramp + speed * (u - t_ramp)), sign * speed, 0.0};
 }
 
+Eigen::Vector3d RandomExcursionRms(const BaseMotionConfig& m) {
+  const double omega = 2.0 * M_PI * std::sqrt(m.random_band[0] * m.random_band[1]);
+  return Eigen::Vector3d(m.random_rms[0], m.random_rms[1], m.random_rms[2]) * std::sqrt(2.0) /
+         omega;
+}
+
 Eigen::Isometry3d MovedBase(const Eigen::Isometry3d& X_IB, const Eigen::Vector3d& planar) {
   Eigen::Isometry3d moved = X_IB;
   moved.pretranslate(Eigen::Vector3d(planar.x(), planar.y(), 0.0));

@@ -19,6 +19,13 @@ struct ForwardMotion {
 };
 ForwardMotion ForwardDrive(const BaseMotionConfig& motion, double t);
 
+// The RMS over draws and time of the excursion that the random changes add to the base's planar
+// pose (x, y in m, yaw in rad): a velocity tone of amplitude a at omega adds a / omega of offset
+// and as much of swing, so over tones of uniform frequency in the band the RMS is
+// random_rms sqrt(2 E[1 / omega^2]) = random_rms sqrt(2) / (2 pi sqrt(f_low f_high)) (the first
+// second's fade-in left out, which lowers it by a few per cent).
+Eigen::Vector3d RandomExcursionRms(const BaseMotionConfig& motion);
+
 // The base's pose `X_IB` moved by `planar` (x, y in {I}, m; yaw about its own z, rad).
 Eigen::Isometry3d MovedBase(const Eigen::Isometry3d& X_IB, const Eigen::Vector3d& planar);
 

@@ -76,6 +76,7 @@ TEST_F(MountArmTest, TheFirstGoodMountOfTheSearchIsTaken) {
   EXPECT_NEAR(r.mount[1], 0.1, 1e-12);
   EXPECT_NEAR(r.mount[2], 0.55, 1e-12);
   EXPECT_EQ(r.searched, 7);
+  EXPECT_EQ(r.tried, 7);  // none after it
   EXPECT_EQ(asked_.size(), 8u);  // the first, then six to (0, 0.1, 0.55)
   EXPECT_NE(r.why_moved.find("at the world's mount (0, 0, 0.35) it reaches less"),
             std::string::npos)
@@ -94,6 +95,7 @@ TEST_F(MountArmTest, WithoutAGoodMountTheBestIsTakenAndWrittenLast) {
   EXPECT_NEAR(r.mount[1], 0.2, 1e-12);
   EXPECT_NEAR(r.mount[2], 0.55, 1e-12);
   EXPECT_EQ(r.searched, 8);
+  EXPECT_EQ(r.tried, 11);
   ASSERT_EQ(asked_.size(), 13u);  // the first, the 11 searched, the best again
   EXPECT_EQ(asked_.back(), r.mount);
 }

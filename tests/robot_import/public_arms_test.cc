@@ -1,10 +1,10 @@
 // Public arm descriptions (tests/robot_import/public/, each with its licence and source in
 // docs/robot_import.md#public-arms), imported by `mmbench import-urdf FILE --out DIR
-// [--package-path ...]` alone: for the panda, the UR10, the xArm6 and the Gen3 the printed run
-// wipes the wall under C1 and C4 over the paper's full 65 s high-dynamic timeline, status ok,
-// the force RMSE under 3 N; for the Jaco2 and the UR3 (whose wipes end degraded:
-// docs/robot_import.md#arms-tried) what the import found: a hand on its link's -z, a mount on a
-// riser.
+// [--package-path ...]` alone: for the panda, the UR10, the xArm6, the Gen3 and the UR3 the
+// printed run wipes the wall under C1 and C4 over the paper's full 65 s high-dynamic timeline,
+// status ok, the force RMSE under 3 N; beside it what the import found: the flange frame, a
+// hand on its link's -z (the Jaco2, whose wipe ends degraded: docs/robot_import.md#arms-tried),
+// a mount on a riser.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -69,7 +69,9 @@ INSTANTIATE_TEST_SUITE_P(Arms, PublicArmTest,
                                                " --package-path xarm_gripper=@xarm6"},
                                            Arm{"KinovaGen3", "kinova_gen3/gen3_7dof.urdf",
                                                " --package-path "
-                                               "kortex_description=@kinova_gen3"}),
+                                               "kortex_description=@kinova_gen3"},
+                                           Arm{"Ur3", "ur3/ur3_robot.urdf",
+                                               " --package-path ur_description=@ur3"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // xArm6 with its gripper (six revolute finger joints, five of them mimics, 0.85 rad of travel):
@@ -193,13 +195,16 @@ TEST(PublicArmTool, KinovaJaco2HandOnItsLinksMinusZHoldsTheToolPastTheFingers) {
 }
 
 // UR's UR3 (0.5 m of reach) cannot reach the wipe's top from the deck: the import finds it a
-// mount on a riser, the tool at the UR5e scenarios' start less the task's shift
+// mount on a riser, the tool at the UR5e scenarios' start less the task's shift; on the first
+// riser (0.1 m) its links would pass 2.4 cm from the wall along the commanded path and touch it
+// under the random changes' excursion (docs/robot_import.md#arms-tried), so it goes higher
 TEST(PublicArmMount, Ur3IsMountedOnARiserFoundByTheImport) {
   const testing::TempDir dir("public_ur3");
   const std::string output = ImportPublic(dir, "ur3/ur3_robot.urdf", "ur_description");
-  EXPECT_NE(output.find("mount: moved to (0, 0, 0.45) m in the base frame"), std::string::npos)
+  EXPECT_NE(output.find("mount: moved to (0, 0.2, 0.55) m in the base frame (the deck's mount 8 "
+                        "of 11 tried, on a riser of 0.2 m)"),
+            std::string::npos)
       << output;
-  EXPECT_NE(output.find("on a riser of 0.1 m"), std::string::npos) << output;
   EXPECT_NE(output.find("at the world's mount (0, 0, 0.35) it cannot put the tool at the start"),
             std::string::npos)
       << output;
@@ -212,7 +217,7 @@ TEST(PublicArmMount, Ur3IsMountedOnARiserFoundByTheImport) {
   const Scene scene(mine);
   const int riser = mj_name2id(scene.model(), mjOBJ_GEOM, "arm_riser");
   ASSERT_GE(riser, 0);
-  EXPECT_NEAR(scene.model()->geom_size[3 * riser + 1], 0.05, 1e-12);  // half of 0.1 m
+  EXPECT_NEAR(scene.model()->geom_size[3 * riser + 1], 0.1, 1e-12);  // half of 0.2 m
 }
 
 // On the UR3 a base driving at constant speed (0.2 m/s from 10 s, no sway, yaw or random

@@ -144,5 +144,33 @@ TEST(BaseMotionTest, StopAndGoRampsCruisesAndRestsEachPeriod) {
   EXPECT_NEAR(ForwardDrive(m, 12.0).x, -(0.5 * 0.5 * 0.25 + 0.5 * 9.75), 1e-12);
 }
 
+// The excursion the random changes add to the base's planar pose, integrated from the commanded
+// velocity (trapezoids of 0.05 s from the start) over 2,000 seeds and 10-60 s after the start:
+// its RMS per axis is RandomExcursionRms's within 10 %. The formula leaves out the first
+// second's fade-in, which lowers the tones' offsets: measured, 0.94-0.96 of it.
+TEST(BaseMotionTest, TheRandomChangesExcursionHasItsStatedRms) {
+  const BaseMotionConfig m = RandomMotion();
+  const Eigen::Vector3d want = RandomExcursionRms(m);
+  const double dt = 0.05;
+  Eigen::Vector3d sum_sq = Eigen::Vector3d::Zero();
+  int count = 0;
+  for (int seed = 0; seed < 2000; ++seed) {
+    const BaseCommand command(m, seed);
+    Eigen::Vector3d p = Eigen::Vector3d::Zero(), v = command.Velocity(m.start_time);
+    for (double tau = dt; tau <= 60.0 + 1e-9; tau += dt) {
+      const Eigen::Vector3d next = command.Velocity(m.start_time + tau);
+      p += 0.5 * dt * (v + next);
+      v = next;
+      if (tau >= 10.0 && std::fmod(tau + 1e-9, 1.0) < dt) {  // once a second
+        sum_sq += p.cwiseProduct(p);
+        ++count;
+      }
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    EXPECT_NEAR(std::sqrt(sum_sq(a) / count) / want(a), 1.0, 0.1) << "axis " << a;
+  }
+}
+
 }  // namespace
 }  // namespace mmbench

@@ -9,10 +9,12 @@
 #include <mujoco/mujoco.h>
 
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "robot_import/import.h"
 #include "robot_import/test_robot.h"
 #include "scenario/load.h"
 #include "scene/scene.h"
@@ -194,6 +196,28 @@ TEST(ImportTaskRefusal, AnArmThatCannotReachTheWallIsRefusedWithTheReason) {
               r.output.find("beyond its limits [") != std::string::npos)
       << r.output;
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
+// A task whose sway and yaw have different periods: they do not peak together, so each wall pose
+// is checked with the base swayed each way and yawed each way, 3 + 12 poses beside the start and
+// half way (the paper's scenarios, in phase: 11, whose refusals count 10 wiping poses)
+TEST(ImportTaskPoses, SwayAndYawOfDifferentPeriodsAreCheckedEveryWayRound) {
+  const testing::TempDir dir("import_task_periods");
+  std::string task = ReadFile(fs::path(MMBENCH_SOURCE_DIR) / "scenarios/paper/high_dynamic.yaml");
+  const std::string models = std::string(MMBENCH_SOURCE_DIR) + "/models/";
+  for (size_t at; (at = task.find("../../models/")) != std::string::npos;) {
+    task.replace(at, 13, models);
+  }
+  const std::string period = "yaw_period: 8.0";
+  ASSERT_NE(task.find(period), std::string::npos);
+  task.replace(task.find(period), period.size(), "yaw_period: 5.0");
+  std::ofstream(dir.path() / "task.yaml") << task;
+  ImportOptions o;
+  o.urdf = std::string(MMBENCH_SOURCE_DIR) + "/models/ur5e_nominal.urdf";
+  o.tool_link = "tool0";
+  o.out = (dir.path() / "out").string();
+  o.task = (dir.path() / "task.yaml").string();
+  EXPECT_EQ(ImportUrdf(o).layout.path_points, 17);
 }
 
 }  // namespace

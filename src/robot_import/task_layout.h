@@ -1,9 +1,11 @@
 // Where an imported arm does the task of the paper's scenarios: its start configuration solved
 // by inverse kinematics (KDL's Levenberg-Marquardt solver on the nominal chain) so that the tool
 // starts at the UR5e scenario's pose in the world, and the wiping path checked within reach and
-// within the joint limits; where it is not, the task (start pose and wall) moved towards the arm
-// in steps; where it reaches it nowhere, what got farthest, for the mount search
-// (robot_import/mount_search.h) and the refusal (docs/robot_import.md#the-task).
+// within the joint limits at a few poses, the best starts then along the whole reference
+// (robot_import/reference_path.h) for the links' clearance and the distance from a singularity;
+// where it is not, the task (start pose and wall) moved towards the arm in steps; where it
+// reaches it nowhere, what got farthest, for the mount search (robot_import/mount_search.h) and
+// the refusal (docs/robot_import.md#the-task).
 #pragma once
 
 #include <optional>

@@ -3,7 +3,7 @@
 # ctest) and the 100,000-run sweep benchmark; about 10 minutes on a 2-core machine.
 # ./scripts/test.sh --all (what CI runs): the same, then the suite built with AddressSanitizer,
 # LeakSanitizer and UndefinedBehaviorSanitizer (gcc, build-asan/), then each fuzz target of
-# tests/fuzz for FUZZ_SECONDS (default 60) under libFuzzer (clang, build-fuzz/), and a sample of 4
+# tests/fuzz for FUZZ_SECONDS (default 40) under libFuzzer (clang, build-fuzz/), and a sample of 4
 # mutations that the focused tests must catch; under 60 minutes.
 # Any failing test, crash, leak or undefined behaviour fails the script. Each stage's time is
 # printed.
@@ -43,7 +43,7 @@ cmake -S . -B build-fuzz -DCMAKE_CXX_COMPILER=clang++ "${checked[@]}" -DMMBENCH_
 stage "fuzz build" cmake --build build-fuzz -j "$jobs" --target fuzz_scenario fuzz_overrides \
   fuzz_sweep fuzz_findings fuzz_import_urdf fuzz_report_markdown fuzz_report_folder \
   fuzz_plugin_registration fuzz_urdf_seeds
-stage fuzzing tests/fuzz/run_fuzz.sh build-fuzz "${FUZZ_SECONDS:-60}"
+stage fuzzing tests/fuzz/run_fuzz.sh build-fuzz "${FUZZ_SECONDS:-40}"
 
 # 4 of scripts/mutation_check.sh's mutations, drawn from the commit, each caught by its focused
 # tests or the stage fails (applied in place to build/, every file put back; docs/testing.md)

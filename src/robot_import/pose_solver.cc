@@ -62,7 +62,9 @@ Eigen::VectorXd PoseSolver::Solve(const Eigen::VectorXd& seed, const Eigen::Isom
 
 Eigen::VectorXd PoseSolver::Balance(const Eigen::VectorXd& q0, const Eigen::VectorXd& kp,
                                     const Eigen::Isometry3d& X_AT, Eigen::VectorXd q) {
-  if (q.size() <= 6) return q;
+  // six joints or fewer: no self-motion; a stiffness not finite and positive (a singular
+  // inertia, say an arm's massless wrist without armature): no metric to balance in
+  if (q.size() <= 6 || !kp.allFinite() || (kp.array() <= 0.0).any()) return q;
   const Eigen::VectorXd kp_inv = kp.cwiseInverse();
   // Gauss-Newton steps of the constrained problem: the step of least kp-norm from q0 - q that
   // makes the pose's error zero to first order, q0 - q + kp^-1 J^T (J kp^-1 J^T)^-1 (dx - J e)
@@ -77,6 +79,7 @@ Eigen::VectorXd PoseSolver::Balance(const Eigen::VectorXd& q0, const Eigen::Vect
     Eigen::VectorXd step =
         e + kp_inv.asDiagonal() *
                 (J_.transpose() * (JW * J_.transpose()).ldlt().solve(dx - J_ * e));
+    if (!step.allFinite()) break;
     const double largest = step.cwiseAbs().maxCoeff();
     if (largest > kMaxBalanceStep) step *= kMaxBalanceStep / largest;
     q += step;

@@ -40,7 +40,8 @@ class PoseSolver {
   // rest point of a joint PD of stiffness `kp` towards `q0`, projected on the task's null space:
   // there kp (q0 - q) lies in the range of J^T, so the nearest configuration to q0 at the pose
   // in the metric kp; the null-space PD of controllers/task_impedance.h holds the arm there
-  // whichever inverse of J it projects with. Six joints or fewer: `q` as it is.
+  // whichever inverse of J it projects with. Six joints or fewer, or `kp` not finite and
+  // positive: `q` as it is.
   Eigen::VectorXd Balance(const Eigen::VectorXd& q0, const Eigen::VectorXd& kp,
                           const Eigen::Isometry3d& X_AT, Eigen::VectorXd q);
 

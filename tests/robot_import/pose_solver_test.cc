@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
+#include <cmath>
 #include <filesystem>
+#include <limits>
 
 #include "robot_import/test_robot.h"
 #include "support/cli.h"
@@ -73,6 +75,13 @@ TEST(PoseSolverTest, ASevenJointArmRestsWhereNoSelfMotionBringsItNearerItsStart)
   // a six-joint arm has no self-motion: its configuration as solved
   const Eigen::VectorXd six = Eigen::VectorXd::Constant(6, 0.3);
   EXPECT_EQ(solver.Balance(six, Eigen::VectorXd::Ones(6), goal, six), six);
+  // a stiffness from a singular inertia (inf, NaN, 0) balances nothing: the configuration as
+  // solved, never a NaN
+  for (double bad : {std::numeric_limits<double>::infinity(), std::nan(""), 0.0}) {
+    Eigen::VectorXd broken = kp;
+    broken(6) = bad;
+    EXPECT_EQ(solver.Balance(q0, broken, goal, reached), reached) << bad;
+  }
 }
 
 TEST(PoseSolverTest, TheDistanceFromASingularitySeesTwoJointAxesInLine) {

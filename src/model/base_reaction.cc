@@ -6,6 +6,8 @@
 #include <kdl/jntarray.hpp>
 #include <vector>
 
+#include "model/kdl_eigen.h"
+
 namespace mmbench {
 namespace {
 
@@ -20,12 +22,8 @@ KDL::Chain OnTheBase(const KDL::Chain& arm, const Eigen::Isometry3d& X_BA) {
   chain.addSegment(KDL::Segment("base_z", KDL::Joint("base_z", KDL::Joint::TransZ)));
   chain.addSegment(KDL::Segment("base_rx", KDL::Joint("base_rx", KDL::Joint::RotX)));
   chain.addSegment(KDL::Segment("base_ry", KDL::Joint("base_ry", KDL::Joint::RotY)));
-  KDL::Frame mount;
-  for (int r = 0; r < 3; ++r) {
-    mount.p(r) = X_BA.translation()(r);
-    for (int c = 0; c < 3; ++c) mount.M(r, c) = X_BA.linear()(r, c);
-  }
-  chain.addSegment(KDL::Segment("base_rz", KDL::Joint("base_rz", KDL::Joint::RotZ), mount));
+  chain.addSegment(
+      KDL::Segment("base_rz", KDL::Joint("base_rz", KDL::Joint::RotZ), ToKdl(X_BA)));
   chain.addChain(arm);
   return chain;
 }

@@ -1,4 +1,4 @@
-// Orocos KDL types as Eigen ones.
+// Orocos KDL types as Eigen ones, and a pose back.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -16,6 +16,15 @@ inline Eigen::Isometry3d ToEigen(const KDL::Frame& f) {
     for (int c = 0; c < 3; ++c) X.linear()(r, c) = f.M(r, c);
   }
   return X;
+}
+
+inline KDL::Frame ToKdl(const Eigen::Isometry3d& X) {
+  KDL::Frame f;
+  for (int r = 0; r < 3; ++r) {
+    f.p(r) = X.translation()(r);
+    for (int c = 0; c < 3; ++c) f.M(r, c) = X.linear()(r, c);
+  }
+  return f;
 }
 
 inline Eigen::Matrix3d ToEigen(const KDL::RotationalInertia& I) {

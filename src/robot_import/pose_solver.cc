@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "model/kdl_eigen.h"
+
 namespace mmbench {
 namespace {
 
@@ -46,12 +48,7 @@ Eigen::VectorXd PoseSolver::Solve(const Eigen::VectorXd& seed, const Eigen::Isom
                                   double& position, double& angle) {
   KDL::JntArray in(seed.size()), out(seed.size());
   in.data = seed;
-  KDL::Frame goal;
-  for (int r = 0; r < 3; ++r) {
-    goal.p(r) = X_AT.translation()(r);
-    for (int c = 0; c < 3; ++c) goal.M(r, c) = X_AT.linear()(r, c);
-  }
-  ik_.CartToJnt(in, goal, out);
+  ik_.CartToJnt(in, ToKdl(X_AT), out);
   position = angle = std::numeric_limits<double>::infinity();
   if (!out.data.allFinite()) return out.data;
   At(out.data);
@@ -94,10 +91,7 @@ void PoseSolver::At(const Eigen::VectorXd& q) {
   joints.data = q;
   KDL::Frame frame;
   fk_.JntToCart(joints, frame);
-  for (int r = 0; r < 3; ++r) {
-    X_AT_.translation()(r) = frame.p(r);
-    for (int c = 0; c < 3; ++c) X_AT_.linear()(r, c) = frame.M(r, c);
-  }
+  X_AT_ = ToEigen(frame);
   KDL::Jacobian jacobian(q.size());
   jacobian_.JntToJac(joints, jacobian);
   J_ = jacobian.data;

@@ -18,15 +18,19 @@ constexpr double kReachTolerance = 1e-3;
 
 }  // namespace
 
+Placed Place(const Scene& scene, const std::vector<double>& q) {
+  mjData* d = mj_makeData(scene.model());
+  for (int i = 0; i < scene.index().arm_joints(); ++i) d->qpos[scene.index().arm_qpos[i]] = q[i];
+  mj_forward(scene.model(), d);
+  const Placed p{SitePose(d, scene.index().site_tool), TrueBaseState(scene, d).X_IB};
+  mj_deleteData(d);
+  return p;
+}
+
 ReferencePath SolveReferencePath(const Scenario& s, const Scene& scene, const NominalModel& model,
                                  double period) {
-  mjData* d = mj_makeData(scene.model());
   const int n = scene.index().arm_joints();
-  for (int i = 0; i < n; ++i) d->qpos[scene.index().arm_qpos[i]] = s.robot.initial_q[i];
-  mj_forward(scene.model(), d);
-  const Eigen::Isometry3d X_IT0 = SitePose(d, scene.index().site_tool);
-  const Eigen::Isometry3d X_IB0 = TrueBaseState(scene, d).X_IB;
-  mj_deleteData(d);
+  const auto [X_IT0, X_IB0] = Place(scene, s.robot.initial_q);
   const TaskReferenceGenerator reference(s.task, s.base.motion, X_IT0,
                                          s.wall.face_y - scene.ToolRadius() + s.task.contact_depth);
   const BaseMotionConfig& m = s.base.motion;

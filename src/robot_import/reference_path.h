@@ -16,6 +16,13 @@
 
 namespace mmbench {
 
+// The pose the tool of `scene` takes at configuration `q` (the base at its start), in {I}, with
+// the base's (MuJoCo's forward kinematics).
+struct Placed {
+  Eigen::Isometry3d X_IT, X_IB;
+};
+Placed Place(const Scene& scene, const std::vector<double>& q);
+
 struct ReferencePath {
   double period = 0.0;                   // s between samples, the first at t = 0
   std::vector<Eigen::VectorXd> q;        // the configuration at each sample (rad; m)

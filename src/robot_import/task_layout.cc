@@ -15,7 +15,6 @@
 #include "robot_import/pose_solver.h"
 #include "robot_import/reference_path.h"
 #include "sim/base_command.h"
-#include "sim/plant_io.h"
 #include "sim/run_scenario.h"
 
 namespace mmbench {
@@ -53,19 +52,6 @@ Bounds JointBounds(const ArmTree& arm) {
     }
   }
   return b;
-}
-
-// The pose the tool of `scene` takes at configuration `q`, in {I}, with its base's.
-struct Placed {
-  Eigen::Isometry3d X_IT, X_IB;
-};
-Placed Place(const Scene& scene, const std::vector<double>& q) {
-  mjData* d = mj_makeData(scene.model());
-  for (int i = 0; i < scene.index().arm_joints(); ++i) d->qpos[scene.index().arm_qpos[i]] = q[i];
-  mj_forward(scene.model(), d);
-  const Placed p{SitePose(d, scene.index().site_tool), TrueBaseState(scene, d).X_IB};
-  mj_deleteData(d);
-  return p;
 }
 
 // The arm's nearest approach to the wall at a configuration (m, negative: into it; at most
@@ -320,13 +306,13 @@ std::optional<TaskLayout> PlaceTask(const ArmTree& arm, const Scenario& task_sce
         l.clearance = std::min(l.clearance, clearance.At(path.q[k], face_y, path.base[k]));
         // the base farther each way along y by the random changes' excursion, the tool where it
         // is: the links' clearance there, where the arm reaches it
+        if (excursion == 0.0) continue;
+        const Eigen::Isometry3d X_IT = mount_of(path.base[k]) * path.X_AT[k];
         for (double dy : {excursion, -excursion}) {
           const Eigen::Vector3d moved = path.base[k] + Eigen::Vector3d(0.0, dy, 0.0);
-          const Eigen::Isometry3d X_AT =
-              mount_of(moved).inverse() * mount_of(path.base[k]) * path.X_AT[k];
           Eigen::VectorXd q;
           double sigma = 0.0;
-          if (dy != 0.0 && solver.Solve(path.q[k], X_AT, q, sigma, &kp, &q0)) {
+          if (solver.Solve(path.q[k], mount_of(moved).inverse() * X_IT, q, sigma, &kp, &q0)) {
             l.clearance = std::min(l.clearance, clearance.At(q, face_y, moved));
           }
         }

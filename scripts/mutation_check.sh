@@ -110,6 +110,7 @@ src/tune/search_space.cc|return std::clamp(std::strtod(text, nullptr), t.lo, t.h
 src/stats/distributions.cc|running = std::max(running, std::min(1.0, double(m - i) * p[order[i]]));|running = std::max(running, std::min(1.0, double(m) * p[order[i]]));|Distributions.HolmAdjusts|Bonferroni's adjustment in place of Holm's
 src/batch/paired.cc|p.ranked = 2 * p.finished_a >= p.seeds && 2 * p.finished_b >= p.seeds;|p.ranked = p.finished_a > 0 && p.finished_b > 0;|PairedTest.ACellOfSurvivorsIsNotRanked|a comparison ranked on one controller's survivors
 src/batch/paired.cc|const double d = va && vb ? *va - *vb : va ? -INFINITY : vb ? INFINITY : 0.0;|const double d = va && vb ? *va - *vb : va ? INFINITY : vb ? -INFINITY : 0.0;|PairedTest.TheDifferencesAreThoseComputedByHand|a failed run counted as the better one
+src/robot_import/fitted_gains.cc|2.0 * kTaskDampingRatio * std::sqrt(K * lambda[i])|2.0 * 0.024 * std::sqrt(K * lambda[i])|FitTaskGains.|the imported arm's task-space damping at the paper's ratio 0.024, not 1/sqrt(2)
 EOF
 )
 

@@ -174,8 +174,8 @@ void SetupImportUrdfCommand(CLI::App& app) {
                         : "; the UR5e's task as it is")
                 << '\n';
       const TaskGains& g = s.task_gains;
-      std::cout << "task-space gains (the UR5e's natural frequency and damping ratio per axis at "
-                   "the paper's gains): K_d ["
+      std::cout << "task-space gains (the UR5e's natural frequency per axis at the paper's gains, "
+                   "damping ratio 1/sqrt(2)): K_d ["
                 << list({g.K_d.begin(), g.K_d.end()}) << "], D_d ["
                 << list({g.D_d.begin(), g.D_d.end()}) << "]\n";
     }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 
@@ -59,16 +60,15 @@ std::array<double, 6> TaskInertia(const std::string& nominal_urdf, const std::st
   return diagonal;
 }
 
-TaskGains FitTaskGains(const std::array<double, 6>& K_ref, const std::array<double, 6>& D_ref,
-                       const std::array<double, 6>& lambda_ref,
+TaskGains FitTaskGains(const std::array<double, 6>& K_ref, const std::array<double, 6>& lambda_ref,
                        const std::array<double, 6>& lambda) {
   TaskGains g;
   g.lambda = lambda;
   g.lambda_ref = lambda_ref;
   for (int i = 0; i < 6; ++i) {
-    const double r = lambda[i] / lambda_ref[i];
-    g.K_d[i] = Rounded(std::clamp(K_ref[i] * r, 0.0, 1e6));  // the scenario's ranges
-    g.D_d[i] = Rounded(std::clamp(D_ref[i] * r, 0.0, 1e5));
+    const double K = std::clamp(K_ref[i] * lambda[i] / lambda_ref[i], 0.0, 1e6);
+    g.K_d[i] = Rounded(K);  // the scenario's ranges
+    g.D_d[i] = Rounded(std::clamp(2.0 * kTaskDampingRatio * std::sqrt(K * lambda[i]), 0.0, 1e5));
   }
   return g;
 }

@@ -28,17 +28,23 @@ void HoldGains(const std::string& nominal_urdf, const std::string& root_link,
 std::array<double, 6> TaskInertia(const std::string& nominal_urdf, const std::string& root_link,
                                   const std::vector<double>& q, double armature);
 
-// The task-space gains fitted to an arm: per axis i, the reference arm's natural frequency
-// sqrt(K_i / Lambda_i) and damping ratio D_i / (2 sqrt(K_i Lambda_i)) kept, so K and D both
-// scale by the ratio of the arm's Lambda_ii to the reference's: K_i = K_ref,i r_i, D_i = D_ref,i
-// r_i with r_i = Lambda_ii / Lambda_ref,ii. Rounded to 4 digits, clipped to the scenario's
-// ranges.
+// The task-space gains fitted to an arm, per axis i: the reference arm's natural frequency
+// sqrt(K_i / Lambda_i) kept, so K_i = K_ref,i r_i with r_i = Lambda_ii / Lambda_ref,ii, and the
+// damping D_i = 2 zeta sqrt(K_i Lambda_ii) at kTaskDampingRatio. Rounded to 4 digits, clipped
+// to the scenario's ranges.
+//
+// zeta = 1/sqrt(2) is the least damping at which the impedance Lambda s^2 + D s + K gives way to
+// a force at any frequency by no more than to a steady one (|K / (K - Lambda w^2 + j D w)| <= 1
+// for every w): the base's shaking and the wipe's reversals are not amplified at a resonance.
+// The paper's gains on the UR5e have 0.024 on x, y and z, at which a velocity step overshoots
+// by 93 %; an arm near its rated speeds cannot follow that (docs/robot_import.md#gains).
+inline constexpr double kTaskDampingRatio = 0.70710678118654752;
+
 struct TaskGains {
   std::array<double, 6> K_d{}, D_d{};
   std::array<double, 6> lambda{}, lambda_ref{};  // the diagonals of the arm's and reference's
 };
-TaskGains FitTaskGains(const std::array<double, 6>& K_ref, const std::array<double, 6>& D_ref,
-                       const std::array<double, 6>& lambda_ref,
+TaskGains FitTaskGains(const std::array<double, 6>& K_ref, const std::array<double, 6>& lambda_ref,
                        const std::array<double, 6>& lambda);
 
 }  // namespace mmbench

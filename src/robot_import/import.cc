@@ -130,11 +130,11 @@ std::string TaskGainsComment(const TaskGains& g) {
     return "[" + text + "]";
   };
   return "task_control.K_d and D_d fitted to the arm (docs/robot_import.md#gains): per task "
-         "axis, the UR5e's\nnatural frequency and damping ratio at the paper's gains kept, "
-         "K_i = K_paper,i r_i and\nD_i = D_paper,i r_i with r_i = Lambda_ii / Lambda_UR5e,ii, "
-         "Lambda = (J M^-1 J^T)^-1 of the nominal\nmodel at initial_q in the mount frame "
-         "(armature included; the UR5e's at its start, with\nits plant's armature 0.1): "
-         "Lambda_ii " +
+         "axis, the UR5e's\nnatural frequency at the paper's gains kept, K_i = K_paper,i r_i "
+         "with r_i = Lambda_ii / Lambda_UR5e,ii,\nand the damping ratio 1/sqrt(2), "
+         "D_i = 2 (1/sqrt(2)) sqrt(K_i Lambda_ii), Lambda = (J M^-1 J^T)^-1\nof the nominal "
+         "model at initial_q in the mount frame (armature included; the UR5e's at its\n"
+         "start, with its plant's armature 0.1): Lambda_ii " +
          figures(g.lambda) + ",\nLambda_UR5e,ii " + figures(g.lambda_ref) + " (kg; kg m^2).";
 }
 
@@ -220,8 +220,8 @@ void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& la
                      "(docs/robot_import.md#the-task).\n"
                      "task_control.ude_filter_input velocity: the UDE filters the velocities, "
                      "not the paper's\nproducts M0 x_dot, which pass dM0/dt times the base's "
-                     "velocity (on the UR3 and the Jaco2\nC1 diverges with them under the "
-                     "forward drive alone; docs/controllers.md#control-law).\n" +
+                     "velocity (with them the UR3's C1, C2\nand C1_full and the Jaco2's C1 drive "
+                     "joints past their rated speeds; docs/controllers.md#control-law).\n" +
                      MountComment(summary) + TaskGainsComment(g) + LimitsComment(summary.limits))
     << root;
   WriteFileAtomic(path, std::string(y.c_str()) + "\n");
@@ -381,7 +381,7 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
     // the UR5e's task inertia as its plant has it (Menagerie's armature), the arm's with its own
     const TaskControlConfig& paper = TaskControlOf(task.controller_sections);
     summary.task_gains =
-        FitTaskGains(paper.K_d, paper.D_d,
+        FitTaskGains(paper.K_d,
                      TaskInertia(task.robot.nominal_urdf, task.robot.nominal_root_link,
                                  task.robot.initial_q, kDefaultArmature),
                      TaskInertia(out.File("robot.urdf"), arm.root, layout.initial_q, o.armature));

@@ -1,10 +1,9 @@
 // Public arm descriptions (tests/robot_import/public/, each with its licence and source in
 // docs/robot_import.md#public-arms), imported by `mmbench import-urdf FILE --out DIR
-// [--package-path ...]` alone: for the panda, the UR10, the xArm6, the Gen3 and the UR3 the
-// printed run wipes the wall under C1 and C4 over the paper's full 65 s high-dynamic timeline,
-// status ok, the force RMSE under 3 N; beside it what the import found: the flange frame, a
-// hand on its link's -z (the Jaco2, whose wipe ends degraded: docs/robot_import.md#arms-tried),
-// a mount on a riser.
+// [--package-path ...]` alone: for each of the six (the panda, the UR10, the xArm6, the Gen3, the
+// UR3 and the Jaco2) the printed run wipes the wall under C1 and C4 over the paper's full 65 s
+// high-dynamic timeline, status ok, the force RMSE under 3 N; beside it what the import found:
+// the flange frame, a hand on its link's -z, a mount on a riser.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
@@ -71,7 +70,10 @@ INSTANTIATE_TEST_SUITE_P(Arms, PublicArmTest,
                                                " --package-path "
                                                "kortex_description=@kinova_gen3"},
                                            Arm{"Ur3", "ur3/ur3_robot.urdf",
-                                               " --package-path ur_description=@ur3"}),
+                                               " --package-path ur_description=@ur3"},
+                                           Arm{"KinovaJaco2Hand", "kinova_jaco2/j2n6s300.urdf",
+                                               " --package-path "
+                                               "kinova_description=@kinova_jaco2"}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // xArm6 with its gripper (six revolute finger joints, five of them mimics, 0.85 rad of travel):
@@ -220,27 +222,28 @@ TEST(PublicArmMount, Ur3IsMountedOnARiserFoundByTheImport) {
   EXPECT_NEAR(scene.model()->geom_size[3 * riser + 1], 0.1, 1e-12);  // half of 0.2 m
 }
 
-// On the UR3 a base driving at constant speed (0.2 m/s from 10 s, no sway, yaw or random
-// changes) makes C1 diverge in free motion with the paper's UDE, which filters M0 x_dot and
-// M0 v and so passes dM0/dt times the base's velocity; filtering the velocities
-// (ude_filter_input velocity) it holds its reference (docs/controllers.md#control-law)
-TEST(PublicArmMount, OnTheUr3TheProductFormOfTheUdeDivergesUnderAConstantBaseSpeed) {
+// On the UR3, in the wipe's first 20 s (free motion: the base's drive, sway, yaw and random
+// changes), C1 with the paper's UDE, which filters M0 x_dot and M0 v and so passes dM0/dt times
+// the base's velocity, drives a joint past its rated speed (joint 2 at 16 rad/s at 12.7 s);
+// filtering the velocities (ude_filter_input velocity) it holds its reference
+// (docs/controllers.md#control-law). Before the import's damping ratio 1/sqrt(2) it diverged
+// under the drive alone.
+TEST(PublicArmMount, OnTheUr3TheProductFormOfTheUdeDrivesAJointPastItsRatedSpeed) {
   const testing::TempDir dir("public_ur3_ude");
   ImportPublic(dir, "ur3/ur3_robot.urdf", "ur_description");
-  std::map<std::string, std::string> state;
+  std::map<std::string, nlohmann::json> status;
   for (const char* form : {"product", "velocity"}) {
     const fs::path run = dir.path() / form;
     const testing::Outcome r = testing::RunMmbench(
         "run " + (dir.path() / "imported/scenario.yaml").string() + " --out " + run.string() +
-        " --controller C1 --set duration=20 --set base.motion.lateral_amplitude=0"
-        " --set base.motion.yaw_amplitude=0 --set 'base.motion.random_rms=[0,0,0]'"
-        " --set task_control.ude_filter_input=" +
-        form);
-    EXPECT_EQ(r.code, form == std::string("product") ? 3 : 0) << r.output;  // 3: a run failed
-    state[form] = nlohmann::json::parse(ReadFile(run / "metrics.json"))["status"]["state"];
+        " --controller C1 --set duration=20 --set task_control.ude_filter_input=" + form);
+    EXPECT_EQ(r.code, form == std::string("product") ? 4 : 0) << r.output;  // 4: degraded
+    status[form] = nlohmann::json::parse(ReadFile(run / "metrics.json"))["status"];
   }
-  EXPECT_EQ(state["product"], "diverged");
-  EXPECT_EQ(state["velocity"], "ok");
+  EXPECT_EQ(status["product"]["state"], "degraded");
+  EXPECT_NE(status["product"].dump().find("over its rated 2.16 rad/s"), std::string::npos)
+      << status["product"].dump();
+  EXPECT_EQ(status["velocity"]["state"], "ok") << status["velocity"].dump();
   // the form the import writes
   EXPECT_NE(ReadFile(dir.path() / "imported/scenario.yaml").find("ude_filter_input: velocity"),
             std::string::npos);

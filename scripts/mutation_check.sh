@@ -111,6 +111,8 @@ src/stats/distributions.cc|running = std::max(running, std::min(1.0, double(m - 
 src/batch/paired.cc|p.ranked = 2 * p.finished_a >= p.seeds && 2 * p.finished_b >= p.seeds;|p.ranked = p.finished_a > 0 && p.finished_b > 0;|PairedTest.ACellOfSurvivorsIsNotRanked|a comparison ranked on one controller's survivors
 src/batch/paired.cc|const double d = va && vb ? *va - *vb : va ? -INFINITY : vb ? INFINITY : 0.0;|const double d = va && vb ? *va - *vb : va ? INFINITY : vb ? -INFINITY : 0.0;|PairedTest.TheDifferencesAreThoseComputedByHand|a failed run counted as the better one
 src/robot_import/fitted_gains.cc|2.0 * kTaskDampingRatio * std::sqrt(K * lambda[i])|2.0 * 0.024 * std::sqrt(K * lambda[i])|FitTaskGains.|the imported arm's task-space damping at the paper's ratio 0.024, not 1/sqrt(2)
+src/robot_import/urdf_tree.cc|    if (child->name == kFlangeFrame) return child.get();|    if (false) return child.get();|PublicArmTool.Ur10TakesItsFlangeFrameTool0AndPointsTheToolAlongItsLastJoint|the flange frame tool0 not taken as the tool link
+src/robot_import/task_layout.cc|      if (turned >= lower(i) && turned <= upper(i)) q(i) = turned;|      if (false) q(i) = turned;|PublicArmTask.Ur3StartsItsAnglesInTheMiddleOfTheirLimits|a start's angles left where the solver put them, not the turn nearest the middle of the limits
 EOF
 )
 

@@ -116,6 +116,13 @@ void SetupImportUrdfCommand(CLI::App& app) {
                 << FormatDouble(std::round(s.tool_offset * 1e4) / 1e4)
                 << " m along the tool link's z, past it\n";
     }
+    if (s.tool_axis_angle > kToolAxisTolerance) {
+      std::cout << "warning: the tool link " << s.tool << " has its z "
+                << FormatMilli(s.tool_axis_angle) << " rad from the axis of the last moving joint, "
+                << "which a flange turns about: mmbench's tool points along that z, off that "
+                << "axis (--tool-link names another link: the flange frame, " << kFlangeFrame
+                << " in ROS-Industrial's descriptions)\n";
+    }
     if (!s.lumped.empty()) {
       std::cout << "lumped onto the tool link " << s.tool << " (mass and inertia at the default "
                 << "joint positions, visuals): ";

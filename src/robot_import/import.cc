@@ -220,8 +220,8 @@ void WriteWipe(const ArmTree& arm, const std::string& task, const TaskLayout& la
                      "(docs/robot_import.md#the-task).\n"
                      "task_control.ude_filter_input velocity: the UDE filters the velocities, "
                      "not the paper's\nproducts M0 x_dot, which pass dM0/dt times the base's "
-                     "velocity (with them the UR3's C1, C2\nand C1_full and the Jaco2's C1 drive "
-                     "joints past their rated speeds; docs/controllers.md#control-law).\n" +
+                     "velocity (with them the Jaco2's and the\nUR3's C1 drive joints past their rated "
+                     "speeds; docs/controllers.md#control-law).\n" +
                      MountComment(summary) + TaskGainsComment(g) + LimitsComment(summary.limits))
     << root;
   WriteFileAtomic(path, std::string(y.c_str()) + "\n");
@@ -324,6 +324,7 @@ ImportSummary ImportUrdf(const ImportOptions& o) {
     }
   }
   summary.tool_offset = arm.tool_offset;
+  summary.tool_axis_angle = arm.tool_axis_angle;
   summary.fingers = arm.fingers;
   summary.hand_found = arm.hand_found;
   WriteNominalUrdf(arm, tool, out.File("robot.urdf"));

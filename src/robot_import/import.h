@@ -58,6 +58,7 @@ struct ImportSummary {
   std::string tool;                  // the tool link
   bool hand_found = false;           // the tool link found as the link holding a hand's fingers
   std::vector<std::string> fingers;  // the hand's moving joints, lumped at default positions
+  double tool_axis_angle = 0.0;      // of the tool link's z from the last joint's axis (rad)
   double tool_offset = 0.0;          // mmbench's tool along the tool link's z (m): past the hand
   double armature = 0.0;             // on every moving joint (kg m^2; kg)
   std::vector<double> kp, kd;        // the scenario's hold gains (when it was written)

@@ -36,16 +36,29 @@ constexpr double kDensePeriod = 0.1;
 
 struct Bounds {
   Eigen::VectorXd lower, upper;
+  std::vector<bool> turns;  // per joint: revolute (an angle), not prismatic
   bool Hold(const Eigen::VectorXd& q) const {
     return (q.array() >= lower.array()).all() && (q.array() <= upper.array()).all();
+  }
+  // `q` with each angle turned by whole turns to the one nearest the middle of its limits that
+  // lies within them, where one does: the same pose, with the most room to either limit
+  Eigen::VectorXd Centred(Eigen::VectorXd q) const {
+    for (int i = 0; i < q.size(); ++i) {
+      if (!turns[i]) continue;
+      const double middle = 0.5 * (lower(i) + upper(i));
+      const double turned = q(i) + 2.0 * M_PI * std::round((middle - q(i)) / (2.0 * M_PI));
+      if (turned >= lower(i) && turned <= upper(i)) q(i) = turned;
+    }
+    return q;
   }
 };
 
 Bounds JointBounds(const ArmTree& arm) {
   const int n = static_cast<int>(arm.moving_joints.size());
-  Bounds b{Eigen::VectorXd::Constant(n, -M_PI), Eigen::VectorXd::Constant(n, M_PI)};
+  Bounds b{Eigen::VectorXd::Constant(n, -M_PI), Eigen::VectorXd::Constant(n, M_PI), {}};
   for (int i = 0; i < n; ++i) {
     const urdf::Joint& j = *arm.moving_joints[i];
+    b.turns.push_back(j.type != urdf::Joint::PRISMATIC);
     if (j.type != urdf::Joint::CONTINUOUS && j.limits) {
       b.lower(i) = std::max(j.limits->lower, -kInitialQLimit);
       b.upper(i) = std::min(j.limits->upper, kInitialQLimit);
@@ -106,9 +119,9 @@ class Solver {
   Solver(const NominalModel& model, Bounds bounds) : pose_(model), bounds_(std::move(bounds)) {}
 
   // a configuration near `seed` (with stiffness `kp` given, balanced towards `rest`, by default
-  // the seed) at which the tool is at `X_AT` within the limits; its distance from a singularity
-  // into `sigma`; when there is none, what stopped it into why() (the pose out of reach by so
-  // much, or a joint beyond its limit)
+  // the seed; without, a start, its angles Centred) at which the tool is at `X_AT` within the
+  // limits; its distance from a singularity into `sigma`; when there is none, what stopped it
+  // into why() (the pose out of reach by so much, or a joint beyond its limit)
   bool Solve(const Eigen::VectorXd& seed, const Eigen::Isometry3d& X_AT, Eigen::VectorXd& q,
              double& sigma, const Eigen::VectorXd* kp = nullptr,
              const Eigen::VectorXd* rest = nullptr) {
@@ -133,6 +146,7 @@ class Solver {
         return false;
       }
     }
+    if (!kp) q = bounds_.Centred(q);  // a start: the same pose, the most room to its limits
     sigma = SingularityDistance(pose_.J());
     return true;
   }

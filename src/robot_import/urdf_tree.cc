@@ -1,6 +1,7 @@
 #include "robot_import/urdf_tree.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <optional>
 
@@ -134,6 +135,25 @@ const urdf::Link& UnbranchedEnd(const urdf::Link& link) {
   return UnbranchedEnd(*children.front());
 }
 
+// kFlangeFrame below `link` through fixed joints only, or null
+const urdf::Link* FlangeFrameBelow(const urdf::Link& link) {
+  for (const urdf::LinkSharedPtr& child : link.child_links) {
+    if (Moving(*child->parent_joint)) continue;
+    if (child->name == kFlangeFrame) return child.get();
+    if (const urdf::Link* flange = FlangeFrameBelow(*child)) return flange;
+  }
+  return nullptr;
+}
+
+// The pose of `below` in the frame of `link`, which it lies below (its joints at 0).
+Eigen::Isometry3d PoseBelow(const urdf::Link& link, const urdf::Link& below) {
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  for (const urdf::Link* l = &below; l && l != &link; l = l->getParent().get()) {
+    X = JointPose(*l->parent_joint, 0.0) * X;
+  }
+  return X;
+}
+
 void CollectBelow(const urdf::Link& link, std::set<std::string>& names) {
   for (const urdf::LinkSharedPtr& child : link.child_links) {
     names.insert(child->name);
@@ -230,9 +250,11 @@ ArmTree ReadArmTree(const std::string& path, const std::string& tool_link) {
   }
   if (arm.moving_joints.empty()) fail("the URDF has no moving joint");
 
-  // the tool link: the end of the moving chain and the links fixed below it while they do not
-  // branch (a flange frame past the last joint, as Kinova's end_effector_link), or the one given
-  arm.tool = tool_link.empty() ? UnbranchedEnd(*link).name : tool_link;
+  // the tool link: the hand's; the flange frame tool0; the end of the moving chain and the links
+  // fixed below it while they do not branch (a flange frame past the last joint, as Kinova's
+  // end_effector_link); or the one given
+  const urdf::Link* flange = arm.hand_found ? nullptr : FlangeFrameBelow(*link);
+  arm.tool = !tool_link.empty() ? tool_link : flange ? flange->name : UnbranchedEnd(*link).name;
   urdf::LinkConstSharedPtr tool = arm.model->getLink(arm.tool);
   if (!tool) fail("no link named '" + arm.tool + "' (--tool-link)");
   urdf::LinkConstSharedPtr up = tool;
@@ -251,6 +273,13 @@ ArmTree ReadArmTree(const std::string& path, const std::string& tool_link) {
     finger_z += arm.folded.at(arm.model->getJoint(j)->child_link_name).pose.translation().z();
   }
   if (finger_z < 0.0) arm.tool_side = -1;
+  {
+    const urdf::Joint& last = *arm.moving_joints.back();
+    const Eigen::Vector3d axis(last.axis.x, last.axis.y, last.axis.z);
+    const Eigen::Vector3d z =
+        PoseBelow(*arm.model->getLink(last.child_link_name), *tool).linear().col(2);
+    arm.tool_axis_angle = std::acos(std::min(1.0, std::abs(axis.normalized().dot(z))));
+  }
 
   for (const auto& [name, l] : arm.model->links_) {
     if (arm.Kept(*l) && kReservedNames.count(name)) {

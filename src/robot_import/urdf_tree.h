@@ -27,6 +27,13 @@ struct FoldedLink {
 // The link named so below the tool link is mmbench's own tool (as in models/ur5e_nominal.urdf):
 // left out with its subtree, not lumped, since the scene's tool takes its place.
 inline constexpr const char* kToolCenterLink = "tool_center";
+// The flange frame of ROS-Industrial's descriptions (REP 199): at the centre of the arm's
+// mounting flange, its z out of the flange. Fixed below the end of the moving chain, even beside
+// other fixed links (UR's ee_link), it is the tool link when none is given.
+inline constexpr const char* kFlangeFrame = "tool0";
+// A tool link whose z, the side mmbench's tool points along, is farther than this from the last
+// moving joint's axis (rad) is reported: a flange turns about the last joint.
+inline constexpr double kToolAxisTolerance = 0.01;
 // The deepest tree of links imported (a published arm with its hand is a few dozen deep).
 inline constexpr int kMaxTreeDepth = 256;
 
@@ -55,6 +62,7 @@ struct ArmTree {
   // the side of the tool link's z that mmbench's tool points along: +1, or -1 for a hand whose
   // fingers sit on its -z (Kinova's Jaco: the hand link's z points back into the arm)
   int tool_side = 1;
+  double tool_axis_angle = 0.0;  // of the tool link's z from the last moving joint's axis (rad)
   // where mmbench's tool sits along that side of the tool link's z (m): with a hand, beyond its
   // collision geometry (ImportUrdf measures it), else at the tool link's origin
   double tool_offset = 0.0;
@@ -74,11 +82,12 @@ urdf::ModelInterfaceSharedPtr ParseUrdfFile(const std::string& path);
 
 // Parses the URDF file at `path` (ParseUrdfFile) and checks it as an arm to import: one chain of
 // moving joints (no mimic joint) from the root to the tool link, mass on every moving link, no
-// name that mmbench's scene uses itself. `tool_link` "" picks the child link of the last moving
-// joint, followed along fixed joints while they do not branch (a flange frame past it), or the
-// link that holds a hand (kFingerTravel); below a given tool link, anything goes
-// (moving and mimic joints: lumped). Throws
-// InputError naming the file and the offending link or joint.
+// name that mmbench's scene uses itself. `tool_link` "" picks the link that holds a hand
+// (kFingerTravel), else kFlangeFrame fixed below the last moving joint's link, else that link
+// followed along fixed joints while they do not branch (a flange frame past it), and measures
+// the angle of its z from the last moving joint's axis; below a given tool link, anything goes
+// (moving and mimic joints: lumped). Throws InputError naming the file and the offending link or
+// joint.
 ArmTree ReadArmTree(const std::string& path, const std::string& tool_link);
 
 // The effort limit of a moving joint (N m or N): the URDF's, or when it gives none 1000, the

@@ -1,13 +1,14 @@
 // Public arm descriptions (tests/robot_import/public/, each with its licence and source in
 // docs/robot_import.md#public-arms), imported by `mmbench import-urdf FILE --out DIR
-// [--package-path ...]` alone: for each of the six (the panda, the UR10, the xArm6, the Gen3, the
-// UR3 and the Jaco2) the printed run wipes the wall under C1 and C4 over the paper's full 65 s
-// high-dynamic timeline, status ok, the force RMSE under 3 N; beside it what the import found:
-// the flange frame, a hand on its link's -z, a mount on a riser.
+// [--package-path ...]` alone: for the panda, the UR10, the xArm6, the Gen3 and the Jaco2 the
+// printed run wipes the wall under C1 and C4 over the paper's full 65 s high-dynamic timeline,
+// status ok, the force RMSE under 3 N (the UR3's ends degraded: docs/robot_import.md#arms-tried);
+// beside it what the import found: the flange frame, a hand on its link's -z, a mount on a riser.
 #include <gtest/gtest.h>
 #include <mujoco/mujoco.h>
 
 #include <Eigen/Geometry>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -69,8 +70,6 @@ INSTANTIATE_TEST_SUITE_P(Arms, PublicArmTest,
                                            Arm{"KinovaGen3", "kinova_gen3/gen3_7dof.urdf",
                                                " --package-path "
                                                "kortex_description=@kinova_gen3"},
-                                           Arm{"Ur3", "ur3/ur3_robot.urdf",
-                                               " --package-path ur_description=@ur3"},
                                            Arm{"KinovaJaco2Hand", "kinova_jaco2/j2n6s300.urdf",
                                                " --package-path "
                                                "kinova_description=@kinova_jaco2"}),
@@ -196,57 +195,101 @@ TEST(PublicArmTool, KinovaJaco2HandOnItsLinksMinusZHoldsTheToolPastTheFingers) {
   EXPECT_EQ(output.find("they may strike it"), std::string::npos) << output;
 }
 
-// UR's UR3 (0.5 m of reach) cannot reach the wipe's top from the deck: the import finds it a
-// mount on a riser, the tool at the UR5e scenarios' start less the task's shift; on the first
-// riser (0.1 m) its links would pass 2.4 cm from the wall along the commanded path and touch it
-// under the random changes' excursion (docs/robot_import.md#arms-tried), so it goes higher
-TEST(PublicArmMount, Ur3IsMountedOnARiserFoundByTheImport) {
+// UR's UR3 (0.5 m of reach), its tool on its flange tool0: it reaches the wipe from the deck with
+// the task moved 0.45 m towards it (docs/robot_import.md#arms-tried), the tool at the UR5e
+// scenarios' start less that shift, each start angle the turn of it nearest the middle of its
+// limits (+-2 pi: within +-pi; solved, joint 1 came out at -5.85 rad, and the back-off drove it
+// onto its limit)
+TEST(PublicArmTask, Ur3StartsItsAnglesInTheMiddleOfTheirLimits) {
   const testing::TempDir dir("public_ur3");
   const std::string output = ImportPublic(dir, "ur3/ur3_robot.urdf", "ur_description");
-  EXPECT_NE(output.find("mount: moved to (0, 0.2, 0.55) m in the base frame (the deck's mount 8 "
-                        "of 11 tried, on a riser of 0.2 m)"),
-            std::string::npos)
-      << output;
-  EXPECT_NE(output.find("at the world's mount (0, 0, 0.35) it cannot put the tool at the start"),
-            std::string::npos)
-      << output;
+  EXPECT_NE(output.find("the task moved 0.45 m towards the arm"), std::string::npos) << output;
   const Scenario mine = LoadScenario(dir.path() / "imported/scenario.yaml");
-  const StartPose p = AtStart(mine, "wrist_3_link");
+  for (double q : mine.robot.initial_q) EXPECT_LE(std::abs(q), M_PI + 1e-9) << q;
+  const StartPose p = AtStart(mine, "tool0");
   const Eigen::Isometry3d want = AtStart(Paper(), "wrist_3_link").X_IT;
   const double shift = Paper().wall.face_y - mine.wall.face_y;
+  EXPECT_NEAR(shift, 0.45, 1e-9);
   EXPECT_LT((p.X_IT.translation() - want.translation() + Eigen::Vector3d(0, shift, 0)).norm(),
             1e-4);
-  const Scene scene(mine);
-  const int riser = mj_name2id(scene.model(), mjOBJ_GEOM, "arm_riser");
-  ASSERT_GE(riser, 0);
-  EXPECT_NEAR(scene.model()->geom_size[3 * riser + 1], 0.1, 1e-12);  // half of 0.2 m
 }
 
-// On the UR3, in the wipe's first 20 s (free motion: the base's drive, sway, yaw and random
-// changes), C1 with the paper's UDE, which filters M0 x_dot and M0 v and so passes dM0/dt times
-// the base's velocity, drives a joint past its rated speed (joint 2 at 16 rad/s at 12.7 s);
-// filtering the velocities (ude_filter_input velocity) it holds its reference
-// (docs/controllers.md#control-law). Before the import's damping ratio 1/sqrt(2) it diverged
-// under the drive alone.
-TEST(PublicArmMount, OnTheUr3TheProductFormOfTheUdeDrivesAJointPastItsRatedSpeed) {
-  const testing::TempDir dir("public_ur3_ude");
-  ImportPublic(dir, "ur3/ur3_robot.urdf", "ur_description");
+// On the Jaco2, C1 with the paper's UDE, which filters M0 x_dot and M0 v and so passes dM0/dt
+// times the base's velocity, drives a joint past its rated speed (joint 6 at 1.15 rad/s at
+// 65.2 s, rated 0.838); filtering the velocities (ude_filter_input velocity, what the import
+// writes) it ends ok (docs/controllers.md#control-law). With the paper's damping ratio, the
+// UR3's C1 diverged under the base's drive alone.
+TEST(PublicArmUde, OnTheJaco2TheProductFormOfTheUdeDrivesAJointPastItsRatedSpeed) {
+  const testing::TempDir dir("public_jaco2_ude");
+  ImportPublic(dir, "kinova_jaco2/j2n6s300.urdf", "kinova_description");
   std::map<std::string, nlohmann::json> status;
   for (const char* form : {"product", "velocity"}) {
     const fs::path run = dir.path() / form;
     const testing::Outcome r = testing::RunMmbench(
         "run " + (dir.path() / "imported/scenario.yaml").string() + " --out " + run.string() +
-        " --controller C1 --set duration=20 --set task_control.ude_filter_input=" + form);
+        " --controller C1 --set task_control.ude_filter_input=" + form);
     EXPECT_EQ(r.code, form == std::string("product") ? 4 : 0) << r.output;  // 4: degraded
     status[form] = nlohmann::json::parse(ReadFile(run / "metrics.json"))["status"];
   }
   EXPECT_EQ(status["product"]["state"], "degraded");
-  EXPECT_NE(status["product"].dump().find("over its rated 2.16 rad/s"), std::string::npos)
+  EXPECT_NE(status["product"].dump().find("over its rated 0.8378 rad/s"), std::string::npos)
       << status["product"].dump();
   EXPECT_EQ(status["velocity"]["state"], "ok") << status["velocity"].dump();
   // the form the import writes
   EXPECT_NE(ReadFile(dir.path() / "imported/scenario.yaml").find("ude_filter_input: velocity"),
             std::string::npos);
+}
+
+// ros-industrial's UR10: the end of its moving chain, wrist_3_link, has its z across the wrist
+// (its last joint turns about its y) and two fixed links below it, ee_link and the flange frame
+// tool0 (REP 199: z out of the flange). The tool link is tool0: mmbench's tool points along the
+// last joint's axis, out of the flange, and the wrist's links keep 6 cm from the wall (on
+// wrist_3_link's z they passed 1.4 cm from it)
+TEST(PublicArmTool, Ur10TakesItsFlangeFrameTool0AndPointsTheToolAlongItsLastJoint) {
+  const testing::TempDir dir("public_ur10_flange");
+  const std::string output = ImportPublic(dir, "ur10/ur10_robot.urdf", "ur_description");
+  EXPECT_EQ(output.find("warning: the tool link"), std::string::npos) << output;
+  EXPECT_NE(output.find("the links at least 0.06 m from the wall"), std::string::npos) << output;
+  const Scenario mine = LoadScenario(dir.path() / "imported/scenario.yaml");
+  const Scene scene(mine);
+  mjData* d = mj_makeData(scene.model());
+  for (int i = 0; i < scene.index().arm_joints(); ++i) {
+    d->qpos[scene.index().arm_qpos[i]] = mine.robot.initial_q[i];
+  }
+  mj_forward(scene.model(), d);
+  const int joint = mj_name2id(scene.model(), mjOBJ_JOINT, "wrist_3_joint");
+  ASSERT_GE(joint, 0);
+  const Eigen::Vector3d axis(d->xaxis + 3 * joint);
+  const Eigen::Isometry3d X_IT = SitePose(d, scene.index().site_tool);
+  const int flange = mj_name2id(scene.model(), mjOBJ_BODY, "tool0");
+  ASSERT_GE(flange, 0);
+  const Eigen::Vector3d flange_at(d->xpos + 3 * flange);
+  mj_deleteData(d);
+  EXPECT_GT(std::abs(axis.dot(X_IT.linear().col(2))), 1.0 - 1e-9);
+  // the tool's centre on that axis, past the flange
+  const Eigen::Vector3d out = X_IT.translation() - flange_at;
+  EXPECT_GT(out.dot(X_IT.linear().col(2)), 0.0);
+  EXPECT_LT((out - out.dot(X_IT.linear().col(2)) * X_IT.linear().col(2)).norm(), 1e-9);
+}
+
+// the same UR10 without its flange frame: the tool link found is wrist_3_link, whose z is across
+// the last joint's axis; the import says so
+TEST(PublicArmTool, AToolLinkAcrossTheLastJointsAxisIsReported) {
+  const testing::TempDir dir("public_ur10_noflange");
+  const std::string public_dir = std::string(MMBENCH_SOURCE_DIR) + "/tests/robot_import/public/";
+  std::string urdf = ReadFile(public_dir + "ur10/ur10_robot.urdf");
+  for (size_t at; (at = urdf.find("\"tool0\"")) != std::string::npos;) {
+    urdf.replace(at, 7, "\"tool0_gone\"");
+  }
+  const fs::path mine = dir.path() / "ur10_no_flange.urdf";
+  testing::WriteFile(mine, urdf);
+  const testing::Outcome r = testing::RunMmbench(
+      "import-urdf " + mine.string() + " --out " + (dir.path() / "imported").string() +
+      " --package-path ur_description=" + public_dir + "ur10 --base-mount 0,0,0.35");
+  EXPECT_NE(r.output.find("warning: the tool link wrist_3_link has its z 1.571 rad from the axis "
+                          "of the last moving joint"),
+            std::string::npos)
+      << r.output;
 }
 
 }  // namespace

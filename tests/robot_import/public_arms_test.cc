@@ -96,10 +96,11 @@ TEST(PublicArmHand, XArm6GripperIsFoundAsAHandAndGetsItsOwnGains) {
   EXPECT_NE(scenario.find("task_control.K_d and D_d fitted to the arm"), std::string::npos);
 }
 
-// The tool's pose at the start of `s` in the plant, and the position of body `body` then.
+// The tool's pose at the start of `s` in the plant, the position of body `body` and the axis of
+// the arm's last joint then.
 struct StartPose {
   Eigen::Isometry3d X_IT;
-  Eigen::Vector3d body;
+  Eigen::Vector3d body, last_axis;
 };
 StartPose AtStart(const Scenario& s, const char* body) {
   const Scene scene(s);
@@ -110,8 +111,10 @@ StartPose AtStart(const Scenario& s, const char* body) {
   mj_forward(scene.model(), d);
   const int b = mj_name2id(scene.model(), mjOBJ_BODY, body);
   EXPECT_GE(b, 0) << body;
+  const int last = scene.model()->dof_jntid[scene.index().arm_dof.back()];
   const StartPose p{SitePose(d, scene.index().site_tool),
-                    b >= 0 ? Eigen::Vector3d(d->xpos + 3 * b) : Eigen::Vector3d::Zero()};
+                    b >= 0 ? Eigen::Vector3d(d->xpos + 3 * b) : Eigen::Vector3d::Zero(),
+                    Eigen::Vector3d(d->xaxis + 3 * last)};
   mj_deleteData(d);
   return p;
 }
@@ -250,26 +253,13 @@ TEST(PublicArmTool, Ur10TakesItsFlangeFrameTool0AndPointsTheToolAlongItsLastJoin
   const std::string output = ImportPublic(dir, "ur10/ur10_robot.urdf", "ur_description");
   EXPECT_EQ(output.find("warning: the tool link"), std::string::npos) << output;
   EXPECT_NE(output.find("the links at least 0.06 m from the wall"), std::string::npos) << output;
-  const Scenario mine = LoadScenario(dir.path() / "imported/scenario.yaml");
-  const Scene scene(mine);
-  mjData* d = mj_makeData(scene.model());
-  for (int i = 0; i < scene.index().arm_joints(); ++i) {
-    d->qpos[scene.index().arm_qpos[i]] = mine.robot.initial_q[i];
-  }
-  mj_forward(scene.model(), d);
-  const int joint = mj_name2id(scene.model(), mjOBJ_JOINT, "wrist_3_joint");
-  ASSERT_GE(joint, 0);
-  const Eigen::Vector3d axis(d->xaxis + 3 * joint);
-  const Eigen::Isometry3d X_IT = SitePose(d, scene.index().site_tool);
-  const int flange = mj_name2id(scene.model(), mjOBJ_BODY, "tool0");
-  ASSERT_GE(flange, 0);
-  const Eigen::Vector3d flange_at(d->xpos + 3 * flange);
-  mj_deleteData(d);
-  EXPECT_GT(std::abs(axis.dot(X_IT.linear().col(2))), 1.0 - 1e-9);
+  const StartPose p = AtStart(LoadScenario(dir.path() / "imported/scenario.yaml"), "tool0");
+  const Eigen::Vector3d z = p.X_IT.linear().col(2);
+  EXPECT_GT(std::abs(p.last_axis.dot(z)), 1.0 - 1e-9);  // wrist_3_joint's
   // the tool's centre on that axis, past the flange
-  const Eigen::Vector3d out = X_IT.translation() - flange_at;
-  EXPECT_GT(out.dot(X_IT.linear().col(2)), 0.0);
-  EXPECT_LT((out - out.dot(X_IT.linear().col(2)) * X_IT.linear().col(2)).norm(), 1e-9);
+  const Eigen::Vector3d out = p.X_IT.translation() - p.body;
+  EXPECT_GT(out.dot(z), 0.0);
+  EXPECT_LT((out - out.dot(z) * z).norm(), 1e-9);
 }
 
 // the same UR10 without its flange frame: the tool link found is wrist_3_link, whose z is across
